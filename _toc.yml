@@ -1,0 +1,30 @@
+# Table of contents: chapters follow the paper's sections 1-7, then the book's own.
+format: jb-book
+root: book/index
+parts:
+  - caption: The paper, reproduced
+    numbered: true
+    chapters:
+      - file: book/01-introduction
+      - file: book/02-translation-dynamics
+      - file: book/03-translation-frequencies
+      - file: book/04-tilt-dynamics
+      - file: book/05-tilt-frequencies
+      - file: book/06-results
+        sections:
+          - file: book/06-1-translating-pivot
+          - file: book/06-2-tilting-pivot
+      - file: book/07-conclusions
+  - caption: Beyond the paper
+    chapters:
+      - file: book/nonlinear
+      - file: book/mode-shapes
+      - file: book/veering
+      - file: book/continuum
+      - file: book/isolation
+      - file: book/performance
+      - file: book/errata
+  - caption: Reference
+    chapters:
+      - file: book/api
+      - file: book/bibliography

@@ -1,0 +1,352 @@
+"""The pendulum chain: masses, link lengths, the pivot, and validation.
+
+A :class:`Chain` describes the systems of the paper: ``n`` point masses hung one
+below the other on massless rigid links from a pivot that is
+
+* ``"fixed"`` -- a fixed point (the classical n-pendulum);
+* ``"cart"`` -- a cart of mass ``cart_mass`` free to translate horizontally
+  (paper Sects. 2-3);
+* ``"tilt"`` -- a platform that can tilt, the links joined by flexible hinges of
+  rotational stiffness ``stiffness`` (paper Sects. 4-5).  The first hinge joins
+  the top link to the platform.
+
+Every parameter is checked on construction; a bad one raises a
+:class:`ValueError` naming the parameter and the value.
+"""
+
+from __future__ import annotations
+
+import numbers
+from dataclasses import dataclass
+from typing import Literal
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+Pivot = Literal["fixed", "cart", "tilt"]
+PIVOTS: tuple[str, ...] = ("fixed", "cart", "tilt")
+STANDARD_GRAVITY = 9.81
+"""The paper's value of g in m/s^2 (Sect. 7)."""
+
+
+def _positive_scalar(name: str, value: object, *, allow_zero: bool = False) -> float:
+    if isinstance(value, bool) or not isinstance(value, numbers.Real):
+        raise ValueError(f"{name} must be a real number, got {value!r}")
+    x = float(value)
+    if not np.isfinite(x):
+        raise ValueError(f"{name} must be finite, got {value!r}")
+    if x < 0 or (x == 0 and not allow_zero):
+        bound = ">= 0" if allow_zero else "> 0"
+        raise ValueError(f"{name} must be {bound}, got {value!r}")
+    return x
+
+
+def _real_array(name: str, value: object) -> NDArray[np.float64]:
+    if isinstance(value, (str, bytes)):
+        raise ValueError(f"{name} must be a sequence of real numbers, got {value!r}")
+    try:
+        arr = np.asarray(value)
+    except (ValueError, TypeError) as exc:  # ragged input
+        raise ValueError(f"{name} must be a sequence of real numbers, got {value!r}") from exc
+    if arr.dtype == bool or not (np.issubdtype(arr.dtype, np.integer) or np.issubdtype(arr.dtype, np.floating)):
+        raise ValueError(f"{name} must be a sequence of real numbers, got {value!r}")
+    if arr.ndim != 1:
+        raise ValueError(f"{name} must be one-dimensional (one value per link), got shape {arr.shape}: {value!r}")
+    arr = arr.astype(np.float64)
+    bad = ~np.isfinite(arr)
+    if bad.any():
+        i = int(np.flatnonzero(bad)[0])
+        raise ValueError(f"{name} must be finite, got {arr[i]!r} at index {i} of {value!r}")
+    return arr
+
+
+def _positive_array(name: str, value: object, *, allow_zero: bool = False) -> NDArray[np.float64]:
+    arr = _real_array(name, value)
+    bad = arr < 0 if allow_zero else arr <= 0
+    if bad.any():
+        i = int(np.flatnonzero(bad)[0])
+        bound = ">= 0" if allow_zero else "> 0"
+        raise ValueError(f"{name} must be {bound}, got {arr[i]!r} at index {i} of {value!r}")
+    return arr
+
+
+def _readonly(arr: NDArray[np.float64]) -> NDArray[np.float64]:
+    arr = arr.copy()
+    arr.flags.writeable = False
+    return arr
+
+
+@dataclass(frozen=True, eq=False)
+class Chain:
+    """A chain of point masses on rigid massless links below a pivot.
+
+    Build one with :meth:`fixed`, :meth:`cart`, :meth:`tilt` or :meth:`uniform`
+    rather than calling the class directly.
+
+    Parameters
+    ----------
+    pivot : {"fixed", "cart", "tilt"}
+        What the top link hangs from.
+    masses : array_like, shape (n,)
+        Bob masses ``m_1 ... m_n`` in kg, top first; each > 0.
+    lengths : array_like, shape (n,)
+        Link lengths ``l_1 ... l_n`` in m, top first; each > 0.
+    cart_mass : float, optional
+        Cart mass ``m_0`` in kg (> 0); required for, and only for, ``pivot="cart"``.
+    stiffness : float or array_like, shape (n,), optional
+        Hinge stiffnesses ``k_r1 ... k_rn`` in N m/rad (>= 0; a scalar applies to
+        every hinge); required for, and only for, ``pivot="tilt"``.
+    g : float, default 9.81
+        Gravitational acceleration in m/s^2 (> 0).
+
+    Examples
+    --------
+    >>> import pendpaper as pp
+    >>> c = pp.Chain.cart([1, 1], [1, 1], cart_mass=1)
+    >>> c.n, c.ndof
+    (2, 3)
+    """
+
+    pivot: str
+    masses: NDArray[np.float64]
+    lengths: NDArray[np.float64]
+    cart_mass: float | None = None
+    stiffness: NDArray[np.float64] | None = None
+    g: float = STANDARD_GRAVITY
+
+    def __post_init__(self) -> None:
+        if self.pivot not in PIVOTS:
+            raise ValueError(f"pivot must be one of {PIVOTS}, got {self.pivot!r}")
+        masses = _positive_array("masses", self.masses)
+        lengths = _positive_array("lengths", self.lengths)
+        if masses.size == 0:
+            raise ValueError(f"masses must hold at least one link, got {self.masses!r}")
+        if lengths.size != masses.size:
+            raise ValueError(
+                f"lengths must have one value per mass: masses has {masses.size}, "
+                f"lengths has {lengths.size} ({self.lengths!r})"
+            )
+        g = _positive_scalar("g", self.g)
+        cart_mass = self.cart_mass
+        if self.pivot == "cart":
+            if cart_mass is None:
+                raise ValueError("cart_mass is required for pivot='cart', got None")
+            cart_mass = _positive_scalar("cart_mass", cart_mass)
+        elif cart_mass is not None:
+            raise ValueError(f"cart_mass applies only to pivot='cart', got {cart_mass!r} for pivot={self.pivot!r}")
+        stiffness = self.stiffness
+        if self.pivot == "tilt":
+            if stiffness is None:
+                raise ValueError("stiffness is required for pivot='tilt', got None")
+            if np.ndim(stiffness) == 0 and not isinstance(stiffness, (str, bytes)):
+                stiffness = np.full(masses.size, _positive_scalar("stiffness", stiffness, allow_zero=True))
+            else:
+                stiffness = _positive_array("stiffness", stiffness, allow_zero=True)
+                if stiffness.size != masses.size:
+                    raise ValueError(
+                        f"stiffness must be a scalar or have one value per link: masses has "
+                        f"{masses.size}, stiffness has {stiffness.size} ({self.stiffness!r})"
+                    )
+            stiffness = _readonly(stiffness)
+        elif stiffness is not None:
+            raise ValueError(f"stiffness applies only to pivot='tilt', got {stiffness!r} for pivot={self.pivot!r}")
+        object.__setattr__(self, "masses", _readonly(masses))
+        object.__setattr__(self, "lengths", _readonly(lengths))
+        object.__setattr__(self, "cart_mass", cart_mass)
+        object.__setattr__(self, "stiffness", stiffness)
+        object.__setattr__(self, "g", g)
+
+    # ------------------------------------------------------------------ constructors
+    @classmethod
+    def fixed(cls, masses: ArrayLike, lengths: ArrayLike, g: float = STANDARD_GRAVITY) -> Chain:
+        """A chain hanging from a fixed pivot."""
+        return cls("fixed", masses, lengths, g=g)  # type: ignore[arg-type]
+
+    @classmethod
+    def cart(
+        cls, masses: ArrayLike, lengths: ArrayLike, cart_mass: float, g: float = STANDARD_GRAVITY
+    ) -> Chain:
+        """A chain hanging from a cart of mass ``cart_mass`` free to move horizontally."""
+        return cls("cart", masses, lengths, cart_mass=cart_mass, g=g)  # type: ignore[arg-type]
+
+    @classmethod
+    def tilt(
+        cls, masses: ArrayLike, lengths: ArrayLike, stiffness: ArrayLike, g: float = STANDARD_GRAVITY
+    ) -> Chain:
+        """A chain hanging from a tilting platform, with hinge stiffness ``stiffness``."""
+        return cls("tilt", masses, lengths, stiffness=stiffness, g=g)  # type: ignore[arg-type]
+
+    @classmethod
+    def uniform(
+        cls,
+        n: int,
+        pivot: str = "cart",
+        *,
+        mass: float = 1.0,
+        length: float = 1.0,
+        cart_mass: float = 1.0,
+        stiffness: float = 1.0,
+        g: float = STANDARD_GRAVITY,
+    ) -> Chain:
+        """The paper's baseline: ``n`` equal links (1 kg, 1 m; cart 1 kg; k_r = 1).
+
+        Parameters
+        ----------
+        n : int
+            Number of links, >= 1.
+        pivot : {"fixed", "cart", "tilt"}
+            The pivot. ``cart_mass`` is used only for ``"cart"`` and ``stiffness``
+            only for ``"tilt"``.
+        """
+        if isinstance(n, bool) or not isinstance(n, numbers.Integral) or n < 1:
+            raise ValueError(f"n must be an integer >= 1, got {n!r}")
+        mass = _positive_scalar("mass", mass)
+        length = _positive_scalar("length", length)
+        masses, lengths = np.full(int(n), mass), np.full(int(n), length)
+        if pivot == "cart":
+            return cls.cart(masses, lengths, cart_mass, g=g)
+        if pivot == "tilt":
+            return cls.tilt(masses, lengths, stiffness, g=g)
+        return cls(pivot, masses, lengths, g=g)  # type: ignore[arg-type]
+
+    # ------------------------------------------------------------------ derived data
+    @property
+    def n(self) -> int:
+        """Number of links (pendulums)."""
+        return int(self.masses.size)
+
+    @property
+    def ndof(self) -> int:
+        """Degrees of freedom: ``n``, plus one for the cart."""
+        return self.n + (self.pivot == "cart")
+
+    @property
+    def hanging_mass(self) -> NDArray[np.float64]:
+        """``T_j = m_j + ... + m_n``: the mass below (and at) bob ``j``; link ``j`` carries ``g T_j``."""
+        return np.cumsum(self.masses[::-1])[::-1]
+
+    @property
+    def total_mass(self) -> float:
+        """Mass of the bobs (the cart excluded)."""
+        return float(self.masses.sum())
+
+    @property
+    def total_length(self) -> float:
+        """Sum of the link lengths."""
+        return float(self.lengths.sum())
+
+    def mass_matrix(self) -> NDArray[np.float64]:
+        """The paper's linearized mass matrix, eqs. (40)/(45) or (78); see :mod:`pendpaper.matrices`."""
+        from .matrices import mass_matrix
+
+        return mass_matrix(self)
+
+    def stiffness_matrix(self) -> NDArray[np.float64]:
+        """The paper's linearized stiffness matrix, eqs. (40)/(44) or (77); see :mod:`pendpaper.matrices`."""
+        from .matrices import stiffness_matrix
+
+        return stiffness_matrix(self)
+
+    # ------------------------------------------------------------------ variants
+    def replace(self, **changes: object) -> Chain:
+        """A copy with some fields changed (validated again).
+
+        ``chain.replace(pivot="fixed")`` drops the cart and the hinges; switching to
+        ``"cart"`` or ``"tilt"`` needs ``cart_mass`` or ``stiffness``.
+        """
+        fields = {
+            "pivot": self.pivot,
+            "masses": self.masses,
+            "lengths": self.lengths,
+            "cart_mass": self.cart_mass,
+            "stiffness": self.stiffness,
+            "g": self.g,
+        }
+        unknown = set(changes) - set(fields)
+        if unknown:
+            raise ValueError(f"replace() got unknown field(s) {sorted(unknown)}; fields are {sorted(fields)}")
+        new_pivot = changes.get("pivot", self.pivot)
+        if new_pivot != self.pivot:
+            if new_pivot != "cart":
+                fields["cart_mass"] = None
+            if new_pivot != "tilt":
+                fields["stiffness"] = None
+        fields.update(changes)
+        return Chain(**fields)  # type: ignore[arg-type]
+
+    def with_link(
+        self,
+        k: int,
+        *,
+        mass: float | None = None,
+        length: float | None = None,
+        stiffness: float | None = None,
+    ) -> Chain:
+        """A copy with link ``k`` (1-based, top = 1, as in the paper) changed."""
+        if isinstance(k, bool) or not isinstance(k, numbers.Integral) or not 1 <= k <= self.n:
+            raise ValueError(f"k must be a link number 1..{self.n}, got {k!r}")
+        changes: dict[str, object] = {}
+        for name, value, current in (
+            ("masses", mass, self.masses),
+            ("lengths", length, self.lengths),
+            ("stiffness", stiffness, self.stiffness),
+        ):
+            if value is None:
+                continue
+            if current is None:
+                raise ValueError(f"stiffness applies only to pivot='tilt', got {value!r} for pivot={self.pivot!r}")
+            arr = np.array(current, dtype=float)
+            arr[k - 1] = _positive_scalar(name[:-1] if name != "stiffness" else name, value,
+                                          allow_zero=name == "stiffness")
+            changes[name] = arr
+        return self.replace(**changes)
+
+    def add_links(self, count: int, where: str = "below", *, mass: float = 1.0, length: float = 1.0,
+                  stiffness: float = 1.0) -> Chain:
+        """A copy with ``count`` links added ``"below"`` the bottom bob or ``"above"`` the top link.
+
+        Links added above go between the pivot and the old top link; the old links
+        keep their parameters.  New hinges (tilt pivot) get ``stiffness``.
+        """
+        if isinstance(count, bool) or not isinstance(count, numbers.Integral) or count < 0:
+            raise ValueError(f"count must be an integer >= 0, got {count!r}")
+        if where not in ("below", "above"):
+            raise ValueError(f"where must be 'below' or 'above', got {where!r}")
+        mass = _positive_scalar("mass", mass)
+        length = _positive_scalar("length", length)
+        new_m, new_l = np.full(count, mass), np.full(count, length)
+        parts = [(self.masses, new_m), (self.lengths, new_l)]
+        if self.stiffness is not None:
+            parts.append((self.stiffness, np.full(count, _positive_scalar("stiffness", stiffness, allow_zero=True))))
+        joined = [np.concatenate((old, new) if where == "below" else (new, old)) for old, new in parts]
+        changes: dict[str, object] = {"masses": joined[0], "lengths": joined[1]}
+        if self.stiffness is not None:
+            changes["stiffness"] = joined[2]
+        return self.replace(**changes)
+
+    def __repr__(self) -> str:
+        def fmt(a: NDArray[np.float64]) -> str:
+            return np.array2string(a, separator=", ", threshold=8, edgeitems=3)
+
+        parts = [f"pivot={self.pivot!r}", f"masses={fmt(self.masses)}", f"lengths={fmt(self.lengths)}"]
+        if self.cart_mass is not None:
+            parts.append(f"cart_mass={self.cart_mass!r}")
+        if self.stiffness is not None:
+            parts.append(f"stiffness={fmt(self.stiffness)}")
+        parts.append(f"g={self.g!r}")
+        return f"Chain({', '.join(parts)})"
+
+    def __eq__(self, other: object) -> bool:
+        if not isinstance(other, Chain):
+            return NotImplemented
+        return (
+            self.pivot == other.pivot
+            and np.array_equal(self.masses, other.masses)
+            and np.array_equal(self.lengths, other.lengths)
+            and self.cart_mass == other.cart_mass
+            and (self.stiffness is None) == (other.stiffness is None)
+            and (self.stiffness is None or np.array_equal(self.stiffness, other.stiffness))
+            and self.g == other.g
+        )
+
+    __hash__ = None  # type: ignore[assignment]

@@ -1,0 +1,73 @@
+"""The paper's fifty figures, regenerated: ``fig01`` ... ``fig50``.
+
+Each ``figNN()`` returns a :class:`matplotlib.figure.Figure`.  :data:`FIGURES`
+maps ``"figNN"`` to a :class:`FigureSpec` (number, title, the paper's caption,
+the function).  Figures 1-7 (schematics) live in :mod:`.schematics`, 8-34
+(translating and fixed pivots) in :mod:`.translation`, 35-50 (tilting pivot) in
+:mod:`.tilt`.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Callable
+from dataclasses import dataclass
+from importlib import import_module
+
+from matplotlib.figure import Figure
+
+from .captions import CAPTIONS
+
+MODULES = ("schematics", "translation", "tilt")
+
+
+@dataclass(frozen=True)
+class FigureSpec:
+    """One paper figure: its number, a short title, the paper's caption and the function drawing it."""
+
+    number: int
+    title: str
+    caption: str
+    function: Callable[[], Figure]
+
+    @property
+    def id(self) -> str:
+        """``"figNN"``, two digits."""
+        return f"fig{self.number:02d}"
+
+    @property
+    def label(self) -> str:
+        """The MyST label of the regenerated figure in the book: ``paper-fig-NN``."""
+        return f"paper-fig-{self.number:02d}"
+
+
+def _title(caption: str) -> str:
+    first = re.split(r"(?<=[a-z0-9)$])\. ", caption, maxsplit=1)[0]
+    return first.rstrip(".")
+
+
+def _collect() -> dict[str, FigureSpec]:
+    specs: dict[str, FigureSpec] = {}
+    for name in MODULES:
+        module = import_module(f"{__name__}.{name}")
+        for attr in dir(module):
+            match = re.fullmatch(r"fig(\d\d)", attr)
+            if match:
+                number = int(match.group(1))
+                specs[attr] = FigureSpec(number, _title(CAPTIONS[number]), CAPTIONS[number], getattr(module, attr))
+    return dict(sorted(specs.items()))
+
+
+FIGURES: dict[str, FigureSpec] = _collect()
+globals().update({key: spec.function for key, spec in FIGURES.items()})
+
+
+def figure(ref: int | str) -> Figure:
+    """Draw a paper figure by number (``12``) or id (``"fig12"``)."""
+    key = f"fig{ref:02d}" if isinstance(ref, int) and not isinstance(ref, bool) else str(ref)
+    if key not in FIGURES:
+        raise ValueError(f"figure must be a paper figure number 1-50 or id 'fig01'..'fig50', got {ref!r}")
+    return FIGURES[key].function()
+
+
+__all__ = ["CAPTIONS", "FIGURES", "FigureSpec", "figure", *FIGURES]

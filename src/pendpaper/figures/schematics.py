@@ -1,0 +1,1 @@
+"""Paper figures (module schematics); see pendpaper.figures."""

@@ -1,0 +1,130 @@
+"""One figure style for every figure of the book: fonts, sizes, colours, labels.
+
+Frequencies are angular frequencies in rad/s and curves are the normal modes
+``omega_1 < omega_2 < ...`` -- what the paper calls "the frequency of the k-th
+pendulum".
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterator, Sequence
+from contextlib import contextmanager
+
+import matplotlib as mpl
+import matplotlib.pyplot as plt
+import numpy as np
+from matplotlib.axes import Axes
+from matplotlib.figure import Figure
+from numpy.typing import ArrayLike
+
+OMEGA_LABEL = r"angular frequency $\omega$ (rad/s)"
+WIDTH_IN = {"single": 5.0, "wide": 7.2}
+
+RC = {
+    "figure.dpi": 110,
+    "savefig.dpi": 200,
+    "savefig.bbox": "tight",
+    "font.size": 10,
+    "axes.titlesize": 10.5,
+    "axes.labelsize": 10,
+    "legend.fontsize": 8.5,
+    "xtick.labelsize": 9,
+    "ytick.labelsize": 9,
+    "axes.grid": True,
+    "grid.alpha": 0.3,
+    "grid.linewidth": 0.6,
+    "axes.spines.top": False,
+    "axes.spines.right": False,
+    "lines.linewidth": 1.6,
+    "mathtext.fontset": "dejavusans",
+    "svg.fonttype": "none",
+    "pdf.fonttype": 42,
+}
+
+
+@contextmanager
+def paper_style() -> Iterator[None]:
+    """Context in which every figure of the book is drawn."""
+    with mpl.rc_context(RC):
+        yield
+
+
+def new_figure(width: str = "single", aspect: float = 0.68, ncols: int = 1) -> tuple[Figure, np.ndarray]:
+    """A figure in the book's style with ``ncols`` axes side by side (returned as an array)."""
+    if width not in WIDTH_IN:
+        raise ValueError(f"width must be one of {sorted(WIDTH_IN)}, got {width!r}")
+    w = WIDTH_IN[width]
+    with paper_style():
+        fig, axes = plt.subplots(1, ncols, figsize=(w, w * aspect / max(1, ncols) * (1 if ncols == 1 else 1.6)),
+                                 squeeze=False, layout="constrained")
+    return fig, axes[0]
+
+
+def mode_label(k: int) -> str:
+    """Legend label of the k-th non-zero mode (1-based): ``$\\omega_k$``."""
+    return rf"$\omega_{{{k}}}$"
+
+
+def mode_colors(count: int) -> list[tuple[float, float, float, float]]:
+    """Distinct colours for ``count`` modes: a qualitative palette up to 10, a colormap beyond."""
+    if count <= 10:
+        cmap = mpl.colormaps["tab10"]
+        return [cmap(i) for i in range(count)]
+    cmap = mpl.colormaps["viridis"]
+    return [cmap(x) for x in np.linspace(0.0, 0.92, count)]
+
+
+def plot_modes(
+    ax: Axes,
+    x: ArrayLike,
+    omega: ArrayLike,
+    *,
+    first_mode: int = 1,
+    xlabel: str = "",
+    title: str = "",
+    legend: bool | None = None,
+    highlight: Sequence[int] = (),
+    **line_kw: object,
+) -> list:
+    """Plot frequency branches ``omega[:, j]`` against ``x``, labelled ``omega_{first_mode + j}``.
+
+    Parameters
+    ----------
+    ax : Axes
+        Where to draw.
+    x : array_like, shape (p,)
+        The swept parameter.
+    omega : array_like, shape (p, m)
+        Frequencies in rad/s, one column per mode, ascending along a row.  Drop a
+        cart's rigid-body column before calling.
+    first_mode : int
+        Mode number of the first column.
+    highlight : sequence of int
+        Mode numbers drawn thicker (e.g. the mode a figure's text discusses).
+    legend : bool, optional
+        Default: a legend for up to 13 modes, a colour bar-like note beyond.
+    """
+    x = np.asarray(x, dtype=float)
+    omega = np.asarray(omega, dtype=float)
+    if omega.ndim == 1:
+        omega = omega[:, None]
+    colors = mode_colors(omega.shape[1])
+    lines = []
+    for j in range(omega.shape[1]):
+        k = first_mode + j
+        kw = {"color": colors[j], "label": mode_label(k), **line_kw}
+        if k in highlight:
+            kw["linewidth"] = 2.6
+        lines += ax.plot(x, omega[:, j], **kw)
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(OMEGA_LABEL)
+    if title:
+        ax.set_title(title)
+    if legend is None:
+        legend = omega.shape[1] <= 13
+    if legend:
+        ax.legend(ncols=1 if omega.shape[1] <= 5 else 2, frameon=False, loc="best")
+    else:
+        ax.text(0.99, 0.01, rf"modes $\omega_{{{first_mode}}}$ (bottom) to $\omega_{{{first_mode + omega.shape[1] - 1}}}$ (top)",
+                transform=ax.transAxes, ha="right", va="bottom", fontsize=8)
+    return lines

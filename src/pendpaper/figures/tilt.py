@@ -1,0 +1,1 @@
+"""Paper figures (module tilt); see pendpaper.figures."""

@@ -1,0 +1,1 @@
+"""Paper figures (module translation); see pendpaper.figures."""
