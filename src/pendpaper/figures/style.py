@@ -11,7 +11,6 @@ from collections.abc import Iterator, Sequence
 from contextlib import contextmanager
 
 import matplotlib as mpl
-import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.axes import Axes
 from matplotlib.figure import Figure
@@ -50,13 +49,18 @@ def paper_style() -> Iterator[None]:
 
 
 def new_figure(width: str = "single", aspect: float = 0.68, ncols: int = 1) -> tuple[Figure, np.ndarray]:
-    """A figure in the book's style with ``ncols`` axes side by side (returned as an array)."""
+    """A figure in the book's style with ``ncols`` axes side by side (returned as an array).
+
+    The figure is a bare :class:`~matplotlib.figure.Figure`, not registered with
+    pyplot: a notebook shows it once (as the cell's value), and nothing leaks when
+    many figures are written from the command line.
+    """
     if width not in WIDTH_IN:
         raise ValueError(f"width must be one of {sorted(WIDTH_IN)}, got {width!r}")
     w = WIDTH_IN[width]
     with paper_style():
-        fig, axes = plt.subplots(1, ncols, figsize=(w, w * aspect / max(1, ncols) * (1 if ncols == 1 else 1.6)),
-                                 squeeze=False, layout="constrained")
+        fig = Figure(figsize=(w, w * aspect * (1 if ncols == 1 else 1.6 / ncols)), layout="constrained")
+        axes = fig.subplots(1, ncols, squeeze=False)
     return fig, axes[0]
 
 
@@ -128,3 +132,16 @@ def plot_modes(
         ax.text(0.99, 0.01, rf"modes $\omega_{{{first_mode}}}$ (bottom) to $\omega_{{{first_mode + omega.shape[1] - 1}}}$ (top)",
                 transform=ax.transAxes, ha="right", va="bottom", fontsize=8)
     return lines
+
+
+def notebook_setup(dpi: int = 150) -> None:
+    """Make notebooks show the book's figures: PNG at ``dpi``, the book's rc applied.
+
+    Figures are bare :class:`~matplotlib.figure.Figure` objects (see
+    :func:`new_figure`), so IPython needs a formatter for them; call this once at
+    the top of a notebook.
+    """
+    from matplotlib_inline.backend_inline import set_matplotlib_formats
+
+    mpl.rcParams.update(RC)
+    set_matplotlib_formats("png", dpi=dpi, bbox_inches="tight")
