@@ -21,7 +21,8 @@ def execute(path: Path, timeout: int = 600) -> float:
     """Run ``path`` top to bottom in a fresh kernel, write it back with outputs; return seconds."""
     nb = nbformat.read(path, as_version=4)
     start = time.perf_counter()
-    NotebookClient(nb, timeout=timeout, kernel_name="python3", resources={"metadata": {"path": str(path.parent)}}).execute()
+    resources = {"metadata": {"path": str(path.parent)}}
+    NotebookClient(nb, timeout=timeout, kernel_name="python3", resources=resources).execute()
     elapsed = time.perf_counter() - start
     nbformat.write(nb, path)
     return elapsed

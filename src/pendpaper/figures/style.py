@@ -129,8 +129,9 @@ def plot_modes(
     if legend:
         ax.legend(ncols=1 if omega.shape[1] <= 5 else 2, frameon=False, loc="best")
     else:
-        ax.text(0.99, 0.01, rf"modes $\omega_{{{first_mode}}}$ (bottom) to $\omega_{{{first_mode + omega.shape[1] - 1}}}$ (top)",
-                transform=ax.transAxes, ha="right", va="bottom", fontsize=8)
+        last = first_mode + omega.shape[1] - 1
+        note = rf"modes $\omega_{{{first_mode}}}$ (lowest curve) to $\omega_{{{last}}}$ (highest)"
+        ax.text(0.99, 0.01, note, transform=ax.transAxes, ha="right", va="bottom", fontsize=8)
     return lines
 
 
