@@ -56,7 +56,7 @@ def _real_array(name: str, value: object) -> NDArray[np.float64]:
     bad = ~np.isfinite(arr)
     if bad.any():
         i = int(np.flatnonzero(bad)[0])
-        raise ValueError(f"{name} must be finite, got {arr[i]!r} at index {i} of {value!r}")
+        raise ValueError(f"{name} must be finite, got {float(arr[i])!r} at index {i} of {value!r}")
     return arr
 
 
@@ -66,7 +66,7 @@ def _positive_array(name: str, value: object, *, allow_zero: bool = False) -> ND
     if bad.any():
         i = int(np.flatnonzero(bad)[0])
         bound = ">= 0" if allow_zero else "> 0"
-        raise ValueError(f"{name} must be {bound}, got {arr[i]!r} at index {i} of {value!r}")
+        raise ValueError(f"{name} must be {bound}, got {float(arr[i])!r} at index {i} of {value!r}")
     return arr
 
 
@@ -286,19 +286,18 @@ class Chain:
         if isinstance(k, bool) or not isinstance(k, numbers.Integral) or not 1 <= k <= self.n:
             raise ValueError(f"k must be a link number 1..{self.n}, got {k!r}")
         changes: dict[str, object] = {}
-        for name, value, current in (
-            ("masses", mass, self.masses),
-            ("lengths", length, self.lengths),
-            ("stiffness", stiffness, self.stiffness),
+        for field_name, arg, value, current in (
+            ("masses", "mass", mass, self.masses),
+            ("lengths", "length", length, self.lengths),
+            ("stiffness", "stiffness", stiffness, self.stiffness),
         ):
             if value is None:
                 continue
             if current is None:
                 raise ValueError(f"stiffness applies only to pivot='tilt', got {value!r} for pivot={self.pivot!r}")
             arr = np.array(current, dtype=float)
-            arr[k - 1] = _positive_scalar(name[:-1] if name != "stiffness" else name, value,
-                                          allow_zero=name == "stiffness")
-            changes[name] = arr
+            arr[k - 1] = _positive_scalar(arg, value, allow_zero=arg == "stiffness")
+            changes[field_name] = arr
         return self.replace(**changes)
 
     def add_links(self, count: int, where: str = "below", *, mass: float = 1.0, length: float = 1.0,

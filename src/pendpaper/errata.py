@@ -1,0 +1,115 @@
+"""Errata: every place the book finds the paper wrong, as data.
+
+Two sources feed :func:`collect`:
+
+* the published-number registry (:mod:`pendpaper.published`): every printed
+  number the model does not reproduce, with its note;
+* the files ``data/errata/*.toml``: equations, units, captions and claims,
+  each entry written next to the chapter that shows the evidence.
+
+Each :class:`Erratum` names a MyST ``label`` in the book where the deciding
+computation is shown, so the errata chapter links to it.
+"""
+
+from __future__ import annotations
+
+import tomllib
+from collections import Counter
+from dataclasses import dataclass
+from importlib.resources import files
+
+from .published import reproduce
+
+KINDS = ("number", "equation", "unit", "caption", "claim", "text")
+_FIELDS = ("id", "kind", "where", "paper", "correct", "evidence", "label")
+
+
+@dataclass(frozen=True)
+class Erratum:
+    """One thing the paper gets wrong.
+
+    Attributes
+    ----------
+    id : str
+        Unique id.
+    kind : str
+        One of ``"number"``, ``"equation"``, ``"unit"``, ``"caption"``, ``"claim"``, ``"text"``.
+    where : str
+        Where in the paper (section, equation, figure).
+    paper : str
+        What the paper says.
+    correct : str
+        What is right.
+    evidence : str
+        The computation that decides it.
+    label : str
+        The MyST target of the book cell that shows the evidence.
+    source : str
+        ``"published"`` (the registry) or the errata file's stem.
+    """
+
+    id: str
+    kind: str
+    where: str
+    paper: str
+    correct: str
+    evidence: str
+    label: str
+    source: str
+
+
+def published_label(section: str) -> str:
+    """The MyST target of the checked cell for a paper section: ``"6.1.2"`` -> ``"published-check-6-1"``."""
+    return "published-check-" + "-".join(section.split(".")[:2])
+
+
+def _from_registry() -> list[Erratum]:
+    out = []
+    for r in reproduce():
+        if r.status != "discrepancy":
+            continue
+        out.append(
+            Erratum(
+                id=f"number-{r.id}",
+                kind="number",
+                where=r.where,
+                paper=f"{r.printed} {r.unit}".strip() + f" ({r.quote})",
+                correct=f"{r.computed_at_printed_digits} rad/s",
+                evidence=r.note,
+                label=published_label(r.section),
+                source="published",
+            )
+        )
+    return out
+
+
+def _from_files() -> list[Erratum]:
+    out = []
+    folder = files("pendpaper").joinpath("data/errata")
+    for entry in sorted(folder.iterdir(), key=lambda p: p.name):
+        if not entry.name.endswith(".toml"):
+            continue
+        stem = entry.name.removesuffix(".toml")
+        for raw in tomllib.loads(entry.read_text(encoding="utf-8")).get("erratum", []):
+            missing = [f for f in _FIELDS if not str(raw.get(f, "")).strip()]
+            if missing:
+                raise ValueError(f"erratum {raw.get('id', '<no id>')!r} in {entry.name} lacks {missing}")
+            if raw["kind"] not in KINDS:
+                raise ValueError(f"erratum {raw['id']!r} in {entry.name}: kind must be one of {KINDS}, got {raw['kind']!r}")
+            out.append(Erratum(**{f: str(raw[f]).strip() for f in _FIELDS}, source=stem))
+    return out
+
+
+def collect() -> list[Erratum]:
+    """Every erratum: the registry's discrepancies first, then the files', in file order.
+
+    Raises
+    ------
+    ValueError
+        If an entry lacks a field, has an unknown kind, or two entries share an id.
+    """
+    items = _from_registry() + _from_files()
+    dupes = [i for i, c in Counter(e.id for e in items).items() if c > 1]
+    if dupes:
+        raise ValueError(f"erratum ids must be unique, repeated: {dupes}")
+    return items

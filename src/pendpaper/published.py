@@ -1,0 +1,313 @@
+"""The published-number registry: every number the paper prints, recomputed.
+
+The paper's printed values live in ``data/published.toml`` as the *reference*
+a computation is compared against.  :func:`reproduce` recomputes each from the
+model now and calls it ``"reproduced"`` when it agrees within one unit of the
+last printed digit (the paper truncates as often as it rounds), otherwise
+``"discrepancy"``; each expected discrepancy carries a note explaining it.
+
+>>> import pendpaper as pp
+>>> r = pp.published.reproduce(ids=["3.1-eq41-omega1"])[0]
+>>> r.printed, f"{r.computed:.3f}", r.status
+('3.527', '3.527', 'reproduced')
+"""
+
+from __future__ import annotations
+
+import tomllib
+from collections import Counter
+from collections.abc import Iterable
+from dataclasses import asdict, dataclass, field
+from functools import cache
+from importlib.resources import files
+from typing import Any
+
+import numpy as np
+from scipy.optimize import minimize_scalar
+
+from .chain import STANDARD_GRAVITY, Chain
+from .modal import natural_frequencies
+from .sweep import chain_at
+
+STATUSES = ("reproduced", "discrepancy")
+QUANTITIES = ("frequency", "argmin")
+_BASELINE = {"masses": 1.0, "lengths": 1.0, "cart_mass": 1.0, "stiffness": 1.0, "g": STANDARD_GRAVITY}
+
+
+def chain_for(system: dict[str, Any]) -> Chain:
+    """The :class:`~pendpaper.chain.Chain` a registry ``system`` describes.
+
+    ``system`` has ``pivot`` and ``n``; ``masses``, ``lengths`` and ``stiffness``
+    may be scalars (every link) or lists (top first); anything unlisted is the
+    paper's baseline (1 kg, 1 m, cart 1 kg, k_r = 1 N m/rad, g = 9.81 m/s^2).
+    """
+    if not isinstance(system, dict) or "pivot" not in system or "n" not in system:
+        raise ValueError(f"system must be a dict with at least 'pivot' and 'n', got {system!r}")
+    unknown = set(system) - {"pivot", "n", *_BASELINE}
+    if unknown:
+        raise ValueError(f"system has unknown key(s) {sorted(unknown)}: {system!r}")
+    n = system["n"]
+    if isinstance(n, bool) or not isinstance(n, int) or n < 1:
+        raise ValueError(f"system n must be an integer >= 1, got {n!r}")
+    full = {**_BASELINE, **system}
+
+    def per_link(name: str) -> Any:
+        value = full[name]
+        return [float(value)] * n if np.ndim(value) == 0 else value
+
+    pivot = full["pivot"]
+    kwargs: dict[str, Any] = {"masses": per_link("masses"), "lengths": per_link("lengths"), "g": full["g"]}
+    if pivot == "cart":
+        kwargs["cart_mass"] = full["cart_mass"]
+    elif pivot == "tilt":
+        kwargs["stiffness"] = per_link("stiffness")
+    return Chain(pivot, **kwargs)
+
+
+def _expand(system: dict[str, Any]) -> dict[str, Any]:
+    """The system with every parameter explicit (lists per link), for machine readers."""
+    c = chain_for(system)
+    out: dict[str, Any] = {"pivot": c.pivot, "n": c.n, "masses": c.masses.tolist(), "lengths": c.lengths.tolist()}
+    if c.cart_mass is not None:
+        out["cart_mass"] = c.cart_mass
+    if c.stiffness is not None:
+        out["stiffness"] = c.stiffness.tolist()
+    out["g"] = c.g
+    return out
+
+
+@dataclass(frozen=True)
+class Record:
+    """One number the paper prints.
+
+    Attributes
+    ----------
+    id : str
+        Unique id, ``"<section>-<what>"``.
+    section, figure, equation : str, int or None, str or None
+        Where the number is printed.
+    quote : str
+        The paper's words around it.
+    printed : str
+        The value exactly as printed; its digits set the tolerance.
+    unit : str
+        The unit as printed (the paper's "Hz" are rad/s); ``""`` if none.
+    system : dict
+        The system, every parameter explicit: pivot, n, masses, lengths, cart_mass / stiffness, g.
+    mode : int
+        ``k >= 1``: the k-th lowest non-zero natural frequency; ``0``: the cart's rigid-body mode.
+    quantity : str
+        ``"frequency"``, or ``"argmin"`` (where along ``sweep`` the mode's frequency is least).
+    sweep : dict or None
+        For ``"argmin"``: ``parameter``, ``link``, ``start``, ``stop``.
+    expected : str
+        ``"reproduced"`` or ``"discrepancy"``: what the model gives (held by the tests).
+    note : str
+        For a discrepancy: what the paper claims, what the model gives, the likely cause.
+    """
+
+    id: str
+    section: str
+    figure: int | None
+    equation: str | None
+    quote: str
+    printed: str
+    unit: str
+    system: dict[str, Any]
+    mode: int
+    quantity: str = "frequency"
+    sweep: dict[str, Any] | None = None
+    expected: str = "reproduced"
+    note: str = ""
+
+    @property
+    def value(self) -> float:
+        """The printed value as a number."""
+        return float(self.printed)
+
+    @property
+    def decimals(self) -> int:
+        """Digits printed after the decimal point."""
+        return len(self.printed.partition(".")[2])
+
+    @property
+    def tolerance(self) -> float:
+        """One unit of the last printed digit."""
+        return 10.0 ** -self.decimals
+
+    @property
+    def where(self) -> str:
+        """``"Sect. 6.1.2, Fig. 12"``, ``"Sect. 3.1, eq. (41)"``, ..."""
+        parts = [f"Sect. {self.section}"]
+        if self.figure:
+            parts.append(f"Fig. {self.figure}")
+        if self.equation:
+            parts.append(f"eq. ({self.equation})")
+        return ", ".join(parts)
+
+    def chain(self) -> Chain:
+        """The system as a :class:`~pendpaper.chain.Chain`."""
+        return chain_for(self.system)
+
+    def compute(self) -> float:
+        """The model's value of this quantity, now."""
+        c = self.chain()
+        index = self.mode if c.pivot == "cart" else self.mode - 1
+        if self.quantity == "frequency":
+            return float(natural_frequencies(c)[index])
+        assert self.sweep is not None
+        sw = self.sweep
+
+        def omega(x: float) -> float:
+            return float(natural_frequencies(chain_at(c, sw["parameter"], x, sw.get("link")))[index])
+
+        grid = np.linspace(sw["start"], sw["stop"], 91)
+        i = int(np.argmin([omega(x) for x in grid]))
+        lo, hi = grid[max(i - 1, 0)], grid[min(i + 1, grid.size - 1)]
+        return float(minimize_scalar(omega, bounds=(lo, hi), method="bounded", options={"xatol": 1e-8}).x)
+
+
+@dataclass(frozen=True)
+class Reproduction(Record):
+    """A :class:`Record` with the model's value: ``computed``, ``difference``, ``status``."""
+
+    computed: float = field(default=float("nan"))
+    status: str = ""
+
+    @property
+    def difference(self) -> float:
+        """``computed - printed``."""
+        return self.computed - self.value
+
+    @property
+    def computed_at_printed_digits(self) -> str:
+        """The computed value formatted with as many decimals as the paper printed."""
+        return f"{self.computed:.{self.decimals}f}"
+
+    def as_dict(self) -> dict[str, Any]:
+        """Every field, plus ``where``, ``tolerance`` and ``difference``."""
+        return {**asdict(self), "where": self.where, "tolerance": self.tolerance, "difference": self.difference}
+
+
+def _record(raw: dict[str, Any]) -> Record:
+    rid = raw.get("id", "<no id>")
+    required = {"id", "section", "quote", "printed", "system", "mode"}
+    missing = required - set(raw)
+    if missing:
+        raise ValueError(f"published record {rid!r} lacks {sorted(missing)}")
+    quantity = raw.get("quantity", "frequency")
+    if quantity not in QUANTITIES:
+        raise ValueError(f"published record {rid!r}: quantity must be one of {QUANTITIES}, got {quantity!r}")
+    expected = raw.get("expected", "reproduced")
+    if expected not in STATUSES:
+        raise ValueError(f"published record {rid!r}: expected must be one of {STATUSES}, got {expected!r}")
+    if expected == "discrepancy" and not raw.get("note"):
+        raise ValueError(f"published record {rid!r}: a discrepancy needs a note explaining it")
+    if (quantity == "argmin") != ("sweep" in raw):
+        raise ValueError(f"published record {rid!r}: 'sweep' goes with quantity='argmin' and only with it")
+    float(raw["printed"])  # a printed value must be a number
+    return Record(
+        id=rid,
+        section=raw["section"],
+        figure=raw.get("figure") or None,
+        equation=raw.get("equation") or None,
+        quote=raw["quote"],
+        printed=raw["printed"],
+        unit=raw.get("unit", ""),
+        system=_expand(raw["system"]),
+        mode=raw["mode"],
+        quantity=quantity,
+        sweep=raw.get("sweep"),
+        expected=expected,
+        note=raw.get("note", "").strip(),
+    )
+
+
+@cache
+def _records() -> tuple[Record, ...]:
+    data = tomllib.loads(files("pendpaper").joinpath("data/published.toml").read_text(encoding="utf-8"))
+    recs = tuple(_record(raw) for raw in data["record"])
+    dupes = [rid for rid, count in Counter(r.id for r in recs).items() if count > 1]
+    if dupes:
+        raise ValueError(f"published record ids must be unique, repeated: {dupes}")
+    return recs
+
+
+def _select(section: str | None, figure: int | None, ids: Iterable[str] | None) -> list[Record]:
+    recs = list(_records())
+    if ids is not None:
+        wanted = list(ids)
+        known = {r.id for r in recs}
+        unknown = [i for i in wanted if i not in known]
+        if unknown:
+            raise ValueError(f"ids not in the registry: {unknown}")
+        recs = [r for r in recs if r.id in wanted]
+    if section is not None:
+        recs = [r for r in recs if r.section == section or r.section.startswith(section + ".")]
+        if not recs:
+            raise ValueError(f"section {section!r} has no published numbers")
+    if figure is not None:
+        recs = [r for r in recs if r.figure == figure]
+        if not recs:
+            raise ValueError(f"figure {figure!r} has no published numbers")
+    return recs
+
+
+def records(section: str | None = None, figure: int | None = None, ids: Iterable[str] | None = None) -> list[Record]:
+    """The registry's records, optionally those of a section (prefix match), a figure or given ids."""
+    return _select(section, figure, ids)
+
+
+def reproduce(
+    section: str | None = None, figure: int | None = None, ids: Iterable[str] | None = None
+) -> list[Reproduction]:
+    """Recompute every (selected) published number with the model.
+
+    Returns
+    -------
+    list of Reproduction
+        Each with ``printed``, ``computed``, ``status`` (``"reproduced"`` within one
+        unit of the last printed digit, else ``"discrepancy"``) and ``note``.
+    """
+    out = []
+    for rec in _select(section, figure, ids):
+        computed = rec.compute()
+        ok = abs(computed - rec.value) <= rec.tolerance * (1 + 1e-9)
+        out.append(Reproduction(**asdict(rec), computed=computed, status=STATUSES[0] if ok else STATUSES[1]))
+    return out
+
+
+def summary(results: Iterable[Reproduction] | None = None) -> dict[str, int]:
+    """Counts: ``{"total", "reproduced", "discrepancy"}``."""
+    results = reproduce() if results is None else list(results)
+    counts = Counter(r.status for r in results)
+    return {"total": sum(counts.values()), **{s: counts.get(s, 0) for s in STATUSES}}
+
+
+def check(
+    section: str | None = None, figure: int | None = None, ids: Iterable[str] | None = None
+) -> list[Reproduction]:
+    """Print printed | computed | status for the selected numbers; raise if any status is not the expected one.
+
+    The computed value is printed with the paper's printed digits, so the output
+    is the same on every platform (this is what the book's nbval-checked cells show).
+
+    Raises
+    ------
+    AssertionError
+        When a number that should be reproduced is not, or a known discrepancy
+        silently disappears.
+    """
+    results = reproduce(section, figure, ids)
+    width = max(len(r.id) for r in results)
+    print(f"{'id':<{width}}  {'printed':>12}  {'computed (rad/s)':>16}  status")
+    for r in results:
+        printed = f"{r.printed} {r.unit}".strip()
+        flag = "" if r.status == r.expected else "   <-- expected " + r.expected
+        print(f"{r.id:<{width}}  {printed:>12}  {r.computed_at_printed_digits:>16}  {r.status}{flag}")
+    counts = summary(results)
+    print(f"{counts['total']} numbers: {counts['reproduced']} reproduced, {counts['discrepancy']} discrepancies")
+    drifted = [r.id for r in results if r.status != r.expected]
+    if drifted:
+        raise AssertionError(f"published numbers drifted from their expected status: {drifted}")
+    return results

@@ -1,0 +1,134 @@
+"""The published-number registry and the errata collected from it."""
+
+import dataclasses
+
+import pytest
+
+import pendpaper as pp
+import pendpaper.errata
+import pendpaper.published as pub
+
+KNOWN_DISCREPANCIES = {
+    "6.1.2-fig11-bottom",
+    "6.1.2-fig12-20kg-top",
+    "6.1.2-fig12-20kg-bottom",
+    "6.2.4-fig46-top-k10",
+    "6.2.4-fig46-middle-k10",
+    "6.2.4-fig46-bottom-k10",
+}
+
+
+@pytest.fixture(scope="module")
+def results():
+    return pub.reproduce()
+
+
+def test_registry_holds_every_printed_result(results):
+    assert len(results) >= 60
+    sections = {r.section for r in results}
+    assert {"3.1", "6.1.1", "6.1.2", "6.1.3", "6.2.1", "6.2.2", "6.2.3", "6.2.4"} <= sections
+    assert len({r.id for r in results}) == len(results)
+    for r in results:
+        assert r.quote and r.printed and r.system["pivot"] in ("fixed", "cart", "tilt")
+        assert len(r.system["masses"]) == len(r.system["lengths"]) == r.system["n"]
+        assert r.printed in r.quote or r.quantity == "argmin" or r.printed == "0"
+
+
+def test_every_record_is_reproduced_or_explained(results):
+    for r in results:
+        assert r.status in ("reproduced", "discrepancy")
+        assert r.status == r.expected, r.id
+        if r.status == "reproduced":
+            assert abs(r.computed - r.value) <= r.tolerance * (1 + 1e-9), r.id
+        else:
+            assert abs(r.computed - r.value) > r.tolerance and len(r.note) > 40, r.id
+
+
+def test_discrepancies_stay_discrepancies(results):
+    # a change that silently "fixes" one of these is noticed here
+    assert {r.id for r in results if r.status == "discrepancy"} == KNOWN_DISCREPANCIES
+
+
+def test_eq41_values(results):
+    by_id = {r.id: r for r in results}
+    assert [by_id[f"3.1-eq41-omega{k}"].computed_at_printed_digits for k in range(3)] == ["0", "3.527", "6.813"]
+    assert by_id["3.1-eq41-omega0"].computed == 0.0
+
+
+def test_cart_mass_20kg_is_not_yet_the_fixed_pivot(results):
+    by_id = {r.id: r for r in results}
+    fixed = pp.natural_frequencies(pp.Chain.uniform(2, "fixed"))
+    assert by_id["6.1.2-fig12-20kg-top"].computed > fixed[0] + 0.09
+    assert f"{fixed[0]:.2f}" == by_id["6.1.2-fig12-20kg-top"].printed
+
+
+def test_tolerance_is_one_unit_of_the_last_printed_digit():
+    rec = pub.records(ids=["6.1.1-quadruple-second"])[0]
+    assert (rec.printed, rec.decimals, rec.tolerance) == ("5.0227", 4, pytest.approx(1e-4))
+    assert pub.records(ids=["3.1-eq41-omega0"])[0].tolerance == 1.0
+
+
+def test_selection():
+    assert {r.section for r in pub.records(section="6.1")} == {"6.1.1", "6.1.2", "6.1.3"}
+    assert all(r.figure == 12 for r in pub.records(figure=12))
+    with pytest.raises(ValueError, match="section '9' has no published numbers"):
+        pub.records(section="9")
+    with pytest.raises(ValueError, match=r"ids not in the registry: \['nope'\]"):
+        pub.records(ids=["nope"])
+
+
+def test_check_prints_and_raises_on_drift(capsys, monkeypatch):
+    pub.check(section="3.1")
+    out = capsys.readouterr().out
+    assert "3.1-eq41-omega1" in out and "3.527" in out and "3 numbers: 3 reproduced, 0 discrepancies" in out
+    recs = pub._records()
+    drifted = tuple(dataclasses.replace(r, expected="discrepancy") if r.id == "3.1-eq41-omega2" else r for r in recs)
+    monkeypatch.setattr(pub, "_records", lambda: drifted)
+    with pytest.raises(AssertionError, match="3.1-eq41-omega2"):
+        pub.check(section="3.1")
+
+
+def test_argmin_record_finds_the_dip():
+    r = pub.reproduce(ids=["6.1.2-fig14-dip"])[0]
+    assert 1.9 < r.computed < 2.2
+
+
+@pytest.mark.parametrize(
+    ("system", "message"),
+    [
+        ({"n": 2}, "system must be a dict with at least 'pivot' and 'n'"),
+        ({"pivot": "cart", "n": 0}, "system n must be an integer >= 1, got 0"),
+        ({"pivot": "cart", "n": 2, "colour": 1}, "system has unknown key(s) ['colour']"),
+        ({"pivot": "cart", "n": 2, "cart_mass": -1}, "cart_mass must be > 0, got -1"),
+    ],
+)
+def test_chain_for_rejects_bad_systems(system, message):
+    with pytest.raises(ValueError) as info:
+        pub.chain_for(system)
+    assert message in str(info.value)
+
+
+def test_bad_records_are_rejected():
+    good = {"id": "x", "section": "6.1.1", "quote": "q 1.0", "printed": "1.0", "system": {"pivot": "cart", "n": 2},
+            "mode": 1}
+    assert pub._record(good).system["cart_mass"] == 1.0
+    for change, message in [
+        ({"expected": "maybe"}, "expected must be one of"),
+        ({"expected": "discrepancy"}, "a discrepancy needs a note"),
+        ({"quantity": "argmin"}, "'sweep' goes with quantity='argmin'"),
+        ({"quantity": "phase"}, "quantity must be one of"),
+    ]:
+        with pytest.raises(ValueError, match=message):
+            pub._record({**good, **change})
+    with pytest.raises(ValueError, match="lacks"):
+        pub._record({k: v for k, v in good.items() if k != "mode"})
+
+
+def test_errata_include_every_discrepancy_and_are_complete():
+    items = pendpaper.errata.collect()
+    numbers = {e.id for e in items if e.kind == "number"}
+    assert numbers == {f"number-{i}" for i in KNOWN_DISCREPANCIES}
+    assert len({e.id for e in items}) == len(items)
+    for e in items:
+        assert e.kind in pendpaper.errata.KINDS and e.label and e.paper and e.correct and e.evidence
+    assert pendpaper.errata.published_label("6.1.2") == "published-check-6-1"
