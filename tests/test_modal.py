@@ -45,7 +45,7 @@ def test_k_lowest_and_bad_k():
             pp.natural_frequencies(c, k=bad)
     with pytest.raises(ValueError, match="method must be one of"):
         pp.natural_frequencies(c, method="fastest")
-    with pytest.raises(ValueError, match="chain must be a pendpaper.Chain"):
+    with pytest.raises(ValueError, match=r"chain must be a pendpaper\.Chain"):
         pp.natural_frequencies([1, 1])
 
 

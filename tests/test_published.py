@@ -84,7 +84,7 @@ def test_check_prints_and_raises_on_drift(capsys, monkeypatch):
     recs = pub._records()
     drifted = tuple(dataclasses.replace(r, expected="discrepancy") if r.id == "3.1-eq41-omega2" else r for r in recs)
     monkeypatch.setattr(pub, "_records", lambda: drifted)
-    with pytest.raises(AssertionError, match="3.1-eq41-omega2"):
+    with pytest.raises(AssertionError, match=r"3\.1-eq41-omega2"):
         pub.check(section="3.1")
 
 

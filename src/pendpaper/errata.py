@@ -95,7 +95,8 @@ def _from_files() -> list[Erratum]:
             if missing:
                 raise ValueError(f"erratum {raw.get('id', '<no id>')!r} in {entry.name} lacks {missing}")
             if raw["kind"] not in KINDS:
-                raise ValueError(f"erratum {raw['id']!r} in {entry.name}: kind must be one of {KINDS}, got {raw['kind']!r}")
+                kind = raw["kind"]
+                raise ValueError(f"erratum {raw['id']!r} in {entry.name}: kind must be one of {KINDS}, got {kind!r}")
             out.append(Erratum(**{f: str(raw[f]).strip() for f in _FIELDS}, source=stem))
     return out
 
