@@ -11,8 +11,9 @@ system under a translating and tilting pivot", Arch. Appl. Mech. 93, 3699-3740
 array([0.   , 3.527, 6.813])
 """
 
+from . import errata, matrices, published, sweep
 from .chain import Chain
 from .modal import Modes, modes, natural_frequencies
 
-__all__ = ["Chain", "Modes", "modes", "natural_frequencies"]
+__all__ = ["Chain", "Modes", "errata", "matrices", "modes", "natural_frequencies", "published", "sweep"]
 __version__ = "0.1.0"
