@@ -1,0 +1,240 @@
+"""The ``pendpaper`` command line: write the paper's figures, check its numbers, compute frequencies.
+
+::
+
+    pendpaper figures --out DIR [--only fig12,fig13] [--format png|pdf|svg] [--dpi N] [--jobs N]
+    pendpaper check [--section 6.1] [--figure 12]
+    pendpaper freq --pivot cart --masses 1,1 --lengths 1,1 [--cart-mass 1] [--stiffness 1] [--g 9.81] [--modes]
+
+Importing this module is light (numpy and scipy only): matplotlib and the figure modules load inside
+the ``figures`` subcommand.
+"""
+
+from __future__ import annotations
+
+import argparse
+import logging
+import re
+import sys
+import time
+from collections.abc import Iterable, Sequence
+from pathlib import Path
+
+import numpy as np
+
+from . import __version__
+from .chain import PIVOTS, STANDARD_GRAVITY, Chain
+from .modal import modes, natural_frequencies
+
+FORMATS = ("png", "pdf", "svg")
+
+
+# ---------------------------------------------------------------------------------------------- figures
+def figure_ids(only: str | None) -> list[str]:
+    """The registered figure ids selected by ``--only`` (all of them when ``None``), in paper order.
+
+    Accepts ``fig12``, ``fig9`` and ``12``; raises :class:`ValueError` naming any id that is not registered.
+    """
+    from .figures import FIGURES
+
+    if only is None:
+        return list(FIGURES)
+    wanted = [item.strip() for item in only.split(",") if item.strip()]
+    if not wanted:
+        raise ValueError(f"--only must list figure ids such as fig12,fig13, got {only!r}")
+    keys = []
+    for item in wanted:
+        match = re.fullmatch(r"(?:fig)?(\d{1,2})", item, flags=re.IGNORECASE)
+        keys.append(f"fig{int(match.group(1)):02d}" if match else item)
+    unknown = [item for item, key in zip(wanted, keys, strict=True) if key not in FIGURES]
+    if unknown:
+        known = f"{min(FIGURES)}..{max(FIGURES)}" if FIGURES else "none"
+        raise ValueError(f"--only: unknown figure id(s) {', '.join(map(repr, unknown))}; registered ids: {known}")
+    return sorted(set(keys))
+
+
+def write_figure(key: str, out: Path, fmt: str, dpi: float | None) -> tuple[str, float, Path]:
+    """Draw figure ``key`` and save it as ``out/key.fmt``; return ``(key, seconds, path)``."""
+    from .figures import FIGURES
+    from .figures.style import paper_style
+
+    start = time.perf_counter()
+    fig = FIGURES[key].function()
+    path = out / f"{key}.{fmt}"
+    with paper_style():
+        fig.savefig(path, format=fmt, **({} if dpi is None else {"dpi": dpi}))
+    return key, time.perf_counter() - start, path
+
+
+def _write_task(task: tuple[str, Path, str, float | None]) -> tuple[str, float, Path]:
+    return write_figure(*task)
+
+
+def run_figures(args: argparse.Namespace) -> int:
+    """``pendpaper figures``: write every selected figure, one progress line each."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    # PDF font subsetting reads a DejaVu font whose 'head' timestamps fontTools finds "very low" and logs a
+    # warning per figure; the output is unaffected.
+    logging.getLogger("fontTools.ttLib.tables._h_e_a_d").setLevel(logging.ERROR)
+    keys = figure_ids(args.only)
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    tasks = [(key, out, args.format, args.dpi) for key in keys]
+    start = time.perf_counter()
+    width = len(str(len(tasks)))
+    if args.jobs > 1 and len(tasks) > 1:
+        import multiprocessing
+
+        with multiprocessing.get_context("fork").Pool(min(args.jobs, len(tasks))) as pool:
+            results = pool.imap(_write_task, tasks)
+            _report(results, len(tasks), width)
+    else:
+        _report(map(_write_task, tasks), len(tasks), width)
+    print(f"wrote {len(tasks)} figure(s) to {out} in {time.perf_counter() - start:.1f} s", flush=True)
+    return 0
+
+
+def _report(results: Iterable[tuple[str, float, Path]], total: int, width: int) -> None:
+    for i, (key, seconds, path) in enumerate(results, start=1):
+        print(f"[{i:{width}d}/{total}] {key}  {seconds:.1f} s  -> {path}", flush=True)
+
+
+# ---------------------------------------------------------------------------------------------- check
+def run_check(args: argparse.Namespace) -> int:
+    """``pendpaper check``: the table of the paper's printed numbers against ours; 1 if any status drifts."""
+    from . import published
+
+    try:
+        published.check(section=args.section, figure=args.figure)
+    except AssertionError as exc:
+        print(f"pendpaper check: {exc}", file=sys.stderr)
+        return 1
+    return 0
+
+
+# ---------------------------------------------------------------------------------------------- freq
+def parse_numbers(name: str, text: str) -> list[float]:
+    """``"1,1.5"`` -> ``[1.0, 1.5]``; a :class:`ValueError` naming ``name`` for anything else."""
+    try:
+        values = [float(item) for item in text.split(",")]
+    except ValueError:
+        raise ValueError(f"{name} must be comma-separated numbers such as 1,1, got {text!r}") from None
+    return values
+
+
+def chain_from_args(args: argparse.Namespace) -> Chain:
+    """The :class:`Chain` described by the ``freq`` options (cart mass and stiffness default to 1)."""
+    masses = parse_numbers("masses", args.masses)
+    lengths = parse_numbers("lengths", args.lengths)
+    cart_mass = 1.0 if args.pivot == "cart" and args.cart_mass is None else args.cart_mass
+    stiffness: float | list[float] | None = 1.0 if args.pivot == "tilt" else None
+    if args.stiffness is not None:
+        values = parse_numbers("stiffness", args.stiffness)
+        stiffness = values[0] if len(values) == 1 else values
+    return Chain(args.pivot, masses, lengths, cart_mass=cart_mass, stiffness=stiffness, g=args.g)  # type: ignore[arg-type]
+
+
+def coordinate_names(chain: Chain) -> list[str]:
+    """Names of the paper's coordinates: ``theta_0`` (cart, m) then ``theta_1 ... theta_n`` (rad)."""
+    return ["theta_0"] * (chain.pivot == "cart") + [f"theta_{k}" for k in range(1, chain.n + 1)]
+
+
+def format_frequencies(chain: Chain, digits: int, with_modes: bool) -> str:
+    """The text ``pendpaper freq`` prints: one line per mode, then the mode shapes if asked."""
+    rigid = chain.pivot == "cart"
+    if with_modes:
+        omega, shapes = modes(chain)
+    else:
+        omega, shapes = natural_frequencies(chain), None
+    lines = [f"{chain.pivot} pivot, n = {chain.n}: natural frequencies (rad/s)"]
+    for j, w in enumerate(omega):
+        note = "  (rigid-body translation of the cart)" if rigid and j == 0 else ""
+        lines.append(f"  mode {j + (not rigid):>3d}  {w:.{digits}f}{note}")
+    if shapes is not None:
+        lines.append("mode shapes (columns; M-orthonormal, paper coordinates)")
+        header = "".join(f"{f'mode {j + (not rigid)}':>{digits + 9}}" for j in range(shapes.shape[1]))
+        lines.append(f"  {'':<8}{header}")
+        for name, row in zip(coordinate_names(chain), shapes, strict=True):
+            lines.append(f"  {name:<8}" + "".join(f"{v:>{digits + 9}.{digits}f}" for v in np.round(row, digits) + 0.0))
+    return "\n".join(lines)
+
+
+def run_freq(args: argparse.Namespace) -> int:
+    """``pendpaper freq``: natural frequencies (and mode shapes) of one chain."""
+    print(format_frequencies(chain_from_args(args), args.digits, args.modes))
+    return 0
+
+
+# ---------------------------------------------------------------------------------------------- parser
+def _positive_int(text: str) -> int:
+    value = int(text)
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"must be an integer >= 1, got {text!r}")
+    return value
+
+
+def _positive_float(text: str) -> float:
+    value = float(text)
+    if not np.isfinite(value) or value <= 0:
+        raise argparse.ArgumentTypeError(f"must be a finite number > 0, got {text!r}")
+    return value
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """The argument parser of ``pendpaper`` and its subcommands."""
+    parser = argparse.ArgumentParser(
+        prog="pendpaper",
+        description="Companion to Bondada & Nair (2023): figures, published numbers and natural frequencies "
+        "of multiple pendulums on a fixed, translating or tilting pivot (frequencies in rad/s).",
+    )
+    parser.add_argument("--version", action="version", version=f"pendpaper {__version__}")
+    sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
+
+    fig = sub.add_parser("figures", help="write the paper's figures (fig01 ... fig50) to a directory",
+                         description="Regenerate the paper's figures; files are named after the figure id "
+                         "(fig12.png, ...).")
+    fig.add_argument("--out", required=True, metavar="DIR", help="output directory (created if missing)")
+    fig.add_argument("--only", metavar="IDS", help="comma-separated figure ids, e.g. fig12,fig13 (or 12,13)")
+    fig.add_argument("--format", choices=FORMATS, default="png", help="file format (default: png)")
+    fig.add_argument("--dpi", type=_positive_float, help="resolution of raster output (default: the style's 200)")
+    fig.add_argument("--jobs", type=_positive_int, default=2, help="worker processes (default: 2)")
+    fig.set_defaults(run=run_figures)
+
+    chk = sub.add_parser("check", help="compare every number the paper prints with the computed one",
+                         description="Print the table 'id | printed | computed | status' of the paper's "
+                         "printed numbers; exit 1 if any status differs from the expected one.")
+    chk.add_argument("--section", help='restrict to a section, e.g. "6.1" or "6.1.1"')
+    chk.add_argument("--figure", type=_positive_int, help="restrict to the numbers quoted for one figure")
+    chk.set_defaults(run=run_check)
+
+    frq = sub.add_parser("freq", help="natural frequencies (rad/s) of a pendulum chain",
+                         description="Natural (angular) frequencies in rad/s, ascending; the cart pivot adds "
+                         "the rigid-body mode 0 (frequency 0).")
+    frq.add_argument("--pivot", choices=PIVOTS, default="cart", help="pivot type (default: cart)")
+    frq.add_argument("--masses", required=True, help="bob masses m_1,...,m_n in kg, top first, e.g. 1,1")
+    frq.add_argument("--lengths", required=True, help="link lengths l_1,...,l_n in m, top first, e.g. 1,1")
+    frq.add_argument("--cart-mass", type=float, help="cart mass m_0 in kg (cart pivot; default 1)")
+    frq.add_argument("--stiffness", help="hinge stiffness k_r in N m/rad, one value or one per link "
+                     "(tilt pivot; default 1)")
+    frq.add_argument("--g", type=float, default=STANDARD_GRAVITY, help="gravity in m/s^2 (default: 9.81)")
+    frq.add_argument("--modes", action="store_true", help="also print the mode shapes")
+    frq.add_argument("--digits", type=int, choices=range(0, 16), default=3, metavar="D",
+                     help="decimals printed (default: 3)")
+    frq.set_defaults(run=run_freq)
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Run the command line; returns the exit code (2 for bad input, 1 for a failed check)."""
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    try:
+        return args.run(args)
+    except ValueError as exc:
+        parser.exit(2, f"pendpaper {args.command}: error: {exc}\n")
+
+
+if __name__ == "__main__":
+    sys.exit(main())
