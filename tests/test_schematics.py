@@ -16,7 +16,6 @@ import pendpaper as pp
 from pendpaper.figures import FIGURES, schematics
 from pendpaper.figures.draw import bob_radii, draw_chain, joint_positions
 from pendpaper.figures.style import new_figure
-from pendpaper.positions import positions
 
 SCHEMATICS = [f"fig{k:02d}" for k in range(1, 8)]
 
@@ -185,7 +184,8 @@ def test_small_mode_shape_amplitudes_match_the_linear_positions():
     shape = pp.modes(chain).shapes[:, 2]
     q = 1e-5 * shape
     x = joint_positions(chain, q)[:, 0]
-    np.testing.assert_allclose(x, positions(chain, q), rtol=0, atol=1e-14)
+    linear = q[0] + np.concatenate(([0.0], np.cumsum(chain.lengths * q[1:])))  # u_i = theta_0 + sum l_j theta_j
+    np.testing.assert_allclose(x, linear, rtol=0, atol=1e-14)
 
 
 @pytest.mark.parametrize(

@@ -124,15 +124,28 @@ def plot_modes(
     ax.set_ylabel(OMEGA_LABEL)
     if title:
         ax.set_title(title)
+    mode_legend(ax, omega.shape[1], first_mode=first_mode, legend=legend)
+    return lines
+
+
+def mode_legend(ax: Axes, count: int, *, first_mode: int = 1, legend: bool | None = None) -> None:
+    """The legend of ``count`` mode curves (and of every other labelled artist on ``ax``).
+
+    The legend goes to the right of the axes, where it hides no curve.  With
+    ``legend`` false (default: more than 13 modes) a note naming the lowest and
+    highest mode is written instead.  Calling it again with ``legend=True``
+    rebuilds the legend after more labelled artists were drawn.
+    """
     if legend is None:
-        legend = omega.shape[1] <= 13
+        legend = count <= 13
     if legend:
-        ax.legend(ncols=1 if omega.shape[1] <= 5 else 2, frameon=False, loc="best")
+        entries = len(ax.get_legend_handles_labels()[1])
+        ax.legend(frameon=False, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0,
+                  ncols=1 if entries <= 13 else 2, columnspacing=1.0)
     else:
-        last = first_mode + omega.shape[1] - 1
+        last = first_mode + count - 1
         note = rf"modes $\omega_{{{first_mode}}}$ (lowest curve) to $\omega_{{{last}}}$ (highest)"
         ax.text(0.99, 0.01, note, transform=ax.transAxes, ha="right", va="bottom", fontsize=8)
-    return lines
 
 
 def notebook_setup(dpi: int = 150) -> None:
