@@ -1,0 +1,199 @@
+"""The continuum limit: a uniform chain of many links tends to the hanging chain.
+
+A heavy uniform chain (flexible rope) of length ``L`` hanging from a fixed point
+swings, at small amplitude, in the modes ``u(x) = J0(2 omega sqrt(x / g))`` with
+``x`` the height above its free lower end; the top ``x = L`` is fixed, so
+
+    omega_k = (j_{0,k} / 2) sqrt(g / L),
+
+with ``j_{0,k}`` the k-th zero of the Bessel function ``J0`` (D. Bernoulli 1733,
+Euler).  Hung from a free cart of mass ``m_0`` instead, the top moves: the cart's
+equation ``m_0 u_tt(L) = -rho g L u_x(L)`` turns the condition into
+
+    (mu z / 2) J0(z) + J1(z) = 0,  z = 2 omega sqrt(L / g),  mu = m_0 / (rho L),
+
+whose roots run from the zeros of ``J1`` (a weightless cart, a free top) to those of
+``J0`` (an infinitely heavy one: the fixed top).
+
+A uniform chain of ``N`` point masses ``M / N`` on links ``L / N`` approaches these
+frequencies with an error of order ``1 / N``; :func:`convergence` measures it.
+"""
+
+from __future__ import annotations
+
+import numbers
+from collections.abc import Sequence
+from typing import NamedTuple
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+from scipy.optimize import brentq
+from scipy.special import j0, j1, jn_zeros
+
+from .chain import STANDARD_GRAVITY, Chain, _positive_scalar
+from .modal import natural_frequencies
+
+
+def _count(name: str, value: object) -> int:
+    if isinstance(value, bool) or not isinstance(value, numbers.Integral) or value < 1:
+        raise ValueError(f"{name} must be an integer >= 1, got {value!r}")
+    return int(value)
+
+
+def hanging_chain_roots(k: int, cart_ratio: float | None = None) -> NDArray[np.float64]:
+    """The first ``k`` positive roots ``z`` of the hanging chain's top condition.
+
+    ``cart_ratio=None`` is the fixed top, ``J0(z) = 0``; otherwise ``mu = cart_ratio``
+    (cart mass over chain mass, > 0) and ``(mu z / 2) J0(z) + J1(z) = 0``, whose k-th
+    root lies between ``j_{0,k}`` and ``j_{1,k}``.
+    """
+    k = _count("k", k)
+    zeros0 = jn_zeros(0, k)
+    if cart_ratio is None:
+        return zeros0
+    mu = _positive_scalar("cart_ratio", cart_ratio)
+    zeros1 = jn_zeros(1, k)
+
+    def condition(z: float) -> float:
+        return mu * z / 2 * j0(z) + j1(z)
+
+    return np.array([brentq(condition, a, b, xtol=1e-14) for a, b in zip(zeros0, zeros1, strict=True)])
+
+
+def hanging_chain_frequencies(
+    k: int, length: float, g: float = STANDARD_GRAVITY, *, cart_ratio: float | None = None
+) -> NDArray[np.float64]:
+    """The first ``k`` non-zero natural frequencies of a uniform hanging chain, rad/s.
+
+    Parameters
+    ----------
+    k : int
+        How many (>= 1).
+    length : float
+        Chain length ``L`` in m.
+    g : float
+        Gravitational acceleration, m/s^2.
+    cart_ratio : float, optional
+        Hang the chain from a free cart of ``cart_ratio`` times the chain's mass;
+        default a fixed top: ``omega_k = (j_{0,k} / 2) sqrt(g / L)``.
+
+    Examples
+    --------
+    >>> hanging_chain_frequencies(3, 1.0).round(4)
+    array([ 3.7661,  8.6447, 13.5521])
+    """
+    length, g = _positive_scalar("length", length), _positive_scalar("g", g)
+    return hanging_chain_roots(k, cart_ratio) / 2 * np.sqrt(g / length)
+
+
+def hanging_chain_shape(height: ArrayLike, omega: float, g: float = STANDARD_GRAVITY) -> NDArray[np.float64]:
+    """The hanging chain's mode shape ``J0(2 omega sqrt(x / g))`` at heights ``x >= 0`` above the lower end."""
+    x = np.asarray(height, dtype=float)
+    if np.any(x < 0) or not np.all(np.isfinite(x)):
+        raise ValueError(f"height must be finite and >= 0 (measured up from the lower end), got {height!r}")
+    return j0(2 * _positive_scalar("omega", omega) * np.sqrt(x / _positive_scalar("g", g)))
+
+
+def uniform_chain(
+    n: int,
+    total_length: float,
+    total_mass: float,
+    pivot: str = "fixed",
+    *,
+    cart_mass: float | None = None,
+    g: float = STANDARD_GRAVITY,
+) -> Chain:
+    """``n`` equal links of length ``total_length / n``, each carrying a mass ``total_mass / n``.
+
+    ``pivot`` is ``"fixed"`` or ``"cart"`` (then ``cart_mass`` in kg is required).
+    """
+    n = _count("n", n)
+    length, mass = _positive_scalar("total_length", total_length), _positive_scalar("total_mass", total_mass)
+    masses, lengths = np.full(n, mass / n), np.full(n, length / n)
+    if pivot == "fixed":
+        if cart_mass is not None:
+            raise ValueError(f"cart_mass applies only to pivot='cart', got {cart_mass!r}")
+        return Chain.fixed(masses, lengths, g=g)
+    if pivot == "cart":
+        if cart_mass is None:
+            raise ValueError("cart_mass is required for pivot='cart', got None")
+        return Chain.cart(masses, lengths, cart_mass, g=g)
+    raise ValueError(f"pivot must be 'fixed' or 'cart', got {pivot!r}")
+
+
+class Convergence(NamedTuple):
+    """Discrete uniform chains against the hanging chain (see :func:`convergence`).
+
+    Attributes
+    ----------
+    counts : ndarray of int, shape (p,)
+        Numbers of links ``N``.
+    frequencies : ndarray, shape (p, k)
+        The chains' first ``k`` non-zero frequencies, rad/s.
+    limit : ndarray, shape (k,)
+        The hanging chain's.
+    errors : ndarray, shape (p, k)
+        Relative errors ``omega_N / omega - 1``.
+    order : ndarray, shape (k,)
+        Fitted convergence order per mode: minus the least-squares slope of
+        ``log |error|`` against ``log N`` over the counts ``N >= fit_from``.
+    coefficient : ndarray, shape (k,)
+        The fit's prefactor ``C`` in ``error ~ C / N^order`` (signed).
+    """
+
+    counts: NDArray[np.int_]
+    frequencies: NDArray[np.float64]
+    limit: NDArray[np.float64]
+    errors: NDArray[np.float64]
+    order: NDArray[np.float64]
+    coefficient: NDArray[np.float64]
+
+
+def convergence(
+    counts: Sequence[int],
+    k: int = 5,
+    *,
+    total_length: float = 1.0,
+    total_mass: float = 1.0,
+    cart_mass: float | None = None,
+    g: float = STANDARD_GRAVITY,
+    fit_from: int = 100,
+) -> Convergence:
+    """Relative error of the first ``k`` modes of uniform ``N``-link chains against the hanging chain.
+
+    Parameters
+    ----------
+    counts : sequence of int
+        The ``N`` to try, each >= ``k``; at least two distinct.
+    k : int
+        Modes compared.
+    total_length, total_mass : float
+        The chain's ``L`` (m) and mass (kg), fixed as ``N`` grows.
+    cart_mass : float, optional
+        Hang the chains from a cart of this mass (kg); default a fixed pivot.
+    g : float
+        m/s^2.
+    fit_from : int
+        The order is fitted over ``N >= fit_from`` only: below, the higher modes
+        are not yet in the asymptotic regime (a mode needs many links per
+        half-wave).  At least two distinct counts must reach it.
+    """
+    k = _count("k", k)
+    ns = np.array([_count("counts", c) for c in counts], dtype=int)
+    if ns.min() < k:
+        raise ValueError(f"counts must each be >= k = {k}, got {list(counts)!r}")
+    fit = ns >= _count("fit_from", fit_from)
+    if np.unique(ns[fit]).size < 2:
+        raise ValueError(f"counts must hold at least two different N >= fit_from = {fit_from}, got {list(counts)!r}")
+    pivot = "fixed" if cart_mass is None else "cart"
+    skip = int(pivot == "cart")  # the cart's rigid-body zero
+    freqs = np.array([
+        natural_frequencies(uniform_chain(int(n), total_length, total_mass, pivot, cart_mass=cart_mass, g=g),
+                            k=k + skip)[skip:]
+        for n in ns
+    ])
+    ratio = None if cart_mass is None else _positive_scalar("cart_mass", cart_mass) / total_mass
+    limit = hanging_chain_frequencies(k, total_length, g, cart_ratio=ratio)
+    errors = freqs / limit - 1
+    slopes, intercepts = np.polyfit(np.log(ns[fit]), np.log(np.abs(errors[fit])), 1)
+    return Convergence(ns, freqs, limit, errors, -slopes, np.sign(errors[fit][-1]) * np.exp(intercepts))

@@ -1,0 +1,109 @@
+"""Horizontal-position model, ground transmissibility and cart force response with light damping."""
+
+import numpy as np
+import pytest
+from scipy.linalg import eigh
+
+import pendpaper as pp
+from pendpaper.continuum import uniform_chain
+from pendpaper.massspring import dof_masses, mass_spring_line, positions
+from pendpaper.response import Structural, ViscousLinks, cart_force_response, ground_transmissibility, loglog_slope
+
+CHAINS = [
+    pp.Chain.fixed([1.0, 2.0, 0.5], [0.7, 1.0, 1.3]),
+    pp.Chain.cart([1.0, 2.0, 0.5], [0.7, 1.0, 1.3], cart_mass=0.8),
+    pp.Chain.tilt([1.0, 2.0, 0.5], [0.7, 1.0, 1.3], stiffness=[3.0, 0.5, 2.0]),
+]
+LIGHT = (Structural(1e-3), ViscousLinks(1e-5))
+
+
+@pytest.mark.parametrize("chain", CHAINS, ids=lambda c: c.pivot)
+def test_mass_spring_line_has_the_papers_frequencies(chain):
+    pm = mass_spring_line(chain)
+    dof = slice(1, None) if chain.pivot != "cart" else slice(None)
+    w2 = eigh(pm.stiffness[dof, dof], np.diag(pm.masses[dof]), eigvals_only=True)
+    assert np.allclose(np.sqrt(np.clip(w2, 0, None)), pp.natural_frequencies(chain), atol=1e-7)
+    assert np.allclose(pm.stiffness @ np.ones(chain.n + 1), 0.0, atol=1e-12)  # rigid translation is free
+
+
+@pytest.mark.parametrize("chain", CHAINS, ids=lambda c: c.pivot)
+def test_positions_carry_the_kinetic_energy(chain):
+    md = pp.modes(chain)
+    x = positions(chain, md.shapes)
+    masses = dof_masses(chain)
+    assert np.allclose(x.T @ (masses[:, None] * x), np.eye(chain.ndof), atol=1e-10)
+    assert np.allclose(positions(chain, md.shapes[:, 1]), x[:, 1])
+
+
+@pytest.mark.parametrize("n", [1, 2, 3, 4])
+@pytest.mark.parametrize("damping", LIGHT, ids=type)
+def test_rolloff_is_omega_to_minus_2n(n, damping):
+    chain = uniform_chain(n, 1.0, 1.0)
+    top = pp.natural_frequencies(chain)[-1]
+    band = np.geomspace(10 * top, 100 * top, 50)
+    slope = loglog_slope(band, ground_transmissibility(chain, band, damping))
+    assert abs(slope + 2 * n) < 0.1, slope
+
+
+@pytest.mark.parametrize("n", [1, 2, 3])
+def test_viscous_links_end_the_rolloff_above_one_over_beta(n):
+    beta = 1.0  # s; far above 1 / beta every dashpot transmits like a spring of stiffness omega beta k
+    band = np.geomspace(1e3, 1e4, 20)
+    slope = loglog_slope(band, ground_transmissibility(uniform_chain(n, 1.0, 1.0), band, ViscousLinks(beta)))
+    assert abs(slope + n) < 0.1, slope
+
+
+@pytest.mark.parametrize("chain", [CHAINS[0], CHAINS[2]], ids=lambda c: c.pivot)
+def test_resonance_peaks_at_the_natural_frequencies(chain):
+    for w_r in pp.natural_frequencies(chain):
+        grid = w_r * np.linspace(0.99, 1.01, 4001)
+        h = np.abs(ground_transmissibility(chain, grid, Structural(1e-3)))
+        assert grid[np.argmax(h)] == pytest.approx(w_r, rel=1e-5)
+        assert h.max() > 10 * h[0]
+
+
+@pytest.mark.parametrize("damping", LIGHT, ids=type)
+def test_unit_static_gain(damping):
+    for chain in (CHAINS[0], CHAINS[2]):
+        h = ground_transmissibility(chain, [0.0, 1e-6], damping)
+        assert h[0] == pytest.approx(1.0, abs=1e-14)
+        assert h[1] == pytest.approx(1.0, abs=1e-9)
+        assert ground_transmissibility(chain, 0.0, damping, bob=1)[0] == pytest.approx(1.0, abs=1e-14)
+
+
+def test_cart_receptance_zeros_are_the_fixed_chain_and_poles_the_cart_chain():
+    chain = CHAINS[1]
+    fixed = pp.natural_frequencies(chain.replace(pivot="fixed"))
+    r = cart_force_response(chain, fixed, Structural(0.0))
+    assert np.allclose(r[:, 0], 0.0, atol=1e-12)  # antiresonances: the cart held still by the chain
+    near_pole = pp.natural_frequencies(chain)[1] * (1 + 1e-6)
+    assert abs(cart_force_response(chain, near_pole, Structural(0.0))[0, 0]) > 1e3
+
+
+def test_cart_moves_as_the_whole_system_slowly_and_alone_quickly():
+    chain = CHAINS[1]
+    slow, fast = 1e-3, 1e4
+    r = cart_force_response(chain, [slow, fast], ViscousLinks(1e-6))
+    assert r[0, 0] * slow**2 == pytest.approx(-1 / (chain.cart_mass + chain.total_mass), rel=1e-5)
+    assert r[1, 0] * fast**2 == pytest.approx(-1 / chain.cart_mass, rel=1e-5)
+    assert np.allclose(r[0], r[0, 0], rtol=1e-5)  # slowly, everything moves together
+
+
+@pytest.mark.parametrize(
+    ("call", "match"),
+    [
+        (lambda: Structural(-0.1), "eta must be >= 0, got -0.1"),
+        (lambda: ViscousLinks(float("nan")), "beta must be finite, got nan"),
+        (lambda: Structural(True), "eta must be a real number, got True"),
+        (lambda: ground_transmissibility(CHAINS[0], [1.0], 0.01), "damping must be a ViscousLinks or Structural"),
+        (lambda: ground_transmissibility(CHAINS[0], [-1.0], Structural(0.01)), "omega must be finite"),
+        (lambda: ground_transmissibility(CHAINS[0], [1.0], Structural(0.01), bob=4), "bob must be a bob number 1..3"),
+        (lambda: ground_transmissibility(CHAINS[1], [1.0], Structural(0.01)), "got pivot='cart'"),
+        (lambda: cart_force_response(CHAINS[0], [1.0], Structural(0.01)), "pivot='cart' for a force"),
+        (lambda: cart_force_response(CHAINS[1], [0.0, 1.0], Structural(0.01)), r"omega must be finite .* > 0"),
+        (lambda: loglog_slope([1.0, 2.0], [1.0]), "response must be non-zero with one value per omega"),
+    ],
+)
+def test_bad_input(call, match):
+    with pytest.raises(ValueError, match=match):
+        call()
