@@ -1,0 +1,188 @@
+"""The paper's conclusions as checks (pendpaper.claims): verdicts, counterexamples, the theorems behind them."""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+import tomllib
+from importlib.resources import files
+from pathlib import Path
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+import pendpaper as pp
+from pendpaper import claims
+
+IDS = list(claims.CLAIMS)
+
+
+def elastic(chain: pp.Chain) -> np.ndarray:
+    w = pp.natural_frequencies(chain)
+    return w[1:] if chain.pivot == "cart" else w
+
+
+@pytest.mark.parametrize("claim_id", IDS)
+def test_verdict_is_the_one_the_book_states(claim_id):
+    r = claims.evaluate(claim_id)
+    assert r.verdict == claims.CLAIMS[claim_id].expected
+    assert r.tested == sum(f.tested for f in r.families) > 0
+    # the verdict rule
+    if r.failed == 0:
+        assert r.verdict == "holds" and r.counterexample is None
+    elif 2 * r.failed >= r.tested:
+        assert r.verdict == "does not hold"
+    else:
+        assert r.verdict == "holds only partly"
+
+
+@pytest.mark.parametrize("claim_id", [i for i in IDS if claims.CLAIMS[i].expected != "holds"])
+def test_counterexample_really_is_one(claim_id):
+    w = claims.evaluate(claim_id).counterexample
+    assert w is not None and w.contradicts
+    if type(w) is claims.Witness:  # a gain witness compares gains, checked by .contradicts above
+        a, b = elastic(w.before)[w.mode_before - 1], elastic(w.after)[w.mode_after - 1]
+        assert (b < a) if w.direction == "rise" else (b > a)
+        assert f"{a:.5f} -> {b:.5f}" in w.describe()
+
+
+def test_paper_counterexamples_are_the_baseline_ones():
+    """The first counterexamples found are on the paper's own equal-link chains where they exist."""
+    top = claims.evaluate("tilt-top-mass").counterexample
+    assert (top.before.n, top.mode_before) == (8, 2)
+    assert top.omega_after - top.omega_before > 0.01
+    middle = claims.evaluate("tilt-middle-mass").counterexample
+    assert middle.before == pp.Chain.uniform(5, "tilt") and middle.after.masses[2] == 10
+    assert middle.mode_before == 3 and middle.direction == "fall"
+
+
+def test_tilt_middle_mass_rule_matches_figs_38_39_but_not_m3():
+    assert claims.tilt_middle_mass_rule(5, 2) == {1: "rise", 2: "fall", 3: "fall", 4: "fall", 5: "rise"}
+    assert claims.tilt_middle_mass_rule(5, 4) == {1: "fall", 2: "fall", 3: "rise", 4: "rise", 5: "rise"}
+    assert claims.tilt_middle_mass_rule(4, 3) == {1: "rise", 2: "fall", 3: "rise", 4: "rise"}
+    base = pp.Chain.uniform(5, "tilt")
+    for k, rule_holds in ((2, True), (3, False), (4, True)):
+        w = pp.sweep.vary(base, "mass", [1.0, 10.0], link=k)
+        observed = {j + 1: "rise" if w[1, j] > w[0, j] else "fall" for j in range(5)}
+        assert (observed == claims.tilt_middle_mass_rule(5, k)) is rule_holds
+    with pytest.raises(ValueError, match=r"k must be a middle link 2\.\.4 of the 5-pendulum, got 5"):
+        claims.tilt_middle_mass_rule(5, 5)
+
+
+def test_random_chains_are_reproducible_and_in_range():
+    a, b = claims.random_chains("tilt", 10), claims.random_chains("tilt", 10)
+    assert all(x == y for x, y in zip(a, b, strict=True))
+    assert [c.n for c in a] == sorted(c.n for c in a)
+    for c in claims.random_chains("cart", 30, (2, 4)):
+        assert 2 <= c.n <= 4 and 0.2 <= c.cart_mass <= 5
+        assert np.all((c.masses >= 0.2) & (c.masses <= 5)) and np.all((c.lengths >= 0.2) & (c.lengths <= 3))
+    assert claims.random_chains("cart", 5)[0] != claims.random_chains("cart", 5, seed=1)[0]
+    with pytest.raises(ValueError, match="pivot must be 'fixed', 'cart' or 'tilt', got 'wall'"):
+        claims.random_chains("wall")
+    with pytest.raises(ValueError, match=r"n_range must be \(lo, hi\) with 1 <= lo <= hi, got \(3, 2\)"):
+        claims.random_chains("tilt", n_range=(3, 2))
+
+
+def test_evaluate_rejects_unknown_claims():
+    with pytest.raises(ValueError, match=r"claim_id must be one of .*, got 'gravity-is-optional'"):
+        claims.evaluate("gravity-is-optional")
+
+
+def test_check_prints_the_table_and_raises_on_a_changed_verdict(monkeypatch, capsys):
+    cid = "stiffness-nearer-bottom-higher"
+    claims.check(ids=[cid])
+    out = capsys.readouterr().out.splitlines()
+    assert out[0].split() == ["claim", "verdict", "tested", "contra"]
+    assert out[1].split() == [cid, "does", "not", "hold", "51", "51"]
+    monkeypatch.setitem(claims.CLAIMS, cid, dataclasses.replace(claims.CLAIMS[cid], expected="holds"))
+    with pytest.raises(AssertionError, match="stiffness-nearer-bottom-higher: does not hold"):
+        claims.check(ids=[cid])
+
+
+def test_conclusions_table_holds_only_sect7_claims():
+    ids = [r.id for r in claims.evaluate_all(conclusions_only=True)]
+    assert "stiffness-gain-falls-with-n" not in ids and "tilt-top-mass" in ids
+    assert len(claims.evaluate_all()) == len(claims.CLAIMS)
+
+
+def test_describe_chain_is_short_and_stable():
+    c = pp.Chain.tilt([1, 2.5], [1, 1], [10, 1])
+    assert claims.describe_chain(c) == "(tilt, n=2, m=[1, 2.5] kg, l=1 each m, k_r=[10, 1] N m/rad)"
+
+
+# ---------------------------------------------------------------------------- the theorems the verdicts rest on
+chains = st.builds(
+    lambda n, seed: claims.random_chains("tilt", 1, (n, n), seed=seed)[0],
+    st.integers(1, 8), st.integers(0, 10**6),
+)
+carts = st.builds(
+    lambda n, seed: claims.random_chains("cart", 1, (n, n), seed=seed)[0],
+    st.integers(1, 8), st.integers(0, 10**6),
+)
+
+
+@settings(max_examples=40, deadline=None)
+@given(chains, st.integers(1, 8), st.floats(1.01, 100.0))
+def test_stiffening_any_hinge_never_lowers_a_frequency(chain, k, factor):
+    k = min(k, chain.n)
+    stiffer = chain.with_link(k, stiffness=float(chain.stiffness[k - 1]) * factor)
+    w0, w1 = elastic(chain), elastic(stiffer)
+    assert np.all(w1 >= w0 - 1e-9 * w1.max())
+
+
+@settings(max_examples=40, deadline=None)
+@given(carts)
+def test_fixed_frequencies_interlace_the_cart_ones(chain):
+    """The fixed chain is the cart chain with theta_0 = 0: cart_{k-1} <= fixed_k <= cart_k (non-zero modes)."""
+    cart, fixed = elastic(chain), elastic(chain.replace(pivot="fixed"))
+    tol = 1e-9 * cart.max()
+    assert np.all(fixed <= cart + tol)
+    assert np.all(cart[:-1] <= fixed[1:] + tol)
+
+
+@settings(max_examples=40, deadline=None)
+@given(chains, st.integers(1, 3))
+def test_links_added_above_a_tilt_chain_raise_the_shifted_mode(chain, count):
+    old, new = elastic(chain), elastic(chain.add_links(count, "above"))
+    assert np.all(new[count:] >= old - 1e-9 * new.max())
+
+
+@settings(max_examples=30, deadline=None)
+@given(carts, st.integers(1, 8), st.floats(0.1, 3.0), st.floats(1.01, 10.0))
+def test_lengthening_a_link_on_a_cart_never_raises_a_frequency(chain, k, length, factor):
+    k = min(k, chain.n)
+    a = chain.with_link(k, length=length)
+    b = chain.with_link(k, length=length * factor)
+    wa, wb = elastic(a), elastic(b)
+    assert np.all(wb <= wa + 1e-9 * wa.max())
+
+
+def test_heavy_cart_tends_to_fixed_pivot_as_one_over_m0():
+    c = pp.Chain.uniform(2, "cart")
+    fixed = elastic(c.replace(pivot="fixed"))
+    gaps = [elastic(c.replace(cart_mass=m0))[0] - fixed[0] for m0 in (1e3, 1e4)]
+    assert gaps[0] > 0 and gaps[1] > 0
+    assert gaps[0] / gaps[1] == pytest.approx(10, rel=1e-2)
+
+
+# ---------------------------------------------------------------------------- errata and book
+def test_every_claim_that_fails_has_an_erratum_and_its_label_is_in_the_book():
+    entries = {}
+    for name in ("conclusions", "results_tilt"):
+        text = files("pendpaper").joinpath(f"data/errata/{name}.toml").read_text(encoding="utf-8")
+        entries.update({e["id"]: e for e in tomllib.loads(text)["erratum"]})
+    failing = {f"claim-{cid}" for cid in IDS if claims.evaluate(cid).verdict != "holds"}
+    recorded = {eid for eid in entries if eid.removeprefix("claim-") in claims.CLAIMS}
+    assert recorded == failing
+    book = Path(__file__).resolve().parent.parent / "book"
+    starts = set()
+    for nb in ("06-2-tilting-pivot.ipynb", "07-conclusions.ipynb"):
+        cells = json.loads((book / nb).read_text(encoding="utf-8"))["cells"]
+        starts |= {"".join(c["source"]).splitlines()[0] for c in cells if c["cell_type"] == "markdown"}
+    for e in entries.values():
+        assert f"({e['label']})=" in starts, e["id"]
+    for eid in failing:  # the counterexample's numbers are the ones the erratum quotes
+        w = claims.evaluate(eid.removeprefix("claim-")).counterexample
+        assert f"{w.omega_before:.5f}" in entries[eid]["evidence"], eid
