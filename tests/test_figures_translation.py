@@ -182,8 +182,8 @@ def test_lengthening_a_link_lowers_every_mode(n):
 
 
 def test_sweeps_cover_the_stated_ranges():
-    assert translation.LENGTHS[0] == 0.1 and translation.LENGTHS[-1] == 3.0
-    assert np.any(np.isclose(translation.LENGTHS, 0.65, rtol=0, atol=1e-12))
+    assert common.LENGTHS[0] == 0.1 and common.LENGTHS[-1] == 3.0
+    assert np.any(np.isclose(common.LENGTHS, 0.65, rtol=0, atol=1e-12))
     assert translation.CART_MASSES[[0, -1]].tolist() == [1.0, 20.0]
     x, _ = branch(fig(9))
     assert x.tolist() == list(range(5, 26))

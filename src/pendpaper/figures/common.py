@@ -24,6 +24,14 @@ from ..published import Record, records
 from ..sweep import chain_at, grow, vary
 from .style import mode_legend, new_figure, plot_modes
 
+# The sweep grids the paper's studies share (Figs. 8-50).
+LENGTHS = np.linspace(0.1, 3.0, 117)
+"""Link lengths swept, m: 0.1-3 m as the paper states, step 0.025 m (0.65 m, quoted for Fig. 33, is on it)."""
+MASSES = np.linspace(1.0, 10.0, 181)
+"""Bob masses swept, kg: 1-10 kg (the paper states no range), step 0.05 kg."""
+ADDED = np.arange(21)
+"""Links added one at a time in Figs. 8, 9, 35 and 36: 0-20 (Fig. 9's caption states 20)."""
+
 PARAMETER_AXIS = {
     "mass": "mass $m_{{{k}}}$ (kg)",
     "length": "length $l_{{{k}}}$ (m)",

@@ -25,6 +25,7 @@ from matplotlib.patches import Arc, Circle, ConnectionPatch, FancyArrowPatch, Fa
 from numpy.typing import ArrayLike, NDArray
 
 from ..chain import Chain
+from ..simulate import bob_positions
 
 INK = "0.12"
 BOB = "0.3"
@@ -52,10 +53,8 @@ def joint_positions(chain: Chain, angles: ArrayLike) -> NDArray[np.float64]:
     q = np.asarray(angles, dtype=float)
     if q.shape != (chain.ndof,) or not np.all(np.isfinite(q)):
         raise ValueError(f"angles must be {chain.ndof} finite numbers (the chain's coordinates), got {angles!r}")
-    x0 = q[0] if chain.pivot == "cart" else 0.0
-    theta = q[-chain.n:]
-    steps = chain.lengths[:, None] * np.column_stack((np.sin(theta), -np.cos(theta)))
-    return np.vstack(([x0, 0.0], _vec(x0, 0.0) + np.cumsum(steps, axis=0)))
+    x, y = bob_positions(chain, q)
+    return np.column_stack((x, y))
 
 
 def bob_radii(chain: Chain, scale: float) -> NDArray[np.float64]:

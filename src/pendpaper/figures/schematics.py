@@ -122,18 +122,13 @@ def mode_sketch(chain: Chain, amplitude: float = 0.35) -> Figure:
     the equilibrium.  Panels are titled with the mode number (0 for a cart's rigid-body translation)
     and its angular frequency.
     """
-    from ..modal import modes
+    from .modeshapes import scaled_modes
 
-    if not 0 < amplitude <= 1:
-        raise ValueError(f"amplitude must be in (0, 1] rad, got {amplitude!r}")
-    omega, shapes = modes(chain)
+    omega, shapes = scaled_modes(chain, amplitude)
     cart = chain.pivot == "cart"
-    weights = np.ones(chain.ndof)
-    if cart:
-        weights[0] = 1 / np.mean(chain.lengths)
     fig, axes = new_figure(width="wide", aspect=0.6 if chain.ndof <= 3 else 0.5, ncols=chain.ndof)
     for j, ax in enumerate(axes):
-        q = amplitude * shapes[:, j] / np.max(np.abs(weights * shapes[:, j]))
+        q = shapes[:, j]
         ax.plot([0, 0], [0, -chain.total_length], color="0.7", lw=1.0, zorder=0)
         draw_chain(ax, chain, q, labels=False)
         mode = j if cart else j + 1

@@ -27,8 +27,7 @@ import numpy as np
 from matplotlib.figure import Figure
 
 from ..chain import Chain
-from .common import growth_figure, sweep_figure
-from .translation import ADDED, LENGTHS, MASSES
+from .common import ADDED, LENGTHS, MASSES, growth_figure, sweep_figure
 
 STIFFNESSES = np.linspace(1.0, 10.0, 181)
 """Hinge stiffnesses swept, 1-10 N m/rad (the paper states no range; see the module docstring)."""

@@ -24,19 +24,13 @@ from matplotlib.figure import Figure
 
 from ..chain import Chain
 from ..modal import natural_frequencies
-from .common import growth_figure, sweep_figure
+from .common import ADDED, LENGTHS, MASSES, growth_figure, sweep_figure
 from .style import WIDTH_IN, mode_legend
 
-LENGTHS = np.linspace(0.1, 3.0, 117)
-"""Link lengths swept, m: 0.1-3 m as the paper states, step 0.025 m (0.65 m, quoted for Fig. 33, is on it)."""
-MASSES = np.linspace(1.0, 10.0, 181)
-"""Bob masses swept, kg: 1-10 kg (the paper states no range), step 0.05 kg."""
 CART_MASSES = np.linspace(1.0, 20.0, 191)
 """Cart masses swept, kg: 1-20 kg as the paper states, step 0.1 kg."""
 MASS_SCALES = np.linspace(1.0, 10.0, 91)
 """Common mass of cart and bobs at M/m = 1, kg: 1-10 kg (the text quotes 10 kg)."""
-ADDED = np.arange(21)
-"""Links added one at a time in Figs. 8 and 9: 0-20 (Fig. 9's caption states 20)."""
 EQUAL_MASSES_LABEL = "cart and bob masses $M = m$ (kg), $M/m = 1$"
 
 
