@@ -78,7 +78,7 @@ def fig05() -> Figure:
 
 
 def growth_chains(where: str) -> tuple[tuple[Chain, np.ndarray], tuple[Chain, np.ndarray]]:
-    """Figs. 6-7: the cart double pendulum and the chain with :data:`ADDED_LINKS` links added ``where``.
+    """Figs. 6-7: the cart double pendulum and the chain with ``ADDED_LINKS`` (two) links added ``where``.
 
     Returns ``((before, angles), (after, angles))``; in ``after`` the original links keep their angles.
     """
