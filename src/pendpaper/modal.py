@@ -1,7 +1,27 @@
-"""Natural frequencies and mode shapes.
+"""Natural frequencies and mode shapes: a structured solver, and the paper's dense one for reference.
 
 All frequencies are angular frequencies in rad/s, in ascending order.  The cart
 chain has ``n + 1`` of them; the first is the rigid-body translation, exactly 0.
+
+``method="dense"`` solves the paper's ``det(K - w^2 M) = 0`` with its matrices in
+the link angles (eqs. 40, 44-45, 77-78): ``O(n^3)`` time, ``O(n^2)`` memory, and
+the lowest modes of a long chain lose digits to rounding.  ``method="auto"`` (or
+``"structured"``) works in bob positions (:mod:`pendpaper.positions`):
+
+* fixed and cart chains: the frequencies are the singular values of a bidiagonal
+  matrix, which LAPACK's dqds (``dlasq1``) computes to high relative accuracy,
+  every one of them, in ``O(n^2)`` (about 1.2 times LAPACK's tridiagonal ``dsterf``,
+  which would lose the relative accuracy of the lowest modes); mode shapes by inverse
+  iteration on its Golub-Kahan form (``dstein``; beyond 64 of them MRRR on
+  ``C C^T``), read off the link rows, so the angles need no differencing of positions;
+* tilt chains: the symmetric pentadiagonal ``M^{-1/2} K M^{-1/2}``, by LAPACK's
+  banded eigensolver, accurate relative to the highest frequency;
+* the ``k <= LANCZOS_MAX_MODES`` lowest modes of a chain of at least
+  ``LANCZOS_MIN_LINKS`` links: Lanczos (``pendpaper.lanczos``) on the inverse
+  problem, the flexibility ``K^{-1} M`` (:func:`pendpaper.positions.flexibility`),
+  applied in ``O(n)``.  The lowest modes are its largest eigenvalues, so they come
+  out with relative error about ``eps (omega_k / omega_1)^2``, in ``O(n k)`` time
+  and memory: the five lowest of a million links take about a second.
 """
 
 from __future__ import annotations
@@ -11,11 +31,32 @@ from typing import NamedTuple
 
 import numpy as np
 import scipy.linalg
+import scipy.linalg.lapack as lapack
+import scipy.sparse.linalg
 from numpy.typing import NDArray
 
+from ._lapack import bidiagonal_singular_values
 from .chain import Chain
+from .lanczos import NoConvergence, largest_eigenpairs
+from .positions import (
+    ChainArrays,
+    bidiagonal,
+    flexibility,
+    golub_kahan_path,
+    hinged_band,
+    link_gram,
+    link_springs,
+    relative_positions,
+)
 
-METHODS = ("auto", "dense")
+METHODS = ("auto", "structured", "dense")
+LANCZOS_MIN_LINKS = 1500
+"""Chains at least this long get their ``k <= LANCZOS_MAX_MODES`` lowest modes by Lanczos."""
+LANCZOS_MAX_MODES = 32
+_DENSE_HINGED_LINKS = 32  # up to this a tilt chain's pentadiagonal is solved as a (tiny) dense matrix
+_INVERSE_ITERATION_MAX = 64  # mode shapes by inverse iteration up to this many
+
+Array = NDArray[np.float64]
 
 
 class Modes(NamedTuple):
@@ -31,8 +72,8 @@ class Modes(NamedTuple):
         is signed so that its largest-magnitude entry is positive.
     """
 
-    frequencies: NDArray[np.float64]
-    shapes: NDArray[np.float64]
+    frequencies: Array
+    shapes: Array
 
 
 def _check(chain: Chain, k: int | None, method: str) -> int:
@@ -47,6 +88,42 @@ def _check(chain: Chain, k: int | None, method: str) -> int:
     return int(k)
 
 
+# ---------------------------------------------------------------------------------------------- mode shapes
+def _mass_norms(chain: Chain, shapes: Array) -> Array:
+    """``sqrt(diag(shapes^T M shapes))`` in ``O(n k)``: the kinetic energy of the bobs (and cart)."""
+    u = relative_positions(chain.lengths, shapes[-chain.n :])
+    if chain.pivot != "cart":
+        return np.sqrt(chain.masses @ u**2)
+    assert chain.cart_mass is not None
+    return np.sqrt(chain.masses @ (u + shapes[0]) ** 2 + chain.cart_mass * shapes[0] ** 2)
+
+
+def _paper_shapes(chain: Chain, theta: Array, rigid: bool) -> Array:
+    """Shapes in the paper's coordinates from the link angles ``theta`` (n, k) of elastic modes.
+
+    For the cart, ``theta_0`` follows from conservation of momentum (an elastic mode
+    is M-orthogonal to the rigid translation) and the rigid mode is put first if
+    ``rigid``.  Columns are M-normalized and signed (largest entry positive).
+    """
+    if chain.pivot == "cart":
+        assert chain.cart_mass is not None
+        moving = chain.cart_mass + chain.total_mass
+        cart = -(chain.masses @ relative_positions(chain.lengths, theta)) / moving
+        theta = np.vstack((cart, theta))
+        if rigid:
+            translation = np.zeros((chain.ndof, 1))
+            translation[0] = 1.0
+            theta = np.hstack((translation, theta))
+    shapes = theta / _mass_norms(chain, theta)
+    big = np.argmax(np.abs(shapes), axis=0)
+    return shapes * np.sign(shapes[big, np.arange(shapes.shape[1])])
+
+
+def _with_rigid(chain: Chain, omega: Array) -> Array:
+    return np.concatenate(([0.0], omega)) if chain.pivot == "cart" else omega
+
+
+# ---------------------------------------------------------------------------------------------- dense reference
 def _dense(chain: Chain, count: int, vectors: bool) -> Modes:
     """Generalized symmetric eigenproblem ``K v = w^2 M v`` in the paper's coordinates.
 
@@ -60,34 +137,154 @@ def _dense(chain: Chain, count: int, vectors: bool) -> Modes:
         m_red, k_red = m[1:, 1:] - np.outer(m0, m0) / m00, kmat[1:, 1:]
     else:
         m_red, k_red = m, kmat
-    n_elastic = count - rigid
-    if n_elastic > 0:
-        sel = (0, n_elastic - 1)
+    elastic = count - rigid
+    lam, y = np.empty(0), np.empty((chain.n, 0))
+    if elastic > 0:
+        sel = (0, elastic - 1)
         if vectors:
             lam, y = scipy.linalg.eigh(k_red, m_red, subset_by_index=sel)
         else:
-            lam, y = scipy.linalg.eigh(k_red, m_red, subset_by_index=sel, eigvals_only=True), None
-        omega = np.sqrt(np.clip(lam, 0.0, None))  # K_red is positive definite; clip rounding only
+            lam = scipy.linalg.eigh(k_red, m_red, subset_by_index=sel, eigvals_only=True)
+    omega = _with_rigid(chain, np.sqrt(np.clip(lam, 0.0, None)))  # K_red is positive definite; clip rounding only
+    return Modes(omega, _paper_shapes(chain, y, rigid) if vectors else np.empty((chain.ndof, 0)))
+
+
+# ---------------------------------------------------------------------------------------------- structured
+def _hinged_eigenvalues(band: Array) -> Array:
+    """Eigenvalues, ascending, of ``p`` symmetric pentadiagonals in lower band storage (p, 3, n)."""
+    p, _, n = band.shape
+    if n <= _DENSE_HINGED_LINKS:
+        dense = np.zeros((p, n, n))
+        for q in range(3):
+            i = np.arange(n - q)
+            dense[:, i + q, i] = dense[:, i, i + q] = band[:, q, : n - q]
+        return np.linalg.eigvalsh(dense)
+    return np.array([scipy.linalg.eigvals_banded(b, lower=True) for b in band]).reshape(p, n)
+
+
+def spectrum(arrays: ChainArrays) -> Array:
+    """Every natural frequency (rad/s, ascending) of each chain of a batch, by the structured solver.
+
+    Parameters
+    ----------
+    arrays : ChainArrays
+        ``p`` chains of one pivot and one length.
+
+    Returns
+    -------
+    ndarray, shape (p, ndof)
+        For the cart, column 0 is the rigid-body mode, exactly 0.
+    """
+    if arrays.pivot == "tilt":
+        return np.sqrt(np.clip(_hinged_eigenvalues(hinged_band(arrays)), 0.0, None))  # positive definite
+    omega = bidiagonal_singular_values(*bidiagonal(arrays))
+    if arrays.pivot == "cart":
+        omega[:, 0] = 0.0  # dqds returns the zero singular value exactly; state it
+    return omega
+
+
+def _link_vectors(arrays: ChainArrays, omega: Array) -> Array:
+    """Left singular vectors of ``C`` (one per link) for its singular values ``omega`` (> 0, ascending).
+
+    A few by inverse iteration on the Golub-Kahan form (LAPACK ``dstein``), whose
+    link rows hold them: their accuracy is set by ``eps omega_max / gap``.  Inverse
+    iteration reorthogonalizes within clusters, ``O(n k^2)``; beyond
+    ``_INVERSE_ITERATION_MAX`` vectors, MRRR (``dstemr``) on the tridiagonal ``C C^T``.
+    """
+    n, rigid = arrays.masses.shape[1], arrays.cart_mass is not None
+    if omega.size > _INVERSE_ITERATION_MAX:
+        diagonal, offdiagonal = (a[0] for a in link_gram(arrays))
+        select = (0, omega.size - 1)
+        return scipy.linalg.eigh_tridiagonal(diagonal, offdiagonal, select="i", select_range=select,
+                                             lapack_driver="stemr")[1]
+    if omega.size == 0:
+        return np.empty((n, 0))
+    path = golub_kahan_path(arrays)[0]
+    size = path.size + 1
+    split = np.zeros(size, dtype=np.intc)
+    split[0] = size
+    z, info = lapack.dstein(np.zeros(size), path, omega, np.ones(size, dtype=np.intc), split)
+    if info != 0:
+        raise ArithmeticError(f"LAPACK dstein failed (info={info}) on the Golub-Kahan form")
+    return z[1::2] if rigid else z[0::2]
+
+
+def _bidiagonal_modes(chain: Chain, count: int) -> Modes:
+    """Fixed or cart chain: frequencies by dqds; link angles from the left singular vectors.
+
+    ``C v = omega w`` with ``v = M^{1/2} u`` gives ``l_j theta_j = u_j - u_{j-1} =
+    omega w_j / sqrt(d_j)``: the angles without differencing positions.
+    """
+    arrays = ChainArrays.from_chain(chain)
+    rigid = chain.pivot == "cart"
+    omega = spectrum(arrays)[0, :count]
+    elastic = omega[int(rigid) :]
+    links = _link_vectors(arrays, elastic)
+    theta = elastic * links / (chain.lengths * np.sqrt(link_springs(arrays)[0]))[:, None]
+    return Modes(omega, _paper_shapes(chain, theta, rigid))
+
+
+def _hinged_modes(chain: Chain, count: int) -> Modes:
+    """Tilt chain: banded eigensolver on ``M^{-1/2} K M^{-1/2}`` in bob positions.
+
+    A few modes by bisection and inverse iteration (``dsbevx``), many by divide and
+    conquer on them all (``dsbevd``); both form the ``n x n`` reduction to tridiagonal.
+    The eigenvectors ``z = M^{1/2} u`` are orthonormal, so the angles
+    ``theta_j = (u_j - u_{j-1}) / l_j`` are M-orthonormal; like the frequencies they
+    are accurate relative to the highest mode (``eps omega_max^2 / gap``).
+    """
+    arrays = ChainArrays.from_chain(chain)
+    band = hinged_band(arrays)[0]
+    if count <= _INVERSE_ITERATION_MAX:
+        z = scipy.linalg.eig_banded(band, lower=True, select="i", select_range=(0, count - 1))[1]
     else:
-        omega, y = np.empty(0), np.empty((chain.n, 0))
-    if rigid:
-        omega = np.concatenate(([0.0], omega))
-    if not vectors:
+        z = scipy.linalg.eig_banded(band, lower=True)[1][:, :count]
+    u = z / np.sqrt(chain.masses)[:, None]
+    theta = np.diff(u, axis=0, prepend=0.0) / chain.lengths[:, None]
+    return Modes(spectrum(arrays)[0, :count], _paper_shapes(chain, theta, rigid=False))
+
+
+def _lanczos_pays(chain: Chain, count: int) -> bool:
+    return chain.n >= LANCZOS_MIN_LINKS and count <= LANCZOS_MAX_MODES
+
+
+def _lanczos(chain: Chain, count: int, vectors: bool) -> Modes:
+    """The ``count`` lowest modes as the largest eigenvalues ``1 / omega^2`` of the flexibility.
+
+    See :func:`pendpaper.positions.flexibility`.  ARPACK (restarted Lanczos) takes
+    over in the rare case the unrestarted Lanczos of :mod:`pendpaper.lanczos` has
+    not converged in its step budget.
+    """
+    rigid = chain.pivot == "cart"
+    elastic = count - rigid
+    operator = flexibility(chain)
+    try:
+        mu, z = largest_eigenpairs(operator.apply, chain.n, elastic, vectors=vectors)
+    except NoConvergence:
+        def apply(x: Array) -> Array:
+            return operator.apply(x.reshape(chain.n, -1))
+
+        found = scipy.sparse.linalg.eigsh(
+            scipy.sparse.linalg.LinearOperator((chain.n, chain.n), matvec=apply, matmat=apply, dtype=np.float64),
+            k=elastic, which="LA", tol=0, v0=np.ones(chain.n), return_eigenvectors=vectors)
+        mu, z = found if vectors else (found, None)
+        order = np.argsort(mu)[::-1]
+        mu, z = mu[order], None if z is None else z[:, order]
+    omega = _with_rigid(chain, 1.0 / np.sqrt(mu))
+    if z is None:
         return Modes(omega, np.empty((chain.ndof, 0)))
-    if rigid:
-        assert y is not None
-        shapes = np.zeros((chain.ndof, count))
-        shapes[0, 0] = 1.0 / np.sqrt(m00)
-        shapes[1:, 1:] = y
-        shapes[0, 1:] = -(m0 @ y) / m00
-    else:
-        shapes = y
-    big = np.argmax(np.abs(shapes), axis=0)
-    shapes = shapes * np.sign(shapes[big, np.arange(shapes.shape[1])])
-    return Modes(omega, shapes)
+    return Modes(omega, _paper_shapes(chain, operator.angles(z) / mu, rigid))
 
 
-def natural_frequencies(chain: Chain, k: int | None = None, method: str = "auto") -> NDArray[np.float64]:
+def _structured(chain: Chain, count: int, vectors: bool) -> Modes:
+    if _lanczos_pays(chain, count):
+        return _lanczos(chain, count, vectors)
+    if not vectors:
+        return Modes(spectrum(ChainArrays.from_chain(chain))[0, :count], np.empty((chain.ndof, 0)))
+    return _hinged_modes(chain, count) if chain.pivot == "tilt" else _bidiagonal_modes(chain, count)
+
+
+def natural_frequencies(chain: Chain, k: int | None = None, method: str = "auto") -> Array:
     """Natural (angular) frequencies of a chain, in rad/s, ascending.
 
     Parameters
@@ -96,8 +293,11 @@ def natural_frequencies(chain: Chain, k: int | None = None, method: str = "auto"
         The system.
     k : int, optional
         Return only the ``k`` lowest (``1 <= k <= chain.ndof``).
-    method : {"auto", "dense"}
-        ``"dense"`` solves ``det(K - w^2 M) = 0`` with the paper's matrices.
+    method : {"auto", "structured", "dense"}
+        ``"dense"`` solves ``det(K - w^2 M) = 0`` with the paper's matrices;
+        ``"auto"`` and ``"structured"`` use the structured solvers described in
+        :mod:`pendpaper.modal` (high relative accuracy; ``O(n^2)`` for every
+        frequency, ``O(n k)`` for the ``k`` lowest of a long chain).
 
     Returns
     -------
@@ -111,13 +311,21 @@ def natural_frequencies(chain: Chain, k: int | None = None, method: str = "auto"
     array([0.   , 3.527, 6.813])
     """
     count = _check(chain, k, method)
-    return _dense(chain, count, vectors=False).frequencies
+    solve = _dense if method == "dense" else _structured
+    return solve(chain, count, vectors=False).frequencies
 
 
 def modes(chain: Chain, k: int | None = None, method: str = "auto") -> Modes:
     """Natural frequencies and M-orthonormal mode shapes; see :class:`Modes`.
 
     Parameters are those of :func:`natural_frequencies`.
+
+    Notes
+    -----
+    Memory is ``O(n k)`` except for more than ``LANCZOS_MAX_MODES`` shapes of a
+    tilt chain, where the banded eigensolver's reduction to tridiagonal form keeps
+    an ``n x n`` matrix (``method="dense"`` needs ``O(n^2)`` always).
     """
     count = _check(chain, k, method)
-    return _dense(chain, count, vectors=True)
+    solve = _dense if method == "dense" else _structured
+    return solve(chain, count, vectors=True)
