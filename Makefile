@@ -24,8 +24,11 @@ $(STAMP): requirements.txt pyproject.toml tools/setup-system.sh
 book: setup
 	$(BIN)/jupyter-book build --all -W -n --keep-going .
 
+# Test files run in TEST_JOBS parallel workers, each file (notebook) whole on one worker; the browser test
+# builds the book strictly from the committed outputs (nbval re-executes the notebooks in the same run).
+TEST_JOBS ?= 2
 test: setup
-	$(BIN)/python -m pytest
+	$(BIN)/python -m pytest -n $(TEST_JOBS) --dist loadfile
 
 lint: setup
 	$(BIN)/ruff check src tests benchmarks
@@ -37,4 +40,4 @@ benchmark: setup
 	$(BIN)/python benchmarks/bench_solvers.py
 
 clean:
-	rm -rf _build figures-out .pytest_cache
+	rm -rf _build figures-out .pytest_cache test-artifacts

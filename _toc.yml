@@ -1,9 +1,10 @@
 # Table of contents: chapters follow the paper's sections 1-7, then the book's own.
+# Not auto-numbered: chapter titles carry the paper's section numbers ("6.1 ..."), and
+# paper figures/equations keep the paper's numbers (book/_ext/paper_numbers.py).
 format: jb-book
 root: book/index
 parts:
   - caption: The paper, reproduced
-    numbered: true
     chapters:
       - file: book/01-introduction
       - file: book/02-translation-dynamics
