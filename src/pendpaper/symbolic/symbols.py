@@ -119,9 +119,25 @@ def check_arguments(pivot: object, n: object) -> tuple[str, int]:
     return pivot, int(n)
 
 
+class PrimedAngle(sp.Symbol):
+    r"""A tilt-pivot angle ``theta'_j`` or one of its rates, printed ``{\theta'_{j}}`` (braced).
+
+    Sympy prints a plain symbol named ``thetaprime_1`` as ``{\theta}'_{1}``, whose
+    square ``{\theta}'_{1}^{2}`` is a double exponent that MathJax rejects; the
+    braces keep every power of the angle valid LaTeX.
+    """
+
+    def _latex(self, printer: object) -> str:
+        stem, _, index = self.name.partition("_")
+        accent = {"thetaprime": "", "thetaprimedot": r"\dot", "thetaprimeddot": r"\ddot"}[stem]
+        body = rf"{accent}{{\theta}}'" if accent else r"\theta'"
+        return rf"{{{body}_{{{index}}}}}"
+
+
 def _triple(base: str, index: int | None = None) -> Triple:
     suffix = "" if index is None else f"_{index}"
-    return tuple(sp.Symbol(f"{base}{dots}{suffix}", real=True) for dots in ("", "dot", "ddot"))  # type: ignore[return-value]
+    kind = PrimedAngle if base == "thetaprime" else sp.Symbol
+    return tuple(kind(f"{base}{dots}{suffix}", real=True) for dots in ("", "dot", "ddot"))  # type: ignore[return-value]
 
 
 def chain_symbols(pivot: str, n: int) -> ChainSymbols:
