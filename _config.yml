@@ -90,9 +90,9 @@ sphinx:
     nitpicky: true
     nitpick_ignore_regex:
       # other libraries' objects (no intersphinx: the build is offline)
-      - ["py:.*", "(numpy|np|scipy|matplotlib|mpl|sympy|sp|collections\\.abc|typing)\\..+"]
+      - ["py:.*", "(numpy|np|scipy|matplotlib|mpl|sympy|sp|mpmath|collections\\.abc|typing|pathlib|argparse)\\..+"]
       # the numpydoc vocabulary of docstring types
-      - ["py:(class|obj)", "array_like|ndarray|NDArray|ArrayLike|callable|sequence|iterable|scalar|optional|True|False"]
+      - ["py:(class|obj)", "array_like|ndarray|NDArray|ArrayLike|callable|sequence|collection|iterable|scalar|optional|True|False"]
       # shape descriptions ("shape (p, m)"), which napoleon splits like types: not Python names
       - ["py:(class|obj)", ".*[\\s(),].*"]
     suppress_warnings: []

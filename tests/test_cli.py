@@ -159,3 +159,11 @@ def test_module_entry_point_and_light_import():
     bad = subprocess.run([sys.executable, "-m", "pendpaper", "freq", "--masses", "0", "--lengths", "1"],
                          capture_output=True, text=True)
     assert bad.returncode == 2 and "masses must be > 0" in bad.stderr and "Traceback" not in bad.stderr
+
+
+def test_figures_writes_all_fifty(tmp_path, capsys):
+    code, out, _ = run(capsys, "figures", "--out", str(tmp_path), "--dpi", "25", "--jobs", "2")
+    assert code == 0
+    assert sorted(p.name for p in tmp_path.iterdir()) == [f"fig{k:02d}.png" for k in range(1, 51)]
+    assert all(p.stat().st_size > 1000 for p in tmp_path.iterdir())
+    assert "wrote 50 figure(s)" in out

@@ -23,7 +23,6 @@ from importlib.resources import files
 from typing import Any
 
 import numpy as np
-from scipy.optimize import minimize_scalar
 
 from .chain import STANDARD_GRAVITY, Chain
 from .modal import natural_frequencies
@@ -155,6 +154,8 @@ class Record:
         index = self.mode if c.pivot == "cart" else self.mode - 1
         if self.quantity == "frequency":
             return float(natural_frequencies(c)[index])
+        from scipy.optimize import minimize_scalar  # only this quantity needs it; keeps `import pendpaper` light
+
         assert self.sweep is not None
         sw = self.sweep
 
