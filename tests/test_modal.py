@@ -17,6 +17,22 @@ def elastic(chain: pp.Chain) -> np.ndarray:
     return w[1:] if chain.pivot == "cart" else w
 
 
+def backward_error(w: np.ndarray) -> float:
+    """What a backward-stable symmetric eigensolver may get wrong in omega^2: a few eps of the largest.
+
+    The tilt chain's banded solver is accurate relative to the largest eigenvalue, not to each one
+    (the fixed and cart chains' dqds is accurate relative to each), so comparisons of the low modes of
+    random chains spanning three decades allow this absolute slack in omega^2 and no more.
+    """
+    return 64 * w.size * np.finfo(float).eps * float(np.max(w)) ** 2
+
+
+def assert_same_squares(a: np.ndarray, b: np.ndarray, rtol: float = 1e-9) -> None:
+    """omega^2 agree to ``rtol`` relative, up to the solver's backward error."""
+    slack = max(backward_error(a), backward_error(b))
+    np.testing.assert_allclose(a**2, b**2, rtol=rtol, atol=slack)
+
+
 # ------------------------------------------------------------------ closed forms
 @pytest.mark.parametrize(("m0", "m1", "l1"), [(1.0, 1.0, 1.0), (3.0, 0.5, 2.0), (0.2, 7.0, 0.3)])
 def test_single_pendulum_on_a_cart(m0, m1, l1):
@@ -92,19 +108,19 @@ def test_frequencies_depend_on_mass_ratios_only(chain, scale):
         cart_mass=None if chain.cart_mass is None else chain.cart_mass * scale,
         stiffness=None if chain.stiffness is None else chain.stiffness * scale,  # k_r carries a mass unit
     )
-    assert np.allclose(elastic(scaled), elastic(chain), rtol=1e-7)
+    assert_same_squares(elastic(scaled), elastic(chain))
 
 
 @settings(max_examples=60, deadline=None)
 @given(chains(pivots=("fixed", "cart")), st.floats(min_value=0.01, max_value=100.0))
 def test_scaling_lengths_by_s_scales_frequencies_by_inverse_sqrt_s(chain, s):
-    assert np.allclose(elastic(chain.replace(lengths=chain.lengths * s)), elastic(chain) / np.sqrt(s), rtol=1e-7)
+    assert_same_squares(elastic(chain.replace(lengths=chain.lengths * s)), elastic(chain) / np.sqrt(s))
 
 
 @settings(max_examples=60, deadline=None)
 @given(chains(pivots=("fixed", "cart")), st.floats(min_value=0.01, max_value=100.0))
 def test_frequencies_scale_with_sqrt_g(chain, factor):
-    assert np.allclose(elastic(chain.replace(g=chain.g * factor)), elastic(chain) * np.sqrt(factor), rtol=1e-7)
+    assert_same_squares(elastic(chain.replace(g=chain.g * factor)), elastic(chain) * np.sqrt(factor))
 
 
 @settings(max_examples=40, deadline=None)
@@ -120,7 +136,7 @@ def test_heavy_cart_tends_to_the_fixed_pivot(chain):
 @given(chains(pivots=("tilt",)))
 def test_zero_hinge_stiffness_is_the_fixed_pivot(chain):
     free = chain.replace(stiffness=np.zeros(chain.n))
-    assert np.allclose(elastic(free), elastic(chain.replace(pivot="fixed")), rtol=1e-9)
+    assert_same_squares(elastic(free), elastic(chain.replace(pivot="fixed")))
 
 
 @settings(max_examples=40, deadline=None)
@@ -128,7 +144,8 @@ def test_zero_hinge_stiffness_is_the_fixed_pivot(chain):
 def test_adding_hinge_stiffness_never_lowers_a_frequency(chain, link, extra):
     k = min(link, chain.n - 1) + 1
     stiffer = chain.with_link(k, stiffness=float(chain.stiffness[k - 1]) + extra)
-    assert np.all(elastic(stiffer) >= elastic(chain) * (1 - 1e-10))
+    before, after = elastic(chain), elastic(stiffer)
+    assert np.all(after**2 >= before**2 - backward_error(after))
 
 
 @settings(max_examples=60, deadline=None)
