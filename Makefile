@@ -31,7 +31,7 @@ test: setup
 	$(BIN)/python -m pytest -n $(TEST_JOBS) --dist loadfile
 
 lint: setup
-	$(BIN)/ruff check src tests benchmarks
+	$(BIN)/ruff check src tests benchmarks tools book
 
 figures: setup
 	$(BIN)/python -m pendpaper figures --out figures-out
