@@ -132,3 +132,11 @@ def test_errata_include_every_discrepancy_and_are_complete():
     for e in items:
         assert e.kind in pendpaper.errata.KINDS and e.label and e.paper and e.correct and e.evidence
     assert pendpaper.errata.published_label("6.1.2") == "published-check-6-1"
+
+
+def test_discrepancy_notes_quote_the_value_the_model_gives_now(results):
+    # the notes are prose written once; each must still state the model's current value, so a change in the
+    # model that alters a discrepancy cannot leave a stale explanation behind
+    for r in results:
+        if r.status == "discrepancy":
+            assert any(f"{r.computed:.{d}f}" in r.note for d in (3, 4, 5)), (r.id, r.computed, r.note)
