@@ -5,10 +5,10 @@ Run ``python benchmarks/bench_solvers.py`` (``make benchmark``).  Two tables:
 1. every frequency of a uniform chain of ``--n`` links (3000), per pivot: the dense
    ``scipy.linalg.eigh(K, M)`` on the paper's matrices (as called, with the mode
    shapes, and with ``eigvals_only=True``), the structured
-   ``pendpaper.natural_frequencies``, the LAPACK routine it calls timed alone on
-   prebuilt input, LAPACK's ``dsterf`` on a tridiagonal of the same size (a yardstick),
-   the speed-ups over both dense calls and the largest relative difference over the
-   modes above the rigid zero;
+   ``pendpaper.natural_frequencies``, the LAPACK routines timed alone on prebuilt
+   input (``dsterf``, the call on the fixed and cart chains' critical path, and
+   ``dlasq1`` or ``dsbevd``), the speed-ups over both dense calls and the largest
+   relative differences over the modes above the rigid zero;
 2. the 5 lowest non-zero frequencies of a chain of ``--long`` links (10^6) of unit
    length and mass, each pivot in a fresh process: time, relative error against an
    mpmath reference (:func:`pendpaper.reference.long_chain_reference`), the
@@ -34,7 +34,8 @@ import scipy.linalg
 import scipy.linalg.lapack as lapack
 
 import pendpaper as pp
-from pendpaper._lapack import bidiagonal_singular_values
+from pendpaper._lapack import bidiagonal_singular_values, tridiagonal_count_below, tridiagonal_eigenvalues
+from pendpaper.modal import SLICE
 from pendpaper.positions import ChainArrays, bidiagonal, hinged_band, link_gram
 from pendpaper.reference import hanging_chain_limit, long_chain_reference, reference_frequencies
 
@@ -57,22 +58,25 @@ def full_spectrum_row(pivot: str, n: int, dense_repeats: int) -> dict[str, Any]:
     t_values, lam = best_time(lambda: scipy.linalg.eigh(k_mat, m_mat, eigvals_only=True), dense_repeats)
     t_vectors, _ = best_time(lambda: scipy.linalg.eigh(k_mat, m_mat), dense_repeats)
     dense = np.sqrt(np.clip(lam, 0.0, None))
-    t_struct, omega = best_time(lambda: pp.natural_frequencies(chain), 5)
+    t_struct, omega = best_time(lambda: pp.natural_frequencies(chain), 7)
     arrays = ChainArrays.from_chain(chain)
+    gram_d, gram_e = (a[0] for a in link_gram(arrays if pivot != "tilt" else ChainArrays.from_chain(
+        chain.replace(pivot="fixed"))))
+    t_sterf, _ = best_time(lambda: tridiagonal_eigenvalues(gram_d, gram_e), 7)
+    elastic = slice(1, None) if pivot == "cart" else slice(None)
     if pivot == "tilt":
         band = hinged_band(arrays)[0]
-        routine, (t_lapack, _) = "dsbevd", best_time(lambda: lapack.dsbevd(band, compute_v=0, lower=1), 5)
-        yardstick = ChainArrays.from_chain(chain.replace(pivot="fixed"))
+        routine, (t_lapack, _) = "dsbevd", best_time(lambda: lapack.dsbevd(band, compute_v=0, lower=1), 7)
+        own, below = np.nan, ""
     else:
         d, e = bidiagonal(arrays)
-        routine, (t_lapack, _) = "dlasq1", best_time(lambda: bidiagonal_singular_values(d, e), 5)
-        yardstick = arrays
-    gram_d, gram_e = (a[0] for a in link_gram(yardstick))
-    t_sterf, _ = best_time(lambda: lapack.dsterf(gram_d, gram_e), 5)
-    elastic = slice(1, None) if pivot == "cart" else slice(None)
+        routine, (t_lapack, dqds) = "dlasq1", best_time(lambda: bidiagonal_singular_values(d, e), 7)
+        own = np.max(np.abs(omega[elastic] - dqds[0][elastic]) / dqds[0][elastic])
+        cut = SLICE * np.max(gram_d + np.abs(np.r_[gram_e, 0.0]) + np.abs(np.r_[0.0, gram_e]))
+        below = f"{tridiagonal_count_below(gram_d, gram_e, cut) / n:.0%}"
     diff = np.max(np.abs(omega[elastic] - dense[elastic]) / omega[elastic])
     return {"pivot": pivot, "vectors": t_vectors, "values": t_values, "structured": t_struct, "routine": routine,
-            "lapack": t_lapack, "dsterf": t_sterf, "diff": diff}
+            "lapack": t_lapack, "dsterf": t_sterf, "diff": diff, "own": own, "below": below}
 
 
 def long_chain(pivot: str, n: int) -> pp.Chain:
@@ -109,7 +113,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--n", type=int, default=3000, help="links for the full spectrum (default 3000)")
     parser.add_argument("--long", type=int, default=10**6, help="links for the lowest modes (default 10^6)")
     parser.add_argument("--k", type=int, default=5, help="lowest non-zero modes of the long chain (default 5)")
-    parser.add_argument("--dense-repeats", type=int, default=2)
+    parser.add_argument("--dense-repeats", type=int, default=3)
     parser.add_argument("--child", nargs=3, metavar=("PIVOT", "N", "K"), help=argparse.SUPPRESS)
     args = parser.parse_args(argv)
     if args.child:
@@ -119,17 +123,21 @@ def main(argv: list[str] | None = None) -> int:
     env = {v: os.environ.get(v, "(unset)") for v in ("OPENBLAS_CORETYPE", "OPENBLAS_L2_SIZE", "OPENBLAS_NUM_THREADS")}
     print(f"numpy {np.__version__}, scipy {scipy.__version__}, {os.cpu_count()} cores, "
           + ", ".join(f"{k}={v}" for k, v in env.items()))
-    print(f"\n1. Every frequency, uniform chain of n = {args.n} (times in s)")
+    print(f"\n1. Every frequency, uniform chain of n = {args.n} (times in s, best of several runs)")
     print("   dense eigh(K, M): with mode shapes (as called) / eigvals_only; speed-up of the structured solver")
-    print("   dsterf: LAPACK's tridiagonal QR on C C^T (the fixed chain's for tilt), a yardstick, not used")
-    head = f"{'pivot':6} {'dense':>7} {'(values)':>8} {'structured':>10} {'LAPACK alone':>16} {'dsterf':>7}"
-    print(head + f" {'speed-up':>9} {'(values)':>8} {'max rel diff':>13}")
+    print("   fixed, cart: dsterf on C C^T above the cut beside dqds below it (pendpaper.modal.spectrum);")
+    print("   'dsterf' is that LAPACK call alone, 'dlasq1' dqds on every mode alone (the fixed chain's C C^T for")
+    print("   tilt, a yardstick); 'below cut' the share of modes dqds takes; 'to dlasq1' the largest relative")
+    print("   difference from dqds on every mode, 'to dense' from the dense solver (its own error)")
+    head = f"{'pivot':6} {'dense':>6} {'(values)':>8} {'structured':>10} {'dsterf':>7} {'LAPACK alone':>15}"
+    print(head + f" {'speed-up':>9} {'(values)':>8} {'below cut':>9} {'to dlasq1':>9} {'to dense':>8}")
     for pivot in PIVOTS:
         r = full_spectrum_row(pivot, args.n, args.dense_repeats)
         lapack_col = f"{r['lapack']:.4f} {r['routine']}"
-        print(f"{r['pivot']:6} {r['vectors']:7.2f} {r['values']:8.2f} {r['structured']:10.4f} {lapack_col:>16} "
-              f"{r['dsterf']:7.4f} {r['vectors'] / r['structured']:8.1f}x {r['values'] / r['structured']:7.1f}x "
-              f"{r['diff']:13.1e}")
+        own = "" if np.isnan(r["own"]) else f"{r['own']:.1e}"
+        print(f"{r['pivot']:6} {r['vectors']:6.2f} {r['values']:8.2f} {r['structured']:10.4f} {r['dsterf']:7.4f} "
+              f"{lapack_col:>15} {r['vectors'] / r['structured']:8.1f}x {r['values'] / r['structured']:7.1f}x "
+              f"{r['below']:>9} {own:>9} {r['diff']:8.1e}")
 
     print(f"\n2. The {args.k} lowest non-zero frequencies, n = {args.long} links, unit length and mass")
     print("   error: against pendpaper.reference.long_chain_reference (tilt: no regular limit; at 2000 links against")

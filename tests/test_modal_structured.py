@@ -12,7 +12,7 @@ import pendpaper.modal
 from pendpaper._lapack import bidiagonal_singular_values
 from pendpaper.lanczos import NoConvergence, largest_eigenpairs
 from pendpaper.modal import LANCZOS_MIN_LINKS, spectrum
-from pendpaper.positions import ChainArrays, bidiagonal, golub_kahan_path, hinged_band, link_gram
+from pendpaper.positions import ChainArrays, bidiagonal, flexibility, golub_kahan_path, hinged_band, link_gram
 from pendpaper.reference import hanging_chain_limit, long_chain_reference, reference_frequencies
 from pendpaper.sweep import chain_at, grow, vary
 
@@ -158,7 +158,8 @@ def test_reference_matches_mpmath_eigsy_on_the_papers_matrices(pivot):
 
 
 @pytest.mark.parametrize("pivot", PIVOTS)
-def test_lanczos_lowest_modes_of_a_long_chain(pivot):
+def test_lowest_modes_of_a_long_chain(pivot):
+    """dqds stopped early (fixed, cart) or Lanczos (tilt), against mpmath; shapes by inverse iteration or Lanczos."""
     n = LANCZOS_MIN_LINKS
     chain = random_chain(pivot, n, 3) if pivot != "fixed" else pp.Chain.uniform(n, pivot)
     count = 4 + (pivot == "cart")
@@ -175,7 +176,7 @@ def test_lanczos_lowest_modes_of_a_long_chain(pivot):
 
 
 def test_arpack_takes_over_when_lanczos_runs_out_of_steps(monkeypatch):
-    chain = pp.Chain.uniform(LANCZOS_MIN_LINKS, "cart")
+    chain = pp.Chain.uniform(LANCZOS_MIN_LINKS, "tilt")
     expected = pp.modes(chain, k=4)
 
     def no_luck(*args, **kwargs):
@@ -185,6 +186,17 @@ def test_arpack_takes_over_when_lanczos_runs_out_of_steps(monkeypatch):
     got = pp.modes(chain, k=4)
     np.testing.assert_allclose(got.frequencies, expected.frequencies, rtol=1e-13)
     np.testing.assert_allclose(got.shapes, expected.shapes, atol=1e-9)
+
+
+@pytest.mark.parametrize("pivot", PIVOTS)
+def test_flexibility_is_the_inverse_problem(pivot):
+    """``H`` of :func:`pendpaper.positions.flexibility` has the eigenvalues ``1 / omega^2`` of the elastic modes."""
+    chain = random_chain(pivot, 30, 11)
+    operator = flexibility(chain)
+    h = operator.apply(np.eye(chain.n))
+    np.testing.assert_allclose(h, h.T, rtol=0, atol=1e-12 * np.abs(h).max())
+    omega = pp.natural_frequencies(chain)[elastic(chain)]
+    np.testing.assert_allclose(np.sort(1 / np.linalg.eigvalsh(h)), omega**2, rtol=1e-10)
 
 
 def test_lanczos_reports_no_convergence():

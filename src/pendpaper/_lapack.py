@@ -1,11 +1,13 @@
-"""LAPACK's dqds bidiagonal singular values (``dlasq1``), reached through SciPy.
+"""LAPACK routines called straight through :mod:`scipy.linalg.cython_lapack`.
 
-``scipy.linalg.lapack`` wraps no routine for the singular values of a bidiagonal
-matrix, but every LAPACK routine SciPy links is exported by
-:mod:`scipy.linalg.cython_lapack` as a C function pointer in a ``PyCapsule``
-(its ``__pyx_capi__``); ``ctypes`` calls it directly, without compiling anything.
-``dlasq1`` runs the dqds algorithm (Fernando & Parlett 1994), which computes every
-singular value of a bidiagonal matrix to high relative accuracy in ``O(N^2)``.
+Every LAPACK routine SciPy links is exported by :mod:`scipy.linalg.cython_lapack`
+as a C function pointer in a ``PyCapsule`` (its ``__pyx_capi__``); ``ctypes``
+calls it directly, without compiling anything, and releases the GIL meanwhile.
+Used here: ``dlasq1``, the dqds algorithm (Fernando & Parlett 1994), which
+computes every singular value of a bidiagonal matrix to high relative accuracy
+in ``O(N^2)``; ``dlasq3``, one dqds step, for :mod:`pendpaper.dqds`; ``dsterf``,
+the eigenvalues of a symmetric tridiagonal matrix, called here so that it runs
+outside the GIL beside other work; and ``dlarrc``, a Sturm count.
 """
 
 from __future__ import annotations
@@ -31,6 +33,10 @@ def _lapack_function(name: str, nargs: int) -> Callable[..., None]:
 
 
 _DLASQ1 = _lapack_function("dlasq1", 5)  # (n, d, e, work, info), Fortran calling convention
+DLASQ3 = _lapack_function("dlasq3", 20)
+"""One dqds step with deflation and shift: ``(i0, n0, z, pp, dmin, sigma, desig, qmax, nfail, iter, ndiv,
+ieee, ttype, dmin1, dmin2, dn, dn1, dn2, g, tau)``, all by reference (:mod:`pendpaper.dqds`)."""
+_DSTERF = _lapack_function("dsterf", 4)  # (n, d, e, info)
 
 
 def bidiagonal_singular_values(diagonal: Array, superdiagonal: Array) -> Array:
@@ -61,3 +67,47 @@ def bidiagonal_singular_values(diagonal: Array, superdiagonal: Array) -> Array:
         i = int(np.flatnonzero(info)[0])
         raise ArithmeticError(f"LAPACK dlasq1 failed (info={info[i]}) on row {i} of the bidiagonal matrices")
     return d[:, ::-1]
+
+
+def tridiagonal_eigenvalues(diagonal: Array, offdiagonal: Array) -> Array:
+    """Eigenvalues, ascending, of a symmetric tridiagonal matrix by ``dsterf`` (Pal-Walker-Kahan QR).
+
+    Each is within a small multiple of ``eps * ||T||`` of an exact one: accurate
+    relative to the largest.  The call releases the GIL, so it can run beside
+    other work in a thread.
+
+    Parameters
+    ----------
+    diagonal : ndarray, shape (N,)
+    offdiagonal : ndarray, shape (N - 1,)
+    """
+    size = diagonal.size
+    d = np.array(diagonal, dtype=np.float64)
+    e = np.zeros(max(size - 1, 1))
+    e[: size - 1] = offdiagonal
+    n, info = np.array([size], dtype=np.intc), np.zeros(1, dtype=np.intc)
+    _DSTERF(n.ctypes.data, d.ctypes.data, e.ctypes.data, info.ctypes.data)
+    if info[0]:
+        raise ArithmeticError(f"LAPACK dsterf failed to converge (info={info[0]})")
+    return d
+
+
+_DLARRC = _lapack_function("dlarrc", 11)  # (jobt, n, vl, vu, d, e, pivmin, eigcnt, lcnt, rcnt, info)
+
+
+def tridiagonal_count_below(diagonal: Array, offdiagonal: Array, value: float) -> int:
+    """How many eigenvalues of a symmetric tridiagonal matrix lie below ``value`` (Sturm count, ``dlarrc``).
+
+    Exact for the matrix as stored, up to rounding of the order of ``eps * ||T||``
+    at ``value``: ``O(N)``.
+    """
+    size = diagonal.size
+    d = np.array(diagonal, dtype=np.float64)
+    e = np.zeros(max(size, 1))
+    e[: size - 1] = offdiagonal
+    scalars = np.array([value, value, np.finfo(np.float64).tiny * max(1.0, float(np.max(e**2)))])
+    ints = np.array([size, 0, 0, 0, 0], dtype=np.intc)  # n eigcnt lcnt rcnt info
+    i, r, c = ints.ctypes.data, scalars.ctypes.data, ints.itemsize
+    _DLARRC(ctypes.c_char_p(b"T"), i, r, r + 8, d.ctypes.data, e.ctypes.data, r + 16, i + c, i + 2 * c, i + 3 * c,
+            i + 4 * c)
+    return int(ints[2])

@@ -9,24 +9,32 @@ the lowest modes of a long chain lose digits to rounding.  ``method="auto"`` (or
 ``"structured"``) works in bob positions (:mod:`pendpaper.positions`):
 
 * fixed and cart chains: the frequencies are the singular values of a bidiagonal
-  matrix, which LAPACK's dqds (``dlasq1``) computes to high relative accuracy,
-  every one of them, in ``O(n^2)`` (about 1.2 times LAPACK's tridiagonal ``dsterf``,
-  which would lose the relative accuracy of the lowest modes); mode shapes by inverse
-  iteration on its Golub-Kahan form (``dstein``; beyond 64 of them MRRR on
-  ``C C^T``), read off the link rows, so the angles need no differencing of positions;
+  matrix ``C``, computed to high relative accuracy by dqds: every one of them by
+  LAPACK's ``dlasq1`` in ``O(n^2)``; the ``k`` lowest by dqds stopped as soon as
+  they are known (:mod:`pendpaper.dqds`), in ``O(n k)``.  A long chain's full
+  spectrum is cut in two and computed on two cores at once (:func:`spectrum`):
+  LAPACK's tridiagonal ``dsterf`` above the cut, where its error relative to the
+  highest mode is small relative to each mode too, and dqds below.  Mode shapes
+  by inverse iteration on the Golub-Kahan form of ``C`` (``dstein``; beyond 64 of
+  them MRRR on ``C C^T``), read off the link rows, so the angles need no
+  differencing of positions;
 * tilt chains: the symmetric pentadiagonal ``M^{-1/2} K M^{-1/2}``, by LAPACK's
-  banded eigensolver, accurate relative to the highest frequency;
-* the ``k <= LANCZOS_MAX_MODES`` lowest modes of a chain of at least
-  ``LANCZOS_MIN_LINKS`` links: Lanczos (``pendpaper.lanczos``) on the inverse
+  banded eigensolver, accurate relative to the highest frequency; and the
+  ``k <= LANCZOS_MAX_MODES`` lowest modes of a chain of at least
+  ``LANCZOS_MIN_LINKS`` links by Lanczos (``pendpaper.lanczos``) on the inverse
   problem, the flexibility ``K^{-1} M`` (:func:`pendpaper.positions.flexibility`),
   applied in ``O(n)``.  The lowest modes are its largest eigenvalues, so they come
   out with relative error about ``eps (omega_k / omega_1)^2``, in ``O(n k)`` time
-  and memory: the five lowest of a million links take about a second.
+  and memory.
+
+The five lowest frequencies of a million links take under a second (fixed, cart)
+or under two (tilt).
 """
 
 from __future__ import annotations
 
 import numbers
+from concurrent.futures import ThreadPoolExecutor
 from typing import NamedTuple
 
 import numpy as np
@@ -35,8 +43,13 @@ import scipy.linalg.lapack as lapack
 import scipy.sparse.linalg
 from numpy.typing import NDArray
 
-from ._lapack import bidiagonal_singular_values
+from ._lapack import (
+    bidiagonal_singular_values,
+    tridiagonal_count_below,
+    tridiagonal_eigenvalues,
+)
 from .chain import Chain
+from .dqds import lowest_singular_values
 from .lanczos import NoConvergence, largest_eigenpairs
 from .positions import (
     ChainArrays,
@@ -51,8 +64,13 @@ from .positions import (
 
 METHODS = ("auto", "structured", "dense")
 LANCZOS_MIN_LINKS = 1500
-"""Chains at least this long get their ``k <= LANCZOS_MAX_MODES`` lowest modes by Lanczos."""
+"""Tilt chains at least this long get their ``k <= LANCZOS_MAX_MODES`` lowest modes by Lanczos."""
 LANCZOS_MAX_MODES = 32
+SLICE = 2.0**-7
+"""The full spectrum of a long fixed or cart chain is cut at this fraction of the Gershgorin bound of ``C C^T``."""
+SLICED_MIN_LINKS = 400
+"""From this length on, one chain's full spectrum is sliced, if at most ``SLICED_MAX_SHARE`` of it lies below."""
+SLICED_MAX_SHARE = 0.2
 _DENSE_HINGED_LINKS = 32  # up to this a tilt chain's pentadiagonal is solved as a (tiny) dense matrix
 _INVERSE_ITERATION_MAX = 64  # mode shapes by inverse iteration up to this many
 
@@ -162,8 +180,42 @@ def _hinged_eigenvalues(band: Array) -> Array:
     return np.array([scipy.linalg.eigvals_banded(b, lower=True) for b in band]).reshape(p, n)
 
 
+def _sliced_spectrum(arrays: ChainArrays) -> Array | None:
+    """Every frequency of one long fixed or cart chain, in two slices computed side by side; see :func:`spectrum`.
+
+    ``None`` when the chain is short, or too much of its spectrum lies below the cut.
+    """
+    p, n = arrays.masses.shape
+    if p != 1 or n < SLICED_MIN_LINKS:
+        return None
+    gram_d, gram_e = (a[0] for a in link_gram(arrays))
+    radius = np.abs(np.concatenate(([0.0], gram_e))) + np.abs(np.concatenate((gram_e, [0.0])))
+    cut = SLICE * float(np.max(gram_d + radius))
+    if tridiagonal_count_below(gram_d, gram_e, cut) > SLICED_MAX_SHARE * n:
+        return None
+    d, e = (a[0] for a in bidiagonal(arrays))
+    with ThreadPoolExecutor(max_workers=1) as pool:  # dsterf releases the GIL; dqds takes it between its steps
+        below = pool.submit(lowest_singular_values, d, e, below=np.sqrt(cut))
+        lam = tridiagonal_eigenvalues(gram_d, gram_e)
+        lower = below.result()
+    rigid = int(arrays.cart_mass is not None)  # C C^T holds the elastic modes only
+    return np.concatenate((lower, np.sqrt(lam[lower.size - rigid :])))[None]
+
+
 def spectrum(arrays: ChainArrays) -> Array:
     """Every natural frequency (rad/s, ascending) of each chain of a batch, by the structured solver.
+
+    Fixed and cart chains: the singular values of the bidiagonal ``C``, by dqds
+    (LAPACK ``dlasq1``), to high relative accuracy.  For one long chain (at least
+    ``SLICED_MIN_LINKS``) the spectrum is cut at ``SLICE`` times the Gershgorin
+    bound ``G`` of the tridiagonal ``C C^T``, and the two sides are computed at
+    once on two cores: above the cut by LAPACK's ``dsterf`` on ``C C^T``, whose
+    error is of order ``eps G`` and so at most ``eps / SLICE`` (``3e-14``) relative
+    to each ``omega^2`` there; below it, the ``omega`` by dqds stopped at the cut
+    (:mod:`pendpaper.dqds`).  That is faster than dqds alone when few modes lie below
+    the cut (at most ``SLICED_MAX_SHARE`` of them; else dqds takes them all).
+    Tilt chains: the pentadiagonal ``M^{-1/2} K M^{-1/2}`` by LAPACK's banded
+    eigensolver, accurate relative to the highest frequency.
 
     Parameters
     ----------
@@ -177,9 +229,22 @@ def spectrum(arrays: ChainArrays) -> Array:
     """
     if arrays.pivot == "tilt":
         return np.sqrt(np.clip(_hinged_eigenvalues(hinged_band(arrays)), 0.0, None))  # positive definite
-    omega = bidiagonal_singular_values(*bidiagonal(arrays))
+    omega = _sliced_spectrum(arrays)
+    if omega is None:
+        omega = bidiagonal_singular_values(*bidiagonal(arrays))
     if arrays.pivot == "cart":
         omega[:, 0] = 0.0  # dqds returns the zero singular value exactly; state it
+    return omega
+
+
+def _bidiagonal_lowest(arrays: ChainArrays, count: int) -> Array:
+    """The ``count`` lowest frequencies of one fixed or cart chain: dqds stopped early, ``O(n count)``."""
+    size = arrays.masses.shape[1] + (arrays.cart_mass is not None)
+    if count > SLICED_MAX_SHARE * size:
+        return spectrum(arrays)[0, :count]
+    omega = lowest_singular_values(*(a[0] for a in bidiagonal(arrays)), count=count)
+    if arrays.pivot == "cart":
+        omega[0] = 0.0
     return omega
 
 
@@ -217,7 +282,7 @@ def _bidiagonal_modes(chain: Chain, count: int) -> Modes:
     """
     arrays = ChainArrays.from_chain(chain)
     rigid = chain.pivot == "cart"
-    omega = spectrum(arrays)[0, :count]
+    omega = _bidiagonal_lowest(arrays, count)
     elastic = omega[int(rigid) :]
     links = _link_vectors(arrays, elastic)
     theta = elastic * links / (chain.lengths * np.sqrt(link_springs(arrays)[0]))[:, None]
@@ -245,43 +310,45 @@ def _hinged_modes(chain: Chain, count: int) -> Modes:
 
 
 def _lanczos_pays(chain: Chain, count: int) -> bool:
-    return chain.n >= LANCZOS_MIN_LINKS and count <= LANCZOS_MAX_MODES
+    return chain.pivot == "tilt" and chain.n >= LANCZOS_MIN_LINKS and count <= LANCZOS_MAX_MODES
 
 
 def _lanczos(chain: Chain, count: int, vectors: bool) -> Modes:
-    """The ``count`` lowest modes as the largest eigenvalues ``1 / omega^2`` of the flexibility.
+    """The ``count`` lowest modes of a tilt chain as the largest eigenvalues ``1 / omega^2`` of its flexibility.
 
     See :func:`pendpaper.positions.flexibility`.  ARPACK (restarted Lanczos) takes
     over in the rare case the unrestarted Lanczos of :mod:`pendpaper.lanczos` has
     not converged in its step budget.
     """
-    rigid = chain.pivot == "cart"
-    elastic = count - rigid
     operator = flexibility(chain)
     try:
-        mu, z = largest_eigenpairs(operator.apply, chain.n, elastic, vectors=vectors)
+        mu, z = largest_eigenpairs(operator.apply, chain.n, count, vectors=vectors)
     except NoConvergence:
         def apply(x: Array) -> Array:
             return operator.apply(x.reshape(chain.n, -1))
 
         found = scipy.sparse.linalg.eigsh(
             scipy.sparse.linalg.LinearOperator((chain.n, chain.n), matvec=apply, matmat=apply, dtype=np.float64),
-            k=elastic, which="LA", tol=0, v0=np.ones(chain.n), return_eigenvectors=vectors)
+            k=count, which="LA", tol=0, v0=np.ones(chain.n), return_eigenvectors=vectors)
         mu, z = found if vectors else (found, None)
         order = np.argsort(mu)[::-1]
         mu, z = mu[order], None if z is None else z[:, order]
-    omega = _with_rigid(chain, 1.0 / np.sqrt(mu))
+    omega = 1.0 / np.sqrt(mu)
     if z is None:
         return Modes(omega, np.empty((chain.ndof, 0)))
-    return Modes(omega, _paper_shapes(chain, operator.angles(z) / mu, rigid))
+    return Modes(omega, _paper_shapes(chain, operator.angles(z) / mu, rigid=False))
 
 
 def _structured(chain: Chain, count: int, vectors: bool) -> Modes:
     if _lanczos_pays(chain, count):
         return _lanczos(chain, count, vectors)
+    if chain.pivot != "tilt":
+        if vectors:
+            return _bidiagonal_modes(chain, count)
+        return Modes(_bidiagonal_lowest(ChainArrays.from_chain(chain), count), np.empty((chain.ndof, 0)))
     if not vectors:
         return Modes(spectrum(ChainArrays.from_chain(chain))[0, :count], np.empty((chain.ndof, 0)))
-    return _hinged_modes(chain, count) if chain.pivot == "tilt" else _bidiagonal_modes(chain, count)
+    return _hinged_modes(chain, count)
 
 
 def natural_frequencies(chain: Chain, k: int | None = None, method: str = "auto") -> Array:
