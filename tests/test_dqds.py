@@ -105,7 +105,7 @@ def random_chain(pivot, n, seed, spread):
 
 
 @pytest.mark.parametrize("pivot", ["fixed", "cart"])
-@pytest.mark.parametrize(("n", "spread"), [(SLICED_MIN_LINKS, 0.0), (777, 0.1), (1500, 0.0), (1000, 2.3)])
+@pytest.mark.parametrize(("n", "spread"), [(SLICED_MIN_LINKS, 0.0), (SLICED_MIN_LINKS + 177, 0.1), (1500, 0.0), (1000, 2.3)])
 def test_sliced_spectrum_agrees_with_dqds_throughout(pivot, n, spread):
     """Uniform or mildly graded chains are sliced; a wide random spread is left to dqds alone."""
     chain = pp.Chain.uniform(n, pivot) if spread == 0 else random_chain(pivot, n, n, spread)
@@ -126,9 +126,10 @@ def test_sliced_spectrum_agrees_with_dqds_throughout(pivot, n, spread):
 
 @pytest.mark.parametrize("pivot", ["fixed", "cart"])
 def test_sliced_spectrum_against_mpmath_on_both_sides_of_the_cut(pivot):
-    chain = pp.Chain.uniform(600, pivot)
+    chain = pp.Chain.uniform(SLICED_MIN_LINKS, pivot)
     arrays = ChainArrays.from_chain(chain)
     assert _sliced_spectrum(arrays) is not None
+    assert _sliced_spectrum(ChainArrays.from_chain(pp.Chain.uniform(SLICED_MIN_LINKS - 1, pivot))) is None
     omega = pp.natural_frequencies(chain)
     gram_d, gram_e = (a[0] for a in link_gram(arrays))
     cut = np.sqrt(SLICE * np.max(gram_d + np.abs(np.r_[gram_e, 0]) + np.abs(np.r_[0, gram_e])))

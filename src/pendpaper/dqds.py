@@ -193,21 +193,22 @@ def lowest_singular_values(diagonal: ArrayLike, superdiagonal: ArrayLike, count:
                            below: float = np.inf) -> Array:
     """The smallest singular values of an upper bidiagonal matrix, ascending, to high relative accuracy.
 
+    The eigenvalues of ``B^T B`` by :func:`lowest_eigenvalues`, whose ``count`` and
+    ``below`` (here a singular value) these are, in ``O(N k)`` for the ``k``
+    returned.  The matrix is first scaled by a power of two so that squaring its
+    entries neither overflows nor loses them (singular values down to about
+    ``1e-300`` of the largest).
+
     Parameters
     ----------
     diagonal : array_like, shape (N,)
     superdiagonal : array_like, shape (N - 1,)
     count : int, optional
-        Return the ``count`` smallest (``1 <= count <= N``).
     below : float, optional
-        Return only those below ``below`` (``> 0``).
 
     Returns
     -------
     ndarray
-        ``O(N k)`` for the ``k`` returned; the matrix is scaled by a power of two
-        so that squaring its entries neither overflows nor loses them (singular
-        values down to about ``1e-300`` of the largest).
     """
     d, f = np.abs(np.asarray(diagonal, dtype=np.float64)), np.abs(np.asarray(superdiagonal, dtype=np.float64))
     # like dlasq1: the largest entry to about sqrt(eps / tiny), so the squares span the whole exponent range

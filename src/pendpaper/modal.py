@@ -68,7 +68,7 @@ LANCZOS_MIN_LINKS = 1500
 LANCZOS_MAX_MODES = 32
 SLICE = 2.0**-7
 """The full spectrum of a long fixed or cart chain is cut at this fraction of the Gershgorin bound of ``C C^T``."""
-SLICED_MIN_LINKS = 400
+SLICED_MIN_LINKS = 800
 """From this length on, one chain's full spectrum is sliced, if at most ``SLICED_MAX_SHARE`` of it lies below."""
 SLICED_MAX_SHARE = 0.2
 _DENSE_HINGED_LINKS = 32  # up to this a tilt chain's pentadiagonal is solved as a (tiny) dense matrix
