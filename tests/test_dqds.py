@@ -105,7 +105,8 @@ def random_chain(pivot, n, seed, spread):
 
 
 @pytest.mark.parametrize("pivot", ["fixed", "cart"])
-@pytest.mark.parametrize(("n", "spread"), [(SLICED_MIN_LINKS, 0.0), (SLICED_MIN_LINKS + 177, 0.1), (1500, 0.0), (1000, 2.3)])
+@pytest.mark.parametrize(("n", "spread"),
+                         [(SLICED_MIN_LINKS, 0.0), (SLICED_MIN_LINKS + 177, 0.1), (1500, 0.0), (1000, 2.3)])
 def test_sliced_spectrum_agrees_with_dqds_throughout(pivot, n, spread):
     """Uniform or mildly graded chains are sliced; a wide random spread is left to dqds alone."""
     chain = pp.Chain.uniform(n, pivot) if spread == 0 else random_chain(pivot, n, n, spread)
