@@ -371,6 +371,13 @@ def natural_frequencies(chain: Chain, k: int | None = None, method: str = "auto"
     ndarray, shape (k,) or (ndof,)
         For the cart pivot the first entry is the rigid-body mode, exactly 0.
 
+    Notes
+    -----
+    The ``k`` lowest of a fixed or cart chain (``k`` up to a fifth of the modes)
+    come from dqds stopped early, the full spectrum from dqds run to the end (or,
+    for one chain of at least ``SLICED_MIN_LINKS`` links, cut in two and computed
+    on two threads): the two agree to rounding, not to the bit.
+
     Examples
     --------
     >>> import pendpaper as pp
