@@ -156,3 +156,23 @@ def test_the_k_lowest_take_a_number_of_steps_independent_of_n(monkeypatch, n):
     omega = pp.natural_frequencies(pp.Chain.uniform(n, "fixed"), k=5)
     assert np.all(np.diff(omega) > 0)
     assert 5 <= len(steps) <= 60
+
+
+def test_a_zero_coupling_splits_the_array_and_still_stops_early(monkeypatch):
+    """Two decoupled blocks, the array reversed (its last q the larger): the smallest come from the lower block."""
+    d = np.r_[np.full(200, 1e-3), np.linspace(5.0, 9.0, 200)]
+    f = np.r_[np.full(199, 1e-3), 0.0, np.full(199, 1.0)]
+    steps = []
+    real = pendpaper.dqds.DLASQ3
+
+    def counted(*args):
+        steps.append(1)
+        real(*args)
+
+    monkeypatch.setattr(pendpaper.dqds, "DLASQ3", counted)
+    full = lowest_singular_values(d, f)
+    all_steps = len(steps)
+    np.testing.assert_allclose(full, bidiagonal_singular_values(d[None], f[None])[0], rtol=1e-13)
+    steps.clear()
+    np.testing.assert_array_equal(lowest_singular_values(d, f, count=3), full[:3])
+    assert len(steps) < all_steps / 10

@@ -49,7 +49,6 @@ class _Dqds:
         size = q.size
         if _CBIAS * q[0] < q[-1]:
             q, e = q[::-1], e[::-1]
-        self.size = size
         self.z = z = np.zeros(4 * size + 4)
         z[0 : 4 * size : 4] = z[1 : 4 * size : 4] = q
         z[2 : 4 * size - 4 : 4] = z[3 : 4 * size - 4 : 4] = e  # e_N = 0
@@ -90,10 +89,10 @@ class _Dqds:
         self.reals[:4] = -max(0.0, qmin - 2 * np.sqrt(qmin) * np.sqrt(emax)), sigma, 0.0, qmax
         return i0
 
-    def split(self, i0: int, n0: int) -> tuple[int, NDArray[np.intp]]:
+    def split(self, i0: int, n0: int) -> int:
         """``dlasq2``'s search for negligible ``e`` in ``i0 .. n0 - 3``; mark each with ``-sigma``.
 
-        Returns the new top of the block and the (1-based) indices of the marked ``e``.
+        Returns the new top of the block: the blocks above wait, their ``sigma`` in the mark.
         """
         z, sigma = self.z, self.reals[1]
         k = np.arange(i0, n0 - 2)
@@ -114,7 +113,7 @@ class _Dqds:
         z[4 * n0 - 2], z[4 * n0 - 1] = emin, oldemin
         self.reals[3] = qmax
         self.ints[0] = top + 1
-        return top + 1, k[hit]
+        return top + 1
 
 
 def lowest_eigenvalues(q: ArrayLike, e: ArrayLike, count: int | None = None, below: float = np.inf) -> Array:
@@ -154,17 +153,15 @@ def lowest_eigenvalues(q: ArrayLike, e: ArrayLike, count: int | None = None, bel
     run = _Dqds(q, e)
     found = np.empty(size)
     deflated = 0
-    # (last row, sigma) of each block split off above the current one: its eigenvalues all exceed its sigma
-    pending: list[tuple[int, float]] = [(int(j) + 1, 0.0) for j in np.flatnonzero(e == 0)]
-    certain = np.inf  # every eigenvalue below this is among the deflated ones
+    # Each block runs until it is finished or its sigma, below all its eigenvalues left, reaches `stop`: then
+    # every eigenvalue of it below `stop` is found.  Once `wanted` found ones lie below the current sigma, `stop`
+    # falls to the largest of those, and this block and the ones split off above it need only run up to it.
+    stop = below
     n0 = size
     while n0 >= 1:
-        sigma = 0.0 if n0 == size else -run.z[4 * n0 - 2]
-        if pending and pending[-1][0] == n0:
-            pending.pop()
-        i0 = run.start_block(n0, sigma)
+        i0 = run.start_block(n0, sigma=0.0 if n0 == size else -run.z[4 * n0 - 2])
         for _ in range(100 * (n0 - i0 + 1)):
-            if i0 > n0 or run.reals[1] >= below:
+            if i0 > n0 or run.reals[1] >= stop:
                 break
             DLASQ3(*run.args)
             top = int(run.ints[1])
@@ -172,21 +169,19 @@ def lowest_eigenvalues(q: ArrayLike, e: ArrayLike, count: int | None = None, bel
                 found[deflated : deflated + n0 - top] = run.z[4 * top : 4 * n0 : 4]
                 deflated += n0 - top
                 n0 = top
-                floor = min([run.reals[1]] + [s for _, s in pending])
-                if count is not None and np.count_nonzero(found[:deflated] < floor) >= wanted:
-                    certain, n0 = floor, 0
-                    break
+                known = found[:deflated][found[:deflated] < run.reals[1]] if count is not None else found[:0]
+                if known.size >= wanted:
+                    stop = min(stop, np.partition(known, wanted - 1)[wanted - 1])
             run.ints[2] = pp = 1 - run.ints[2]
             if pp == 0 and n0 - i0 >= 3 and (
                 run.z[4 * n0 - 1] <= _TOL2 * run.reals[3] or run.z[4 * n0 - 2] <= _TOL2 * run.reals[1]
             ):
-                i0, marked = run.split(i0, n0)
-                pending.extend((int(j), float(run.reals[1])) for j in marked)
+                i0 = run.split(i0, n0)
         else:
             raise ArithmeticError(f"dqds did not converge in {100 * (n0 - i0 + 1)} steps on rows {i0}..{n0}")
         n0 = min(n0, i0 - 1)
     values = np.sort(found[:deflated])
-    return values[values < min(below, certain)][:wanted]
+    return values[values < below][:wanted]
 
 
 def lowest_singular_values(diagonal: ArrayLike, superdiagonal: ArrayLike, count: int | None = None,
