@@ -66,7 +66,7 @@ METHODS = ("auto", "structured", "dense")
 LANCZOS_MIN_LINKS = 1500
 """Tilt chains at least this long get their ``k <= LANCZOS_MAX_MODES`` lowest modes by Lanczos."""
 LANCZOS_MAX_MODES = 32
-SLICE = 2.0**-7
+SLICE = 2.0**-10
 """The full spectrum of a long fixed or cart chain is cut at this fraction of the Gershgorin bound of ``C C^T``."""
 SLICED_MIN_LINKS = 800
 """From this length on, one chain's full spectrum is sliced, if at most ``SLICED_MAX_SHARE`` of it lies below."""
@@ -209,11 +209,15 @@ def spectrum(arrays: ChainArrays) -> Array:
     (LAPACK ``dlasq1``), to high relative accuracy.  For one long chain (at least
     ``SLICED_MIN_LINKS``) the spectrum is cut at ``SLICE`` times the Gershgorin
     bound ``G`` of the tridiagonal ``C C^T``, and the two sides are computed at
-    once on two cores: above the cut by LAPACK's ``dsterf`` on ``C C^T``, whose
-    error is of order ``eps G`` and so at most ``eps / SLICE`` (``3e-14``) relative
+    once on two threads: above the cut by LAPACK's ``dsterf`` on ``C C^T``, whose
+    error is of order ``eps G`` and so at most ``eps / SLICE`` (``2e-13``) relative
     to each ``omega^2`` there; below it, the ``omega`` by dqds stopped at the cut
-    (:mod:`pendpaper.dqds`).  That is faster than dqds alone when few modes lie below
-    the cut (at most ``SLICED_MAX_SHARE`` of them; else dqds takes them all).
+    (:mod:`pendpaper.dqds`).  The cut is low, so that the dqds side ends well
+    before ``dsterf`` even when the second core is shared (OpenBLAS keeps its
+    threads spinning for a while after a multithreaded call); the whole then takes
+    about as long as ``dsterf`` alone, against 1.2 times that for dqds on every
+    mode.  When more than ``SLICED_MAX_SHARE`` of the modes lie below the cut,
+    dqds takes them all.
     Tilt chains: the pentadiagonal ``M^{-1/2} K M^{-1/2}`` by LAPACK's banded
     eigensolver, accurate relative to the highest frequency.
 
