@@ -129,18 +129,19 @@ def main(argv: list[str] | None = None) -> int:
     print("   'dsterf' is that LAPACK call alone, 'dlasq1' dqds on every mode alone (the fixed chain's C C^T for")
     print("   tilt, a yardstick); 'below cut' the share of modes dqds takes; 'to dlasq1' the largest relative")
     print("   difference from dqds on every mode, 'to dense' from the dense solver (its own error)")
-    print("   '/ dsterf': the structured time over dsterf's alone, the floor for one chain's full spectrum")
-    head = f"{'pivot':6} {'dense':>6} {'(values)':>8} {'structured':>10} {'dsterf':>7} {'/ dsterf':>8}"
+    print("   '/ floor': the structured time over that of the LAPACK call on its critical path alone (dsterf;")
+    print("   dsbevd for tilt)")
+    head = f"{'pivot':6} {'dense':>6} {'(values)':>8} {'structured':>10} {'dsterf':>7} {'/ floor':>8}"
     head += f" {'LAPACK alone':>15}"
     print(head + f" {'speed-up':>9} {'(values)':>8} {'below cut':>9} {'to dlasq1':>9} {'to dense':>8}")
     for pivot in PIVOTS:
         r = full_spectrum_row(pivot, args.n, args.dense_repeats)
         lapack_col = f"{r['lapack']:.4f} {r['routine']}"
         own = "" if np.isnan(r["own"]) else f"{r['own']:.1e}"
+        floor = r["structured"] / (r["lapack"] if pivot == "tilt" else r["dsterf"])
         print(f"{r['pivot']:6} {r['vectors']:6.2f} {r['values']:8.2f} {r['structured']:10.4f} {r['dsterf']:7.4f} "
-              f"{r['structured'] / r['dsterf']:8.2f} {lapack_col:>15} {r['vectors'] / r['structured']:8.1f}x "
-              f"{r['values'] / r['structured']:7.1f}x "
-              f"{r['below']:>9} {own:>9} {r['diff']:8.1e}")
+              f"{floor:8.2f} {lapack_col:>15} {r['vectors'] / r['structured']:8.1f}x "
+              f"{r['values'] / r['structured']:7.1f}x {r['below']:>9} {own:>9} {r['diff']:8.1e}")
 
     print(f"\n2. The {args.k} lowest non-zero frequencies, n = {args.long} links, unit length and mass")
     print("   error: against pendpaper.reference.long_chain_reference (tilt: no regular limit; at 2000 links against")
