@@ -142,9 +142,9 @@ def test_sliced_spectrum_against_mpmath_on_both_sides_of_the_cut(pivot):
     assert max(err) < EPS / SLICE, err
 
 
-@pytest.mark.parametrize("n", [10**4, 10**5])
-def test_the_k_lowest_take_a_number_of_steps_independent_of_n(monkeypatch, n):
-    """Each dqds step is one O(n) sweep; the five lowest need a few dozen of them at any length."""
+@pytest.fixture
+def dqds_steps(monkeypatch):
+    """A list that grows by one at every dqds step (LAPACK ``dlasq3`` call)."""
     steps = []
     real = pendpaper.dqds.DLASQ3
 
@@ -153,26 +153,24 @@ def test_the_k_lowest_take_a_number_of_steps_independent_of_n(monkeypatch, n):
         real(*args)
 
     monkeypatch.setattr(pendpaper.dqds, "DLASQ3", counted)
+    return steps
+
+
+@pytest.mark.parametrize("n", [10**4, 10**5])
+def test_the_k_lowest_take_a_number_of_steps_independent_of_n(dqds_steps, n):
+    """Each dqds step is one O(n) sweep; the five lowest need a few dozen of them at any length."""
     omega = pp.natural_frequencies(pp.Chain.uniform(n, "fixed"), k=5)
     assert np.all(np.diff(omega) > 0)
-    assert 5 <= len(steps) <= 60
+    assert 5 <= len(dqds_steps) <= 60
 
 
-def test_a_zero_coupling_splits_the_array_and_still_stops_early(monkeypatch):
+def test_a_zero_coupling_splits_the_array_and_still_stops_early(dqds_steps):
     """Two decoupled blocks, the array reversed (its last q the larger): the smallest come from the lower block."""
     d = np.r_[np.full(200, 1e-3), np.linspace(5.0, 9.0, 200)]
     f = np.r_[np.full(199, 1e-3), 0.0, np.full(199, 1.0)]
-    steps = []
-    real = pendpaper.dqds.DLASQ3
-
-    def counted(*args):
-        steps.append(1)
-        real(*args)
-
-    monkeypatch.setattr(pendpaper.dqds, "DLASQ3", counted)
     full = lowest_singular_values(d, f)
-    all_steps = len(steps)
+    all_steps = len(dqds_steps)
     np.testing.assert_allclose(full, bidiagonal_singular_values(d[None], f[None])[0], rtol=1e-13)
-    steps.clear()
+    dqds_steps.clear()
     np.testing.assert_array_equal(lowest_singular_values(d, f, count=3), full[:3])
-    assert len(steps) < all_steps / 10
+    assert len(dqds_steps) < all_steps / 10
