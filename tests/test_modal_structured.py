@@ -87,6 +87,27 @@ def test_structured_agrees_with_the_dense_eigenproblem(pivot, n, seed):
     assert_modes_match_dense(chain, md, pp.modes(chain, k=k, method="dense"))
 
 
+@settings(max_examples=40, deadline=None)
+@given(pivot=st.sampled_from(["fixed", "cart"]), n=st.integers(5, 500), seed=st.integers(0, 2**32 - 1),
+       share=st.floats(0.01, 0.2))
+def test_few_lowest_by_dqds_stopped_early_match_the_full_spectrum(pivot, n, seed, share):
+    """``k`` up to a fifth of the modes: dqds stopped early, against dqds run to the end and the dense solver.
+
+    Against the dense solver only within its own rounding, ``eps``-sized relative to the largest ``omega^2``: it
+    loses the relative accuracy of the lowest modes of long chains.
+    """
+    chain = random_chain(pivot, n, seed)
+    k = max(1, int(share * chain.ndof))
+    lowest = pp.natural_frequencies(chain, k=k)
+    full = pp.natural_frequencies(chain)
+    np.testing.assert_allclose(lowest, full[:k], rtol=8 * chain.ndof * np.finfo(float).eps, atol=0)
+    dense = pp.natural_frequencies(chain, k=k, method="dense")
+    assert np.abs(lowest**2 - dense**2).max() <= 1e-11 * full.max() ** 2  # within the dense solver's rounding
+    md = pp.modes(chain, k=k)
+    np.testing.assert_array_equal(md.frequencies, lowest)
+    assert relative_residual(chain, md).max() < 1e-12
+
+
 @pytest.mark.parametrize("pivot", PIVOTS)
 @pytest.mark.parametrize("n", [100, 300, 500])
 def test_longer_chains_every_mode(pivot, n):
