@@ -9,8 +9,8 @@ import pendpaper as pp
 import pendpaper.dqds
 from pendpaper._lapack import bidiagonal_singular_values, tridiagonal_count_below, tridiagonal_eigenvalues
 from pendpaper.dqds import lowest_eigenvalues, lowest_singular_values
-from pendpaper.modal import SLICE, SLICED_MIN_LINKS, _sliced_spectrum, spectrum
-from pendpaper.positions import ChainArrays, bidiagonal, link_gram
+from pendpaper.modal import LANCZOS_MIN_LINKS, SLICE, SLICED_MIN_LINKS, _hinged_eigenvalues, _sliced_spectrum, spectrum
+from pendpaper.positions import ChainArrays, bidiagonal, hinged_band, link_gram
 from pendpaper.reference import reference_frequencies
 
 EPS = np.finfo(float).eps
@@ -140,6 +140,23 @@ def test_sliced_spectrum_against_mpmath_on_both_sides_of_the_cut(pivot):
     ref = reference_frequencies(chain, picks, digits=25)
     err = [float(abs(omega[i] - r) / r) for i, r in zip(picks, ref, strict=True)]
     assert max(err) < EPS / SLICE, err
+
+
+def test_long_tilt_chain_lowest_modes_from_lanczos_beside_the_banded_solver():
+    """Each mode from the solver with the smaller error bound: at most eps omega_max / omega_1 relative to omega^2."""
+    chain = pp.Chain.uniform(LANCZOS_MIN_LINKS, "tilt")
+    arrays = ChainArrays.from_chain(chain)
+    assert _sliced_spectrum(ChainArrays.from_chain(pp.Chain.uniform(LANCZOS_MIN_LINKS - 1, "tilt"))) is None
+    omega = spectrum(arrays)[0]
+    banded = np.sqrt(_hinged_eigenvalues(hinged_band(arrays)))[0]
+    np.testing.assert_array_equal(omega, pp.natural_frequencies(chain))
+    np.testing.assert_array_equal(omega[32:], banded[32:])  # above the Lanczos modes, the banded values
+    picks = [0, 1, 2, 31, 32, chain.n - 1]
+    ref = [float(r) for r in reference_frequencies(chain, picks, digits=25)]
+    err = np.array([abs(omega[i] - r) / r for i, r in zip(picks, ref, strict=True)])
+    banded_err = np.array([abs(banded[i] - r) / r for i, r in zip(picks, ref, strict=True)])
+    assert err.max() < EPS * omega[-1] / omega[0]
+    assert err[0] < banded_err[0] / 100  # the lowest mode, where the banded solver is weakest
 
 
 @pytest.fixture

@@ -111,3 +111,30 @@ def tridiagonal_count_below(diagonal: Array, offdiagonal: Array, value: float) -
     _DLARRC(ctypes.c_char_p(b"T"), i, r, r + 8, d.ctypes.data, e.ctypes.data, r + 16, i + c, i + 2 * c, i + 3 * c,
             i + 4 * c)
     return int(ints[2])
+
+
+_DSBEVD = _lapack_function("dsbevd", 14)  # (jobz, uplo, n, kd, ab, ldab, w, z, ldz, work, lwork, iwork, liwork, info)
+
+
+def banded_eigenvalues(band: Array) -> Array:
+    """Eigenvalues, ascending, of a symmetric band matrix in lower band storage (``dsbevd``).
+
+    Accurate relative to the largest, like :func:`tridiagonal_eigenvalues`, and
+    outside the GIL.
+
+    Parameters
+    ----------
+    band : ndarray, shape (bands + 1, N)
+        ``band[q, i]`` is the entry ``(i + q, i)`` (SciPy's ``lower=True`` form).
+    """
+    rows, size = band.shape
+    ab = np.asfortranarray(band, dtype=np.float64).copy(order="F")
+    w, z = np.empty(size), np.zeros(1)
+    work, iwork = np.empty(max(2 * size, 1)), np.zeros(1, dtype=np.intc)
+    ints = np.array([size, rows - 1, rows, 1, work.size, 1, 0], dtype=np.intc)  # n kd ldab ldz lwork liwork info
+    i, c = ints.ctypes.data, ints.itemsize
+    _DSBEVD(ctypes.c_char_p(b"N"), ctypes.c_char_p(b"L"), i, i + c, ab.ctypes.data, i + 2 * c, w.ctypes.data,
+            z.ctypes.data, i + 3 * c, work.ctypes.data, i + 4 * c, iwork.ctypes.data, i + 5 * c, i + 6 * c)
+    if ints[6]:
+        raise ArithmeticError(f"LAPACK dsbevd failed (info={ints[6]})")
+    return w

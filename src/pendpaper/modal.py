@@ -21,7 +21,8 @@ the lowest modes of a long chain lose digits to rounding.  ``method="auto"`` (or
 * tilt chains: the symmetric pentadiagonal ``M^{-1/2} K M^{-1/2}``, by LAPACK's
   banded eigensolver, accurate relative to the highest frequency; and the
   ``k <= LANCZOS_MAX_MODES`` lowest modes of a chain of at least
-  ``LANCZOS_MIN_LINKS`` links by Lanczos (``pendpaper.lanczos``) on the inverse
+  ``LANCZOS_MIN_LINKS`` links (alone, or to correct the banded solver's lowest
+  in a full spectrum) by Lanczos (``pendpaper.lanczos``) on the inverse
   problem, the flexibility ``K^{-1} M`` (:func:`pendpaper.positions.flexibility`),
   applied in ``O(n)``.  The lowest modes are its largest eigenvalues, so they come
   out with relative error about ``eps (omega_k / omega_1)^2``, in ``O(n k)`` time
@@ -44,6 +45,7 @@ import scipy.sparse.linalg
 from numpy.typing import NDArray
 
 from ._lapack import (
+    banded_eigenvalues,
     bidiagonal_singular_values,
     tridiagonal_count_below,
     tridiagonal_eigenvalues,
@@ -177,17 +179,36 @@ def _hinged_eigenvalues(band: Array) -> Array:
             i = np.arange(n - q)
             dense[:, i + q, i] = dense[:, i, i + q] = band[:, q, : n - q]
         return np.linalg.eigvalsh(dense)
-    return np.array([scipy.linalg.eigvals_banded(b, lower=True) for b in band]).reshape(p, n)
+    return np.array([banded_eigenvalues(b) for b in band]).reshape(p, n)
+
+
+def _sliced_hinged(arrays: ChainArrays) -> Array:
+    """Every frequency of one long tilt chain: the banded solver beside Lanczos for the lowest; see :func:`spectrum`."""
+    assert arrays.stiffness is not None
+    n = arrays.masses.shape[1]
+    chain = Chain.tilt(arrays.masses[0], arrays.lengths[0], stiffness=arrays.stiffness[0], g=float(arrays.g[0]))
+    with ThreadPoolExecutor(max_workers=1) as pool:  # dsbevd releases the GIL; Lanczos is NumPy on short vectors
+        lowest = pool.submit(_lanczos, chain, min(LANCZOS_MAX_MODES, n), False)
+        lam = banded_eigenvalues(hinged_band(arrays)[0])
+        low = lowest.result().frequencies ** 2
+    # each mode from the solver with the smaller error: Lanczos eps lam / lam_1, banded eps lam_max / lam
+    taken = int(np.count_nonzero(low < np.sqrt(lam[-1] * low[0])))
+    if np.any(np.abs(low[:taken] - lam[:taken]) > 64 * n * np.finfo(np.float64).eps * lam[-1]):
+        raise ArithmeticError("Lanczos and the banded solver disagree on the lowest modes of the tilt chain")
+    lam[:taken] = low[:taken]
+    return np.sqrt(np.clip(lam, 0.0, None))[None]  # positive definite; clip rounding only
 
 
 def _sliced_spectrum(arrays: ChainArrays) -> Array | None:
-    """Every frequency of one long fixed or cart chain, in two slices computed side by side; see :func:`spectrum`.
+    """Every frequency of one long chain, in two slices computed side by side; see :func:`spectrum`.
 
     ``None`` when the chain is short, or too much of its spectrum lies below the cut.
     """
     p, n = arrays.masses.shape
     if p != 1 or n < SLICED_MIN_LINKS:
         return None
+    if arrays.pivot == "tilt":
+        return _sliced_hinged(arrays) if n >= LANCZOS_MIN_LINKS else None
     gram_d, gram_e = (a[0] for a in link_gram(arrays))
     radius = np.abs(np.concatenate(([0.0], gram_e))) + np.abs(np.concatenate((gram_e, [0.0])))
     cut = SLICE * float(np.max(gram_d + radius))
@@ -219,7 +240,12 @@ def spectrum(arrays: ChainArrays) -> Array:
     mode.  When more than ``SLICED_MAX_SHARE`` of the modes lie below the cut,
     dqds takes them all.
     Tilt chains: the pentadiagonal ``M^{-1/2} K M^{-1/2}`` by LAPACK's banded
-    eigensolver, accurate relative to the highest frequency.
+    eigensolver ``dsbevd``, accurate relative to the highest frequency; for one
+    chain of at least ``LANCZOS_MIN_LINKS`` links, beside it on a second thread,
+    the ``LANCZOS_MAX_MODES`` lowest by Lanczos, which replace the banded values
+    wherever their error bound ``eps omega^2 / omega_1^2`` is the smaller of the
+    two (below ``omega^2 = omega_1 omega_max``): at 3000 links the lowest mode's
+    error falls from about ``2e-10`` to rounding.
 
     Parameters
     ----------
@@ -231,10 +257,10 @@ def spectrum(arrays: ChainArrays) -> Array:
     ndarray, shape (p, ndof)
         For the cart, column 0 is the rigid-body mode, exactly 0.
     """
-    if arrays.pivot == "tilt":
-        return np.sqrt(np.clip(_hinged_eigenvalues(hinged_band(arrays)), 0.0, None))  # positive definite
     omega = _sliced_spectrum(arrays)
-    if omega is None:
+    if omega is None and arrays.pivot == "tilt":
+        omega = np.sqrt(np.clip(_hinged_eigenvalues(hinged_band(arrays)), 0.0, None))  # positive definite
+    elif omega is None:
         omega = bidiagonal_singular_values(*bidiagonal(arrays))
     if arrays.pivot == "cart":
         omega[:, 0] = 0.0  # dqds returns the zero singular value exactly; state it
@@ -299,8 +325,8 @@ def _hinged_modes(chain: Chain, count: int) -> Modes:
     A few modes by bisection and inverse iteration (``dsbevx``), many by divide and
     conquer on them all (``dsbevd``); both form the ``n x n`` reduction to tridiagonal.
     The eigenvectors ``z = M^{1/2} u`` are orthonormal, so the angles
-    ``theta_j = (u_j - u_{j-1}) / l_j`` are M-orthonormal; like the frequencies they
-    are accurate relative to the highest mode (``eps omega_max^2 / gap``).
+    ``theta_j = (u_j - u_{j-1}) / l_j`` are M-orthonormal and accurate relative to the
+    highest mode (``eps omega_max^2 / gap``).  The frequencies are :func:`spectrum`'s.
     """
     arrays = ChainArrays.from_chain(chain)
     band = hinged_band(arrays)[0]
