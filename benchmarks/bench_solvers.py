@@ -35,7 +35,7 @@ import scipy.linalg.lapack as lapack
 
 import pendpaper as pp
 from pendpaper._lapack import bidiagonal_singular_values, tridiagonal_count_below, tridiagonal_eigenvalues
-from pendpaper.modal import SLICE
+from pendpaper.modal import spectrum_cut
 from pendpaper.positions import ChainArrays, bidiagonal, hinged_band, link_gram
 from pendpaper.reference import hanging_chain_limit, long_chain_reference, reference_frequencies
 
@@ -72,7 +72,7 @@ def full_spectrum_row(pivot: str, n: int, dense_repeats: int) -> dict[str, Any]:
         d, e = bidiagonal(arrays)
         routine, (t_lapack, dqds) = "dlasq1", best_time(lambda: bidiagonal_singular_values(d, e), 7)
         own = np.max(np.abs(omega[elastic] - dqds[0][elastic]) / dqds[0][elastic])
-        cut = SLICE * np.max(gram_d + np.abs(np.r_[gram_e, 0.0]) + np.abs(np.r_[0.0, gram_e]))
+        cut = spectrum_cut(gram_d, gram_e)
         below = f"{tridiagonal_count_below(gram_d, gram_e, cut) / n:.0%}"
     diff = np.max(np.abs(omega[elastic] - dense[elastic]) / omega[elastic])
     return {"pivot": pivot, "vectors": t_vectors, "values": t_values, "structured": t_struct, "routine": routine,

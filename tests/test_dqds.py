@@ -9,7 +9,15 @@ import pendpaper as pp
 import pendpaper.dqds
 from pendpaper._lapack import bidiagonal_singular_values, tridiagonal_count_below, tridiagonal_eigenvalues
 from pendpaper.dqds import lowest_eigenvalues, lowest_singular_values
-from pendpaper.modal import LANCZOS_MIN_LINKS, SLICE, SLICED_MIN_LINKS, _hinged_eigenvalues, _sliced_spectrum, spectrum
+from pendpaper.modal import (
+    LANCZOS_MIN_LINKS,
+    SLICE,
+    SLICED_MIN_LINKS,
+    _hinged_eigenvalues,
+    _sliced_spectrum,
+    spectrum,
+    spectrum_cut,
+)
 from pendpaper.positions import ChainArrays, bidiagonal, hinged_band, link_gram
 from pendpaper.reference import reference_frequencies
 
@@ -122,7 +130,7 @@ def test_sliced_spectrum_agrees_with_dqds_throughout(pivot, n, spread):
     assert rel.max() < max(EPS / SLICE, 4 * n * EPS)
     if sliced is not None:
         gram_d, gram_e = (a[0] for a in link_gram(arrays))
-        assert 0 < np.count_nonzero(omega[rigid:] ** 2 < SLICE * (gram_d + 2 * np.abs(np.r_[gram_e, 0])).max())
+        assert 0 < np.count_nonzero(omega[rigid:] ** 2 < spectrum_cut(gram_d, gram_e))
 
 
 @pytest.mark.parametrize("pivot", ["fixed", "cart"])
@@ -133,7 +141,7 @@ def test_sliced_spectrum_against_mpmath_on_both_sides_of_the_cut(pivot):
     assert _sliced_spectrum(ChainArrays.from_chain(pp.Chain.uniform(SLICED_MIN_LINKS - 1, pivot))) is None
     omega = pp.natural_frequencies(chain)
     gram_d, gram_e = (a[0] for a in link_gram(arrays))
-    cut = np.sqrt(SLICE * np.max(gram_d + np.abs(np.r_[gram_e, 0]) + np.abs(np.r_[0, gram_e])))
+    cut = np.sqrt(spectrum_cut(gram_d, gram_e))
     first_above = int(np.searchsorted(omega, cut))
     rigid = int(pivot == "cart")
     picks = [rigid, rigid + 1, first_above - 1, first_above, first_above + 1, chain.ndof - 1]

@@ -182,6 +182,16 @@ def _hinged_eigenvalues(band: Array) -> Array:
     return np.array([banded_eigenvalues(b) for b in band]).reshape(p, n)
 
 
+def spectrum_cut(diagonal: Array, offdiagonal: Array) -> float:
+    """The ``omega^2`` at which :func:`spectrum` cuts a long fixed or cart chain's spectrum.
+
+    ``SLICE`` times the Gershgorin bound of the tridiagonal ``C C^T``
+    (:func:`pendpaper.positions.link_gram`), given by its diagonal and off-diagonal.
+    """
+    radius = np.abs(np.concatenate(([0.0], offdiagonal))) + np.abs(np.concatenate((offdiagonal, [0.0])))
+    return SLICE * float(np.max(diagonal + radius))
+
+
 def _sliced_hinged(arrays: ChainArrays) -> Array:
     """Every frequency of one long tilt chain: the banded solver beside Lanczos for the lowest; see :func:`spectrum`."""
     assert arrays.stiffness is not None
@@ -210,8 +220,7 @@ def _sliced_spectrum(arrays: ChainArrays) -> Array | None:
     if arrays.pivot == "tilt":
         return _sliced_hinged(arrays) if n >= LANCZOS_MIN_LINKS else None
     gram_d, gram_e = (a[0] for a in link_gram(arrays))
-    radius = np.abs(np.concatenate(([0.0], gram_e))) + np.abs(np.concatenate((gram_e, [0.0])))
-    cut = SLICE * float(np.max(gram_d + radius))
+    cut = spectrum_cut(gram_d, gram_e)
     if tridiagonal_count_below(gram_d, gram_e, cut) > SLICED_MAX_SHARE * n:
         return None
     d, e = (a[0] for a in bidiagonal(arrays))
