@@ -1,5 +1,6 @@
 # pendpaper: `make book` builds the HTML book, `make test` runs every test.
-# Both set up (idempotently) a virtual environment in .venv from requirements.txt.
+# Both set up (idempotently) a virtual environment in .venv from requirements.txt; only `make test` needs
+# Chromium (the browser test), which tools/setup-system.sh installs from Debian when run as root.
 SHELL := /bin/bash
 PYTHON ?= python3
 VENV := .venv
@@ -9,16 +10,17 @@ export PATH := $(CURDIR)/$(BIN):$(PATH)
 export MPLBACKEND := Agg
 export PYDEVD_DISABLE_FILE_VALIDATION := 1
 
-.PHONY: setup book test lint figures benchmark clean
+.PHONY: setup book test fuzz lint notebooks figures benchmark clean
 
 setup: $(STAMP)
 
-$(STAMP): requirements.txt pyproject.toml tools/setup-system.sh
-	bash tools/setup-system.sh
+# The project's environment, and its kernelspec "pendpaper" (the same interpreter nbval uses) for `make notebooks`.
+$(STAMP): requirements.txt pyproject.toml
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
 	test -x $(BIN)/uv || $(BIN)/python -m pip install --quiet --disable-pip-version-check "$$(grep '^uv==' requirements.txt)"
 	$(BIN)/uv pip install --quiet --python $(BIN)/python -r requirements.txt
 	$(BIN)/uv pip install --quiet --python $(BIN)/python --no-deps --no-build-isolation -e .
+	$(BIN)/python -m ipykernel install --sys-prefix --name pendpaper --display-name "Python (pendpaper)" >/dev/null
 	touch $(STAMP)
 
 book: setup
@@ -26,12 +28,24 @@ book: setup
 
 # Test files run in TEST_JOBS parallel workers, each file (notebook) whole on one worker; the browser test
 # builds the book strictly from the committed outputs (nbval re-executes the notebooks in the same run).
+# Property tests use hypothesis's derandomized "ci" profile (tests/profiles.py): the same examples every run.
 TEST_JOBS ?= 2
 test: setup
+	bash tools/setup-system.sh
 	$(BIN)/python -m pytest -n $(TEST_JOBS) --dist loadfile
+
+# Long randomized property runs: fresh examples, twenty times as many (hypothesis profile "fuzz").
+fuzz: setup
+	HYPOTHESIS_PROFILE=fuzz $(BIN)/python -m pytest tests -m "not browser" -n $(TEST_JOBS) --dist loadfile
 
 lint: setup
 	$(BIN)/ruff check src tests benchmarks tools book
+
+# Re-execute notebooks in place, in the canonical stored form (tools/canonical.py): on unchanged code this
+# changes no byte.  `make notebooks NOTEBOOKS=book/veering.ipynb` for some.
+NOTEBOOKS ?= $(wildcard book/*.ipynb)
+notebooks: setup
+	$(BIN)/jupyter nbconvert --config tools/nbconvert_config.py --to notebook --execute --inplace $(NOTEBOOKS)
 
 figures: setup
 	$(BIN)/python -m pendpaper figures --out figures-out

@@ -13,7 +13,9 @@ Run ``python benchmarks/bench_solvers.py`` (``make benchmark``).  Two tables:
    length and mass, each pivot in a fresh process: time, relative error against an
    mpmath reference (:func:`pendpaper.reference.long_chain_reference`), the
    error's O(1/N) law ``N (omega / omega_inf - 1) -> -1/4`` (fixed top), and peak
-   memory (``VmHWM``), also at a quarter of the length to show it grows linearly.
+   memory (``VmHWM``), also at a quarter of the length to show it grows linearly;
+3. the time of ``import pendpaper`` in a fresh interpreter (it loads numpy and scipy only; the test suite
+   checks which modules it loads, this the time it takes).
 
 Times are the best of a few runs (wall clock); the machine's other load shows in them.
 """
@@ -168,7 +170,20 @@ def main(argv: list[str] | None = None) -> int:
             law = " ".join(f"{float(args.long * (w / x - 1)):.3f}" for w, x in zip(omega[:3], limit, strict=False))
         print(f"{pivot:6} {r['time']:7.2f} {error:>14} {spread:>14} {law:>24} {r['rss']:12.0f} "
               f"{r['rss'] - r['rss_before']:7.0f} {quarter['rss'] - quarter['rss_before']:6.0f}")
+    seconds = import_time()
+    print(f"\n3. import pendpaper in a fresh interpreter: {seconds:.2f} s (best of {IMPORT_REPEATS})")
     return 0
+
+
+IMPORT_REPEATS = 5
+IMPORT_PROBE = "import time; t = time.perf_counter(); import pendpaper; print(time.perf_counter() - t)"
+
+
+def import_time() -> float:
+    """The best wall-clock time of ``import pendpaper`` over a few fresh interpreters, in seconds."""
+    runs = [subprocess.run([sys.executable, "-c", IMPORT_PROBE], capture_output=True, text=True, check=True)
+            for _ in range(IMPORT_REPEATS)]
+    return min(float(r.stdout) for r in runs)
 
 
 if __name__ == "__main__":

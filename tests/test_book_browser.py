@@ -252,7 +252,7 @@ def test_landing_page_shows_the_numbers_of_this_build(browser: BrowserContext, s
         text = " ".join(page.inner_text("article").split())
         eqno = page.inner_text("#equation-index-eq-41 .eqno").strip()
         eqref = page.inner_text('a.reference.internal[href="#equation-index-eq-41"]').strip()
-    stale = "book/index.ipynb's stored outputs are stale: re-execute it (python tools/execute.py book/index.ipynb)"
+    stale = "book/index.ipynb's stored outputs are stale: re-execute it (make notebooks NOTEBOOKS=book/index.ipynb)"
     assert f"Of the {len(results)} numbers the paper prints, the model reproduces {reproduced};" in text, stale
     assert f"{len(results) - reproduced} are discrepancies" in text, stale
     assert f"All {len(figures.FIGURES)} of the paper" in text, stale

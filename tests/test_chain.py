@@ -102,8 +102,8 @@ def test_variants():
 @pytest.mark.parametrize(
     ("call", "message"),
     [
-        (lambda c: c.with_link(0, mass=1.0), "k must be a link number 1..3, got 0"),
-        (lambda c: c.with_link(4, mass=1.0), "k must be a link number 1..3, got 4"),
+        (lambda c: c.with_link(0, mass=1.0), "k must be a link number in 1..3, got 0"),
+        (lambda c: c.with_link(4, mass=1.0), "k must be a link number in 1..3, got 4"),
         (lambda c: c.with_link(1, mass=-1.0), "mass must be > 0, got -1.0"),
         (lambda c: c.with_link(1, stiffness=1.0), "stiffness applies only to pivot='tilt'"),
         (lambda c: c.add_links(-1), "count must be an integer >= 0, got -1"),

@@ -12,6 +12,7 @@ import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
+from profiles import examples
 
 import pendpaper as pp
 from pendpaper import claims
@@ -123,7 +124,7 @@ carts = st.builds(
 )
 
 
-@settings(max_examples=40, deadline=None)
+@settings(max_examples=examples(40), deadline=None)
 @given(chains, st.integers(1, 8), st.floats(1.01, 100.0))
 def test_stiffening_any_hinge_never_lowers_a_frequency(chain, k, factor):
     k = min(k, chain.n)
@@ -132,7 +133,7 @@ def test_stiffening_any_hinge_never_lowers_a_frequency(chain, k, factor):
     assert np.all(w1 >= w0 - 1e-9 * w1.max())
 
 
-@settings(max_examples=40, deadline=None)
+@settings(max_examples=examples(40), deadline=None)
 @given(carts)
 def test_fixed_frequencies_interlace_the_cart_ones(chain):
     """The fixed chain is the cart chain with theta_0 = 0: cart_{k-1} <= fixed_k <= cart_k (non-zero modes)."""
@@ -142,14 +143,14 @@ def test_fixed_frequencies_interlace_the_cart_ones(chain):
     assert np.all(cart[:-1] <= fixed[1:] + tol)
 
 
-@settings(max_examples=40, deadline=None)
+@settings(max_examples=examples(40), deadline=None)
 @given(chains, st.integers(1, 3))
 def test_links_added_above_a_tilt_chain_raise_the_shifted_mode(chain, count):
     old, new = elastic(chain), elastic(chain.add_links(count, "above"))
     assert np.all(new[count:] >= old - 1e-9 * new.max())
 
 
-@settings(max_examples=30, deadline=None)
+@settings(max_examples=examples(30), deadline=None)
 @given(carts, st.integers(1, 8), st.floats(0.1, 3.0), st.floats(1.01, 10.0))
 def test_lengthening_a_link_on_a_cart_never_raises_a_frequency(chain, k, length, factor):
     k = min(k, chain.n)

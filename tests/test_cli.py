@@ -167,3 +167,86 @@ def test_figures_writes_all_fifty(tmp_path, capsys):
     assert sorted(p.name for p in tmp_path.iterdir()) == [f"fig{k:02d}.png" for k in range(1, 51)]
     assert all(p.stat().st_size > 1000 for p in tmp_path.iterdir())
     assert "wrote 50 figure(s)" in out
+
+
+# ---------------------------------------------------------------------------------------------- faults
+def one_error_line(err: str, command: str) -> str:
+    """The last line of stderr, checked to be argparse's ``pendpaper COMMAND: error: ...`` with no traceback."""
+    assert "Traceback" not in err
+    line = err.strip().splitlines()[-1]
+    assert line.startswith(f"pendpaper {command}: error: ")
+    return line
+
+
+@pytest.mark.parametrize("where", ["file/out", "file"])
+def test_figures_to_an_unwritable_out_exits_2_in_one_line(tmp_path, capsys, where):
+    (tmp_path / "file").write_text("a regular file")  # tests run as root: a file in the path is what cannot be written
+    code, out, err = run(capsys, "figures", "--out", str(tmp_path / where), "--only", "fig03", "--jobs", "1")
+    assert code == 2 and out == ""
+    line = one_error_line(err, "figures")
+    assert "--out" in line and where in line and err.count("\n") == 1
+
+
+def test_a_figure_that_cannot_be_written_exits_1_in_one_line(tmp_path, capsys, monkeypatch):
+    def refuse(key, out, fmt, dpi):
+        raise PermissionError(13, "Permission denied", str(out / f"{key}.{fmt}"))
+
+    monkeypatch.setattr(cli, "write_figure", refuse)
+    code, _, err = run(capsys, "figures", "--out", str(tmp_path), "--only", "fig03", "--jobs", "1")
+    assert code == 1 and "Permission denied" in one_error_line(err, "figures") and "fig03.png" in err
+
+
+@pytest.mark.parametrize(
+    ("argv", "words"),
+    [
+        (["--masses", "1e400", "--lengths", "1"], ["masses", "'1e400'"]),
+        (["--masses", "1", "--lengths", "1,nan"], ["lengths", "'1,nan'"]),
+        (["--masses", "1,,1", "--lengths", "1,1,1"], ["masses", "'1,,1'"]),
+        (["--masses", "1;1", "--lengths", "1,1"], ["masses", "'1;1'"]),
+        (["--masses", "", "--lengths", "1"], ["masses"]),
+        (["--masses", "[1, 1]", "--lengths", "1,1"], ["masses"]),
+        (["--pivot", "tilt", "--masses", "1", "--lengths", "1", "--stiffness=-inf"], ["stiffness", "'-inf'"]),
+        (["--masses", "1", "--lengths", "1", "--g", "1e400"], ["--g", "'1e400'"]),
+        (["--masses", "1", "--lengths", "1", "--cart-mass", "nan"], ["--cart-mass", "'nan'"]),
+        (["--masses", "1,1e-320", "--lengths", "1,1"], ["masses", "1e-320"]),
+        (["--masses", "1", "--lengths", "1e300,1e-300"], ["lengths"]),
+        (["--masses", "1", "--lengths", "1", "--cart-mass", "1e-310"], ["cart_mass", "1e-310"]),
+        (["--masses", "1", "--lengths", "1", "--digits", "1.5"], ["--digits"]),
+    ],
+)
+def test_freq_numbers_that_overflow_or_do_not_parse_exit_2_naming_them(capsys, argv, words):
+    code, out, err = run(capsys, "freq", *argv)
+    assert code == 2 and out == ""
+    line = one_error_line(err, "freq")
+    assert all(word in line for word in words), line
+
+
+@pytest.mark.parametrize("argv", [["figures", "--out", "x", "--dpi", "abc"], ["figures", "--out", "x", "--dpi", "inf"],
+                                  ["figures", "--out", "x", "--jobs", "1.5"], ["figures", "--out", "x", "--jobs", "0"],
+                                  ["check", "--figure", "twelve"], ["check", "--figure", "-1"]])
+def test_bad_option_values_are_usage_errors(capsys, argv):
+    code, out, err = run(capsys, *argv)
+    assert code == 2 and out == ""
+    assert f"argument {argv[-2]}: must be" in one_error_line(err, argv[0])
+
+
+def test_freq_prints_frequencies_beyond_the_fixed_point_range_in_scientific_notation(capsys):
+    code, out, _ = run(capsys, "freq", "--pivot", "fixed", "--masses", "1e308,1e308", "--lengths", "1e-300,1e-300",
+                       "--g", "1e300", "--modes")
+    assert code == 0
+    values = [float(line.split()[2]) for line in out.splitlines()[1:3]]
+    # sqrt(g / l) = 1e300 times the unit chain's, 2.397 and 5.787 rad/s at g = 9.81
+    assert values == pytest.approx([2.397e300 / 9.81**0.5, 5.787e300 / 9.81**0.5], rel=1e-3)
+    rows = [line.split() for line in out.splitlines() if line.strip().startswith("theta_")]
+    assert all("e" in cell for row in rows for cell in row[1:])  # 1 / sqrt(m l^2) = 1e146 rad: not 0.000
+
+
+def test_the_module_reports_faults_in_one_line_from_a_subprocess(tmp_path):
+    (tmp_path / "file").write_text("")
+    for argv, command in [(["freq", "--masses", "1e400", "--lengths", "1"], "freq"),
+                          (["freq", "--pivot", "fixed", "--masses", "1,1e-200,1", "--lengths", "1,1e-200,1"], "freq"),
+                          (["figures", "--out", str(tmp_path / "file" / "out"), "--only", "3"], "figures")]:
+        done = subprocess.run([sys.executable, "-m", "pendpaper", *argv], capture_output=True, text=True)
+        assert done.returncode == 2 and done.stdout == ""
+        assert done.stderr.count("\n") == 1
+        one_error_line(done.stderr, command)

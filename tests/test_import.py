@@ -1,22 +1,19 @@
-"""`import pendpaper` stays light: numpy and scipy only, well under a second."""
+"""`import pendpaper` stays light: numpy and scipy only (its time is in the benchmark, not here)."""
 
 import json
 import subprocess
 import sys
 
 PROBE = """
-import json, sys, time
-t = time.perf_counter()
+import json, sys
 import pendpaper
-elapsed = time.perf_counter() - t
-heavy = sorted(m for m in ("sympy", "matplotlib", "IPython", "myst_nb") if m in sys.modules)
-print(json.dumps({"elapsed": elapsed, "heavy": heavy, "all": pendpaper.__all__}))
+heavy = sorted(m for m in ("sympy", "matplotlib", "IPython", "myst_nb", "mpmath") if m in sys.modules)
+print(json.dumps({"heavy": heavy, "all": pendpaper.__all__}))
 """
 
 
-def test_import_loads_numpy_and_scipy_only_and_is_fast():
+def test_import_loads_numpy_and_scipy_only():
     out = subprocess.run([sys.executable, "-c", PROBE], capture_output=True, text=True, check=True)
     info = json.loads(out.stdout)
     assert info["heavy"] == []
-    assert info["elapsed"] < 1.0
     assert {"Chain", "natural_frequencies", "modes"} <= set(info["all"])

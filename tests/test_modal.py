@@ -4,6 +4,7 @@ import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
+from profiles import examples
 
 import pendpaper as pp
 
@@ -100,7 +101,7 @@ def chains(draw, pivots=PIVOTS, max_n=30):
     return pp.Chain.fixed(masses, lengths)
 
 
-@settings(max_examples=60, deadline=None)
+@settings(max_examples=examples(60), deadline=None)
 @given(chains(), st.floats(min_value=0.01, max_value=100.0))
 def test_frequencies_depend_on_mass_ratios_only(chain, scale):
     scaled = chain.replace(
@@ -111,19 +112,19 @@ def test_frequencies_depend_on_mass_ratios_only(chain, scale):
     assert_same_squares(elastic(scaled), elastic(chain))
 
 
-@settings(max_examples=60, deadline=None)
+@settings(max_examples=examples(60), deadline=None)
 @given(chains(pivots=("fixed", "cart")), st.floats(min_value=0.01, max_value=100.0))
 def test_scaling_lengths_by_s_scales_frequencies_by_inverse_sqrt_s(chain, s):
     assert_same_squares(elastic(chain.replace(lengths=chain.lengths * s)), elastic(chain) / np.sqrt(s))
 
 
-@settings(max_examples=60, deadline=None)
+@settings(max_examples=examples(60), deadline=None)
 @given(chains(pivots=("fixed", "cart")), st.floats(min_value=0.01, max_value=100.0))
 def test_frequencies_scale_with_sqrt_g(chain, factor):
     assert_same_squares(elastic(chain.replace(g=chain.g * factor)), elastic(chain) * np.sqrt(factor))
 
 
-@settings(max_examples=40, deadline=None)
+@settings(max_examples=examples(40), deadline=None)
 @given(chains(pivots=("cart",), max_n=12))
 def test_heavy_cart_tends_to_the_fixed_pivot(chain):
     fixed = elastic(chain.replace(pivot="fixed"))
@@ -132,14 +133,14 @@ def test_heavy_cart_tends_to_the_fixed_pivot(chain):
     assert gaps[1] < gaps[0] or gaps[0] < 1e-12
 
 
-@settings(max_examples=40, deadline=None)
+@settings(max_examples=examples(40), deadline=None)
 @given(chains(pivots=("tilt",)))
 def test_zero_hinge_stiffness_is_the_fixed_pivot(chain):
     free = chain.replace(stiffness=np.zeros(chain.n))
     assert_same_squares(elastic(free), elastic(chain.replace(pivot="fixed")))
 
 
-@settings(max_examples=40, deadline=None)
+@settings(max_examples=examples(40), deadline=None)
 @given(chains(pivots=("tilt",)), st.integers(min_value=0, max_value=29), positive)
 def test_adding_hinge_stiffness_never_lowers_a_frequency(chain, link, extra):
     k = min(link, chain.n - 1) + 1
@@ -148,7 +149,7 @@ def test_adding_hinge_stiffness_never_lowers_a_frequency(chain, link, extra):
     assert np.all(after**2 >= before**2 - backward_error(after))
 
 
-@settings(max_examples=60, deadline=None)
+@settings(max_examples=examples(60), deadline=None)
 @given(chains())
 def test_mass_matrix_spd_and_stiffness_psd(chain):
     m, k = chain.mass_matrix(), chain.stiffness_matrix()

@@ -5,6 +5,7 @@ import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
+from profiles import examples
 
 import pendpaper as pp
 import pendpaper.lanczos
@@ -67,7 +68,7 @@ def assert_modes_match_dense(chain, md, dense):
     assert np.all(diff[separated] < 1e-7)
 
 
-@settings(max_examples=60, deadline=None)
+@settings(max_examples=examples(60), deadline=None)
 @given(pivot=st.sampled_from(PIVOTS), n=st.integers(1, 40), seed=st.integers(0, 2**32 - 1))
 def test_structured_agrees_with_the_dense_eigenproblem(pivot, n, seed):
     chain = random_chain(pivot, n, seed)
@@ -87,7 +88,7 @@ def test_structured_agrees_with_the_dense_eigenproblem(pivot, n, seed):
     assert_modes_match_dense(chain, md, pp.modes(chain, k=k, method="dense"))
 
 
-@settings(max_examples=40, deadline=None)
+@settings(max_examples=examples(40), deadline=None)
 @given(pivot=st.sampled_from(["fixed", "cart"]), n=st.integers(5, 500), seed=st.integers(0, 2**32 - 1),
        share=st.floats(0.01, 0.2))
 def test_few_lowest_by_dqds_stopped_early_match_the_full_spectrum(pivot, n, seed, share):
@@ -313,7 +314,7 @@ def test_sweep_shapes_and_invariance():
         ("fixed", "cart_mass", None, [1.0], "cart_mass applies only to pivot='cart'"),
         ("fixed", "stiffness", 1, [1.0], "stiffness applies only to pivot='tilt'"),
         ("fixed", "mass", None, [1.0], "link is required"),
-        ("fixed", "mass", 9, [1.0], "k must be a link number 1..3, got 9"),
+        ("fixed", "mass", 9, [1.0], "k must be a link number in 1..3, got 9"),
         ("fixed", "colour", None, [1.0], "parameter must be one of"),
         ("fixed", "g", None, [[1.0]], "values must be one-dimensional"),
     ],

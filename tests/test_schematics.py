@@ -11,6 +11,7 @@ from hypothesis import strategies as st
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 from matplotlib.patches import Circle, Polygon
+from profiles import examples
 
 import pendpaper as pp
 from pendpaper.figures import FIGURES, schematics
@@ -151,7 +152,7 @@ def test_labels_do_not_overlap_each_other_or_the_bobs(figures, key):
                 assert np.hypot(*(nearest - centre)) > radius, f"{key}: label {text!r} covers {bob.get_gid()}"
 
 
-@settings(max_examples=25, deadline=None)
+@settings(max_examples=examples(25), deadline=None)
 @given(
     pivot=st.sampled_from(["fixed", "cart", "tilt"]),
     masses=st.lists(st.floats(0.1, 10), min_size=1, max_size=5),

@@ -5,6 +5,7 @@ import pytest
 import scipy.integrate
 from hypothesis import given, settings
 from hypothesis import strategies as st
+from profiles import examples
 from scipy.optimize import fsolve
 
 import pendpaper as pp
@@ -59,7 +60,7 @@ def test_tangent_stiffness_is_the_hessian_away_from_rest(pivot):
     np.testing.assert_allclose(sm.stiffness_matrix_at(c, q), k, rtol=0, atol=1e-6 * np.abs(k).max())
 
 
-@settings(max_examples=30, deadline=None)
+@settings(max_examples=examples(30), deadline=None)
 @given(pivot=st.sampled_from(PIVOTS), n=st.integers(1, 5), seed=st.integers(0, 10**6),
        alpha=st.floats(-0.5, 0.5))
 def test_forces_and_mass_matrix_are_those_of_the_energies(pivot, n, seed, alpha):
@@ -232,7 +233,7 @@ def test_backbone_on_a_chosen_link():
         (lambda c: sm.simulate(c, [0.1, 0.2], t_end=1.0), r"q0 must be 3 .*\[0\.1, 0\.2\]"),
         (lambda c: sm.simulate(c, [0, 0.1, np.nan], t_end=1.0), r"q0 must be 3 finite"),
         (lambda c: sm.simulate(c, [0, 0.1, 0.1], [1, 2], t_end=1.0), r"qdot0 must be 3"),
-        (lambda c: sm.simulate(c, [0, 0.1, 0.1], t_end=0.0), r"t_end must be a finite number > 0, got 0\.0"),
+        (lambda c: sm.simulate(c, [0, 0.1, 0.1], t_end=0.0), r"t_end must be > 0, got 0\.0"),
         (lambda c: sm.simulate(c, [0, 0.1, 0.1], t_end=1.0, samples=1), r"samples must be an integer >= 2, got 1"),
         (lambda c: sm.simulate(c, [0, 0.1, 0.1], t_end=1.0, method="Euler"), r"method must be one of .*'Euler'"),
         (lambda c: sm.simulate(c, [0, 0.1, 0.1], t_end=1.0, rtol=-1), r"rtol must be .* got -1"),
@@ -245,7 +246,7 @@ def test_backbone_on_a_chosen_link():
         (lambda c: sm.backbone(c, 3, [0.1]), r"mode must be an integer in 1\.\.2, got 3"),
         (lambda c: sm.backbone(c, 1, [0.1, 3.2]), r"amplitudes must be angles in \[0, pi\) rad, got \[0\.1, 3\.2\]"),
         (lambda c: sm.backbone(c, 1, [0.1], link=3), r"link must be an integer in 1\.\.2, got 3"),
-        (lambda c: sm.excite_modes(c, -0.1), r"amplitude must be a finite number > 0, got -0\.1"),
+        (lambda c: sm.excite_modes(c, -0.1), r"amplitude must be > 0, got -0\.1"),
         (lambda c: sm.excite_modes(c, 0.1, [1, 4]), r"mode must be an integer in 1\.\.2, got 4"),
         (lambda c: sm.simple_pendulum_ratio(-1.0), r"amplitude must be angles in \[0, pi\) rad, got -1\.0"),
     ],

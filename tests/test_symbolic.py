@@ -11,6 +11,7 @@ import pytest
 import sympy as sp
 from hypothesis import given, settings
 from hypothesis import strategies as st
+from profiles import examples
 
 import pendpaper as pp
 from pendpaper import symbolic as sym
@@ -46,7 +47,7 @@ def chain_for(pivot: str, masses, lengths, g, extra):
 positive = st.floats(0.1, 10, allow_nan=False)
 
 
-@settings(max_examples=30, deadline=None)
+@settings(max_examples=examples(30), deadline=None)
 @given(pivot=st.sampled_from(PIVOTS), n=st.integers(1, 5), data=st.data())
 def test_symbolic_matrices_equal_the_numeric_core(pivot, n, data):
     masses, lengths = (data.draw(st.lists(positive, min_size=n, max_size=n)) for _ in range(2))

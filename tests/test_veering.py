@@ -113,7 +113,7 @@ def test_link_mode_of_a_stiff_link_is_the_two_body_oscillator():
     assert shape[2] == 0 and shape[0] == pytest.approx(-shape[1], rel=1e-3)
     w1, shape1 = link_mode(c, 1)  # the top link of a fixed pivot has a single free end
     assert w1 == pytest.approx(np.sqrt(k1 + k2)) and np.count_nonzero(shape1) == 1
-    with pytest.raises(ValueError, match=r"link must be a link number 1\.\.3, got 4"):
+    with pytest.raises(ValueError, match=r"link must be a link number in 1\.\.3, got 4"):
         link_mode(c, 4)
 
 

@@ -99,13 +99,18 @@ def tridiagonal_count_below(diagonal: Array, offdiagonal: Array, value: float) -
     """How many eigenvalues of a symmetric tridiagonal matrix lie below ``value`` (Sturm count, ``dlarrc``).
 
     Exact for the matrix as stored, up to rounding of the order of ``eps * ||T||``
-    at ``value``: ``O(N)``.
+    at ``value``: ``O(N)``.  The matrix is first scaled by a power of two (exactly) to
+    entries of at most 1, so that LAPACK's pivot threshold ``tiny * max(1, e^2)``
+    cannot overflow.
     """
     size = diagonal.size
-    d = np.array(diagonal, dtype=np.float64)
+    top = max(float(np.max(np.abs(diagonal), initial=0.0)), float(np.max(np.abs(offdiagonal), initial=0.0)))
+    exponent = int(np.frexp(top)[1])
+    d = np.ldexp(np.asarray(diagonal, dtype=np.float64), -exponent)
     e = np.zeros(max(size, 1))
-    e[: size - 1] = offdiagonal
-    scalars = np.array([value, value, np.finfo(np.float64).tiny * max(1.0, float(np.max(e**2)))])
+    e[: size - 1] = np.ldexp(offdiagonal, -exponent)
+    scaled = float(np.ldexp(value, -exponent))
+    scalars = np.array([scaled, scaled, np.finfo(np.float64).tiny * max(1.0, float(np.max(e**2)))])
     ints = np.array([size, 0, 0, 0, 0], dtype=np.intc)  # n eigcnt lcnt rcnt info
     i, r, c = ints.ctypes.data, scalars.ctypes.data, ints.itemsize
     _DLARRC(ctypes.c_char_p(b"T"), i, r, r + 8, d.ctypes.data, e.ctypes.data, r + 16, i + c, i + 2 * c, i + 3 * c,

@@ -16,58 +16,18 @@ Every parameter is checked on construction; a bad one raises a
 
 from __future__ import annotations
 
-import numbers
 from dataclasses import dataclass
 from typing import Literal
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from ._validation import integer, positive, positive_array
+
 Pivot = Literal["fixed", "cart", "tilt"]
 PIVOTS: tuple[str, ...] = ("fixed", "cart", "tilt")
 STANDARD_GRAVITY = 9.81
 """The paper's value of g in m/s^2 (Sect. 7)."""
-
-
-def _positive_scalar(name: str, value: object, *, allow_zero: bool = False) -> float:
-    if isinstance(value, bool) or not isinstance(value, numbers.Real):
-        raise ValueError(f"{name} must be a real number, got {value!r}")
-    x = float(value)
-    if not np.isfinite(x):
-        raise ValueError(f"{name} must be finite, got {value!r}")
-    if x < 0 or (x == 0 and not allow_zero):
-        bound = ">= 0" if allow_zero else "> 0"
-        raise ValueError(f"{name} must be {bound}, got {value!r}")
-    return x
-
-
-def _real_array(name: str, value: object) -> NDArray[np.float64]:
-    if isinstance(value, (str, bytes)):
-        raise ValueError(f"{name} must be a sequence of real numbers, got {value!r}")
-    try:
-        arr = np.asarray(value)
-    except (ValueError, TypeError) as exc:  # ragged input
-        raise ValueError(f"{name} must be a sequence of real numbers, got {value!r}") from exc
-    if arr.dtype == bool or not (np.issubdtype(arr.dtype, np.integer) or np.issubdtype(arr.dtype, np.floating)):
-        raise ValueError(f"{name} must be a sequence of real numbers, got {value!r}")
-    if arr.ndim != 1:
-        raise ValueError(f"{name} must be one-dimensional (one value per link), got shape {arr.shape}: {value!r}")
-    arr = arr.astype(np.float64)
-    bad = ~np.isfinite(arr)
-    if bad.any():
-        i = int(np.flatnonzero(bad)[0])
-        raise ValueError(f"{name} must be finite, got {float(arr[i])!r} at index {i} of {value!r}")
-    return arr
-
-
-def _positive_array(name: str, value: object, *, allow_zero: bool = False) -> NDArray[np.float64]:
-    arr = _real_array(name, value)
-    bad = arr < 0 if allow_zero else arr <= 0
-    if bad.any():
-        i = int(np.flatnonzero(bad)[0])
-        bound = ">= 0" if allow_zero else "> 0"
-        raise ValueError(f"{name} must be {bound}, got {float(arr[i])!r} at index {i} of {value!r}")
-    return arr
 
 
 def _readonly(arr: NDArray[np.float64]) -> NDArray[np.float64]:
@@ -117,8 +77,8 @@ class Chain:
     def __post_init__(self) -> None:
         if self.pivot not in PIVOTS:
             raise ValueError(f"pivot must be one of {PIVOTS}, got {self.pivot!r}")
-        masses = _positive_array("masses", self.masses)
-        lengths = _positive_array("lengths", self.lengths)
+        masses = positive_array("masses", self.masses)
+        lengths = positive_array("lengths", self.lengths)
         if masses.size == 0:
             raise ValueError(f"masses must hold at least one link, got {self.masses!r}")
         if lengths.size != masses.size:
@@ -126,12 +86,12 @@ class Chain:
                 f"lengths must have one value per mass: masses has {masses.size}, "
                 f"lengths has {lengths.size} ({self.lengths!r})"
             )
-        g = _positive_scalar("g", self.g)
+        g = positive("g", self.g)
         cart_mass = self.cart_mass
         if self.pivot == "cart":
             if cart_mass is None:
                 raise ValueError("cart_mass is required for pivot='cart', got None")
-            cart_mass = _positive_scalar("cart_mass", cart_mass)
+            cart_mass = positive("cart_mass", cart_mass)
         elif cart_mass is not None:
             raise ValueError(f"cart_mass applies only to pivot='cart', got {cart_mass!r} for pivot={self.pivot!r}")
         stiffness = self.stiffness
@@ -139,9 +99,9 @@ class Chain:
             if stiffness is None:
                 raise ValueError("stiffness is required for pivot='tilt', got None")
             if np.ndim(stiffness) == 0 and not isinstance(stiffness, (str, bytes)):
-                stiffness = np.full(masses.size, _positive_scalar("stiffness", stiffness, allow_zero=True))
+                stiffness = np.full(masses.size, positive("stiffness", stiffness, allow_zero=True))
             else:
-                stiffness = _positive_array("stiffness", stiffness, allow_zero=True)
+                stiffness = positive_array("stiffness", stiffness, allow_zero=True)
                 if stiffness.size != masses.size:
                     raise ValueError(
                         f"stiffness must be a scalar or have one value per link: masses has "
@@ -198,11 +158,10 @@ class Chain:
             The pivot. ``cart_mass`` is used only for ``"cart"`` and ``stiffness``
             only for ``"tilt"``.
         """
-        if isinstance(n, bool) or not isinstance(n, numbers.Integral) or n < 1:
-            raise ValueError(f"n must be an integer >= 1, got {n!r}")
-        mass = _positive_scalar("mass", mass)
-        length = _positive_scalar("length", length)
-        masses, lengths = np.full(int(n), mass), np.full(int(n), length)
+        n = integer("n", n, low=1)
+        mass = positive("mass", mass)
+        length = positive("length", length)
+        masses, lengths = np.full(n, mass), np.full(n, length)
         if pivot == "cart":
             return cls.cart(masses, lengths, cart_mass, g=g)
         if pivot == "tilt":
@@ -283,8 +242,7 @@ class Chain:
         stiffness: float | None = None,
     ) -> Chain:
         """A copy with link ``k`` (1-based, top = 1, as in the paper) changed."""
-        if isinstance(k, bool) or not isinstance(k, numbers.Integral) or not 1 <= k <= self.n:
-            raise ValueError(f"k must be a link number 1..{self.n}, got {k!r}")
+        k = integer("k", k, low=1, high=self.n, what="a link number")
         changes: dict[str, object] = {}
         for field_name, arg, value, current in (
             ("masses", "mass", mass, self.masses),
@@ -296,7 +254,7 @@ class Chain:
             if current is None:
                 raise ValueError(f"stiffness applies only to pivot='tilt', got {value!r} for pivot={self.pivot!r}")
             arr = np.array(current, dtype=float)
-            arr[k - 1] = _positive_scalar(arg, value, allow_zero=arg == "stiffness")
+            arr[k - 1] = positive(arg, value, allow_zero=arg == "stiffness")
             changes[field_name] = arr
         return self.replace(**changes)
 
@@ -307,16 +265,15 @@ class Chain:
         Links added above go between the pivot and the old top link; the old links
         keep their parameters.  New hinges (tilt pivot) get ``stiffness``.
         """
-        if isinstance(count, bool) or not isinstance(count, numbers.Integral) or count < 0:
-            raise ValueError(f"count must be an integer >= 0, got {count!r}")
+        count = integer("count", count, low=0)
         if where not in ("below", "above"):
             raise ValueError(f"where must be 'below' or 'above', got {where!r}")
-        mass = _positive_scalar("mass", mass)
-        length = _positive_scalar("length", length)
+        mass = positive("mass", mass)
+        length = positive("length", length)
         new_m, new_l = np.full(count, mass), np.full(count, length)
         parts = [(self.masses, new_m), (self.lengths, new_l)]
         if self.stiffness is not None:
-            parts.append((self.stiffness, np.full(count, _positive_scalar("stiffness", stiffness, allow_zero=True))))
+            parts.append((self.stiffness, np.full(count, positive("stiffness", stiffness, allow_zero=True))))
         joined = [np.concatenate((old, new) if where == "below" else (new, old)) for old, new in parts]
         changes: dict[str, object] = {"masses": joined[0], "lengths": joined[1]}
         if self.stiffness is not None:

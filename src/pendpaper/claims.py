@@ -294,7 +294,7 @@ def _adding(where: str) -> Callable[[Chain], Witness | None]:
 CART_TOP_FACTOR = 100.0
 """How many times m_1 is raised for the translating top-mass claim.
 
-The bottom mode's dip moves to larger m_1 as n grows (about 47 kg for n = 25), so
+The bottom mode's dip moves to larger m_1 as n grows (Chapter 7 locates it), so
 the paper's 1 -> 10 kg window would cut the claimed rise off."""
 
 

@@ -17,12 +17,13 @@ import logging
 import re
 import sys
 import time
-from collections.abc import Iterable, Sequence
+from collections.abc import Callable, Iterable, Sequence
 from pathlib import Path
 
 import numpy as np
 
 from . import __version__
+from ._validation import finite, integer, positive
 from .chain import PIVOTS, STANDARD_GRAVITY, Chain
 from .modal import modes, natural_frequencies
 
@@ -80,7 +81,10 @@ def run_figures(args: argparse.Namespace) -> int:
     logging.getLogger("fontTools.ttLib.tables._h_e_a_d").setLevel(logging.ERROR)
     keys = figure_ids(args.only)
     out = Path(args.out)
-    out.mkdir(parents=True, exist_ok=True)
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise ValueError(f"--out {args.out!r} is not a directory that can be created: {exc.strerror}") from None
     tasks = [(key, out, args.format, args.dpi) for key in keys]
     start = time.perf_counter()
     width = len(str(len(tasks)))
@@ -116,12 +120,14 @@ def run_check(args: argparse.Namespace) -> int:
 
 # ---------------------------------------------------------------------------------------------- freq
 def parse_numbers(name: str, text: str) -> list[float]:
-    """``"1,1.5"`` -> ``[1.0, 1.5]``; a :class:`ValueError` naming ``name`` for anything else."""
+    """``"1,1.5"`` -> ``[1.0, 1.5]``; a :class:`ValueError` naming ``name`` for anything else.
+
+    Each number must be finite as a double: ``1e400`` (which overflows to ``inf``) and ``nan`` are refused.
+    """
     try:
-        values = [float(item) for item in text.split(",")]
+        return [finite(name, float(item)) for item in text.split(",")]
     except ValueError:
-        raise ValueError(f"{name} must be comma-separated numbers such as 1,1, got {text!r}") from None
-    return values
+        raise ValueError(f"{name} must be comma-separated finite numbers such as 1,1, got {text!r}") from None
 
 
 def chain_from_args(args: argparse.Namespace) -> Chain:
@@ -141,6 +147,17 @@ def coordinate_names(chain: Chain) -> list[str]:
     return ["theta_0"] * (chain.pivot == "cart") + [f"theta_{k}" for k in range(1, chain.n + 1)]
 
 
+def format_numbers(values: np.ndarray, digits: int) -> list[str]:
+    """``values`` with ``digits`` decimals, or in scientific notation when the largest is 1e12 or more or rounds to 0.
+
+    The choice is made once for all of them, so that a column of numbers stays comparable.
+    """
+    largest = float(np.max(np.abs(values), initial=0.0))
+    if largest >= 1e12 or 0 < largest < 0.5 * 10.0**-digits:
+        return [f"{v:.{digits}e}" for v in values]
+    return [f"{v:.{digits}f}" for v in np.round(values, digits) + 0.0]
+
+
 def format_frequencies(chain: Chain, digits: int, with_modes: bool) -> str:
     """The text ``pendpaper freq`` prints: one line per mode, then the mode shapes if asked."""
     rigid = chain.pivot == "cart"
@@ -149,15 +166,16 @@ def format_frequencies(chain: Chain, digits: int, with_modes: bool) -> str:
     else:
         omega, shapes = natural_frequencies(chain), None
     lines = [f"{chain.pivot} pivot, n = {chain.n}: natural frequencies (rad/s)"]
-    for j, w in enumerate(omega):
+    for j, w in enumerate(format_numbers(omega, digits)):
         note = "  (rigid-body translation of the cart)" if rigid and j == 0 else ""
-        lines.append(f"  mode {j + (not rigid):>3d}  {w:.{digits}f}{note}")
+        lines.append(f"  mode {j + (not rigid):>3d}  {w}{note}")
     if shapes is not None:
         lines.append("mode shapes (columns; M-orthonormal, paper coordinates)")
         header = "".join(f"{f'mode {j + (not rigid)}':>{digits + 9}}" for j in range(shapes.shape[1]))
         lines.append(f"  {'':<8}{header}")
-        for name, row in zip(coordinate_names(chain), shapes, strict=True):
-            lines.append(f"  {name:<8}" + "".join(f"{v:>{digits + 9}.{digits}f}" for v in np.round(row, digits) + 0.0))
+        cells = np.reshape(format_numbers(shapes.ravel(), digits), shapes.shape)
+        for name, row in zip(coordinate_names(chain), cells, strict=True):
+            lines.append(f"  {name:<8}" + "".join(f"{v:>{digits + 9}}" for v in row))
     return "\n".join(lines)
 
 
@@ -168,18 +186,20 @@ def run_freq(args: argparse.Namespace) -> int:
 
 
 # ---------------------------------------------------------------------------------------------- parser
-def _positive_int(text: str) -> int:
-    value = int(text)
-    if value < 1:
-        raise argparse.ArgumentTypeError(f"must be an integer >= 1, got {text!r}")
-    return value
+def _argument_type(convert: Callable[[str], object], requirement: str) -> Callable[[str], object]:
+    """An argparse ``type``: ``convert(text)``, or the usage error ``must be {requirement}, got 'text'``."""
+    def parse(text: str) -> object:
+        try:
+            return convert(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"must be {requirement}, got {text!r}") from None
+
+    return parse
 
 
-def _positive_float(text: str) -> float:
-    value = float(text)
-    if not np.isfinite(value) or value <= 0:
-        raise argparse.ArgumentTypeError(f"must be a finite number > 0, got {text!r}")
-    return value
+_positive_int = _argument_type(lambda text: integer("value", int(text), low=1), "an integer >= 1")
+_positive_float = _argument_type(lambda text: positive("value", float(text)), "a finite number > 0")
+_finite_float = _argument_type(lambda text: finite("value", float(text)), "a finite number")
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -215,10 +235,10 @@ def build_parser() -> argparse.ArgumentParser:
     frq.add_argument("--pivot", choices=PIVOTS, default="cart", help="pivot type (default: cart)")
     frq.add_argument("--masses", required=True, help="bob masses m_1,...,m_n in kg, top first, e.g. 1,1")
     frq.add_argument("--lengths", required=True, help="link lengths l_1,...,l_n in m, top first, e.g. 1,1")
-    frq.add_argument("--cart-mass", type=float, help="cart mass m_0 in kg (cart pivot; default 1)")
+    frq.add_argument("--cart-mass", type=_finite_float, help="cart mass m_0 in kg (cart pivot; default 1)")
     frq.add_argument("--stiffness", help="hinge stiffness k_r in N m/rad, one value or one per link "
                      "(tilt pivot; default 1)")
-    frq.add_argument("--g", type=float, default=STANDARD_GRAVITY, help="gravity in m/s^2 (default: 9.81)")
+    frq.add_argument("--g", type=_finite_float, default=STANDARD_GRAVITY, help="gravity in m/s^2 (default: 9.81)")
     frq.add_argument("--modes", action="store_true", help="also print the mode shapes")
     frq.add_argument("--digits", type=int, choices=range(0, 16), default=3, metavar="D",
                      help="decimals printed (default: 3)")
@@ -227,13 +247,18 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    """Run the command line; returns the exit code (2 for bad input, 1 for a failed check)."""
+    """Run the command line; returns the exit code (2 for bad input, 1 for a failed check or an unwritable file).
+
+    Every error is one line on stderr, ``pendpaper COMMAND: error: ...``, never a traceback.
+    """
     parser = build_parser()
     args = parser.parse_args(argv)
     try:
         return args.run(args)
-    except ValueError as exc:
+    except ValueError as exc:  # bad input, named in the message
         parser.exit(2, f"pendpaper {args.command}: error: {exc}\n")
+    except OSError as exc:  # e.g. a figure that cannot be written
+        parser.exit(1, f"pendpaper {args.command}: error: {exc}\n")
 
 
 if __name__ == "__main__":

@@ -21,7 +21,6 @@ frequencies with an error of order ``1 / N``; :func:`convergence` measures it.
 
 from __future__ import annotations
 
-import numbers
 from collections.abc import Sequence
 from typing import NamedTuple
 
@@ -30,14 +29,9 @@ from numpy.typing import ArrayLike, NDArray
 from scipy.optimize import brentq
 from scipy.special import j0, j1, jn_zeros
 
-from .chain import STANDARD_GRAVITY, Chain, _positive_scalar
+from ._validation import integer, positive
+from .chain import STANDARD_GRAVITY, Chain
 from .modal import natural_frequencies
-
-
-def _count(name: str, value: object) -> int:
-    if isinstance(value, bool) or not isinstance(value, numbers.Integral) or value < 1:
-        raise ValueError(f"{name} must be an integer >= 1, got {value!r}")
-    return int(value)
 
 
 def hanging_chain_roots(k: int, cart_ratio: float | None = None) -> NDArray[np.float64]:
@@ -47,11 +41,11 @@ def hanging_chain_roots(k: int, cart_ratio: float | None = None) -> NDArray[np.f
     (cart mass over chain mass, > 0) and ``(mu z / 2) J0(z) + J1(z) = 0``, whose k-th
     root lies between ``j_{0,k}`` and ``j_{1,k}``.
     """
-    k = _count("k", k)
+    k = integer("k", k, low=1)
     zeros0 = jn_zeros(0, k)
     if cart_ratio is None:
         return zeros0
-    mu = _positive_scalar("cart_ratio", cart_ratio)
+    mu = positive("cart_ratio", cart_ratio)
     zeros1 = jn_zeros(1, k)
 
     def condition(z: float) -> float:
@@ -82,7 +76,7 @@ def hanging_chain_frequencies(
     >>> hanging_chain_frequencies(3, 1.0).round(4)
     array([ 3.7661,  8.6447, 13.5521])
     """
-    length, g = _positive_scalar("length", length), _positive_scalar("g", g)
+    length, g = positive("length", length), positive("g", g)
     return hanging_chain_roots(k, cart_ratio) / 2 * np.sqrt(g / length)
 
 
@@ -91,7 +85,7 @@ def hanging_chain_shape(height: ArrayLike, omega: float, g: float = STANDARD_GRA
     x = np.asarray(height, dtype=float)
     if np.any(x < 0) or not np.all(np.isfinite(x)):
         raise ValueError(f"height must be finite and >= 0 (measured up from the lower end), got {height!r}")
-    return j0(2 * _positive_scalar("omega", omega) * np.sqrt(x / _positive_scalar("g", g)))
+    return j0(2 * positive("omega", omega) * np.sqrt(x / positive("g", g)))
 
 
 def uniform_chain(
@@ -107,8 +101,8 @@ def uniform_chain(
 
     ``pivot`` is ``"fixed"`` or ``"cart"`` (then ``cart_mass`` in kg is required).
     """
-    n = _count("n", n)
-    length, mass = _positive_scalar("total_length", total_length), _positive_scalar("total_mass", total_mass)
+    n = integer("n", n, low=1)
+    length, mass = positive("total_length", total_length), positive("total_mass", total_mass)
     masses, lengths = np.full(n, mass / n), np.full(n, length / n)
     if pivot == "fixed":
         if cart_mass is not None:
@@ -178,11 +172,11 @@ def convergence(
         are not yet in the asymptotic regime (a mode needs many links per
         half-wave).  At least two distinct counts must reach it.
     """
-    k = _count("k", k)
-    ns = np.array([_count("counts", c) for c in counts], dtype=int)
+    k = integer("k", k, low=1)
+    ns = np.array([integer("counts", c, low=1) for c in counts], dtype=int)
     if ns.min() < k:
         raise ValueError(f"counts must each be >= k = {k}, got {list(counts)!r}")
-    fit = ns >= _count("fit_from", fit_from)
+    fit = ns >= integer("fit_from", fit_from, low=1)
     if np.unique(ns[fit]).size < 2:
         raise ValueError(f"counts must hold at least two different N >= fit_from = {fit_from}, got {list(counts)!r}")
     pivot = "fixed" if cart_mass is None else "cart"
@@ -192,7 +186,7 @@ def convergence(
                             k=k + skip)[skip:]
         for n in ns
     ])
-    ratio = None if cart_mass is None else _positive_scalar("cart_mass", cart_mass) / total_mass
+    ratio = None if cart_mass is None else positive("cart_mass", cart_mass) / total_mass
     limit = hanging_chain_frequencies(k, total_length, g, cart_ratio=ratio)
     errors = freqs / limit - 1
     slopes, intercepts = np.polyfit(np.log(ns[fit]), np.log(np.abs(errors[fit])), 1)

@@ -30,11 +30,18 @@ the lowest modes of a long chain lose digits to rounding.  ``method="auto"`` (or
 
 The five lowest frequencies of a million links take under a second (fixed, cart)
 or under two (tilt).
+
+Every method solves the chain in reduced units (:func:`pendpaper.positions.reduced`):
+masses, lengths and ``g`` scaled by powers of two (exactly) to the heaviest bob,
+the longest link and a ``g`` of about 10, the frequencies then scaled back by
+``sqrt(g / l)``.  So bobs of ``1e308`` kg, ``g = 1e308`` or links of ``1e-300`` m
+give the right frequencies; a chain whose mass, length or stiffness ratios, or
+whose frequencies in rad/s, lie beyond the double range is refused with a
+:class:`ValueError` naming the parameters -- never a NaN, an inf or a zero.
 """
 
 from __future__ import annotations
 
-import numbers
 from concurrent.futures import ThreadPoolExecutor
 from typing import NamedTuple
 
@@ -50,6 +57,7 @@ from ._lapack import (
     tridiagonal_count_below,
     tridiagonal_eigenvalues,
 )
+from ._validation import integer
 from .chain import Chain
 from .dqds import lowest_singular_values
 from .lanczos import NoConvergence, largest_eigenpairs
@@ -61,7 +69,9 @@ from .positions import (
     hinged_band,
     link_gram,
     link_springs,
+    reduced,
     relative_positions,
+    restored_frequencies,
 )
 
 METHODS = ("auto", "structured", "dense")
@@ -103,9 +113,7 @@ def _check(chain: Chain, k: int | None, method: str) -> int:
         raise ValueError(f"method must be one of {METHODS}, got {method!r}")
     if k is None:
         return chain.ndof
-    if isinstance(k, bool) or not isinstance(k, numbers.Integral) or not 1 <= k <= chain.ndof:
-        raise ValueError(f"k must be an integer in 1..{chain.ndof} (the chain's degrees of freedom), got {k!r}")
-    return int(k)
+    return integer("k", k, low=1, high=chain.ndof)
 
 
 # ---------------------------------------------------------------------------------------------- mode shapes
@@ -125,6 +133,7 @@ def _paper_shapes(chain: Chain, theta: Array, rigid: bool) -> Array:
     is M-orthogonal to the rigid translation) and the rigid mode is put first if
     ``rigid``.  Columns are M-normalized and signed (largest entry positive).
     """
+    theta = np.ldexp(theta, -np.frexp(np.abs(theta).max(axis=0))[1])  # exactly to O(1) first: no overflow in M
     if chain.pivot == "cart":
         assert chain.cart_mass is not None
         moving = chain.cart_mass + chain.total_mass
@@ -134,7 +143,11 @@ def _paper_shapes(chain: Chain, theta: Array, rigid: bool) -> Array:
             translation = np.zeros((chain.ndof, 1))
             translation[0] = 1.0
             theta = np.hstack((translation, theta))
-    shapes = theta / _mass_norms(chain, theta)
+    return _signed(theta / _mass_norms(chain, theta))
+
+
+def _signed(shapes: Array) -> Array:
+    """Each column signed so that its largest-magnitude entry is positive."""
     big = np.argmax(np.abs(shapes), axis=0)
     return shapes * np.sign(shapes[big, np.arange(shapes.shape[1])])
 
@@ -161,10 +174,15 @@ def _dense(chain: Chain, count: int, vectors: bool) -> Modes:
     lam, y = np.empty(0), np.empty((chain.n, 0))
     if elastic > 0:
         sel = (0, elastic - 1)
-        if vectors:
-            lam, y = scipy.linalg.eigh(k_red, m_red, subset_by_index=sel)
-        else:
-            lam = scipy.linalg.eigh(k_red, m_red, subset_by_index=sel, eigvals_only=True)
+        try:
+            if vectors:
+                lam, y = scipy.linalg.eigh(k_red, m_red, subset_by_index=sel)
+            else:
+                lam = scipy.linalg.eigh(k_red, m_red, subset_by_index=sel, eigvals_only=True)
+        except np.linalg.LinAlgError:  # M lost its positive definiteness to rounding
+            raise ValueError(f"method='dense' cannot solve this chain: in the link angles its mass matrix is not "
+                             f"positive definite in floating point (masses and lengths span too wide a range); "
+                             f"use method='auto': {chain!r}") from None
     omega = _with_rigid(chain, np.sqrt(np.clip(lam, 0.0, None)))  # K_red is positive definite; clip rounding only
     return Modes(omega, _paper_shapes(chain, y, rigid) if vectors else np.empty((chain.ndof, 0)))
 
@@ -196,7 +214,7 @@ def _sliced_hinged(arrays: ChainArrays) -> Array:
     """Every frequency of one long tilt chain: the banded solver beside Lanczos for the lowest; see :func:`spectrum`."""
     assert arrays.stiffness is not None
     n = arrays.masses.shape[1]
-    chain = Chain.tilt(arrays.masses[0], arrays.lengths[0], stiffness=arrays.stiffness[0], g=float(arrays.g[0]))
+    chain = arrays.chain()
     with ThreadPoolExecutor(max_workers=1) as pool:  # dsbevd releases the GIL; Lanczos is NumPy on short vectors
         lowest = pool.submit(_lanczos, chain, min(LANCZOS_MAX_MODES, n), False)
         lam = banded_eigenvalues(hinged_band(arrays)[0])
@@ -256,6 +274,10 @@ def spectrum(arrays: ChainArrays) -> Array:
     two (below ``omega^2 = omega_1 omega_max``): at 3000 links the lowest mode's
     error falls from about ``2e-10`` to rounding.
 
+    Each chain is solved in the reduced units of :func:`pendpaper.positions.reduced`
+    (powers of two: exact), so that masses, lengths or ``g`` near the ends of the
+    double range neither overflow nor underflow on the way.
+
     Parameters
     ----------
     arrays : ChainArrays
@@ -265,7 +287,20 @@ def spectrum(arrays: ChainArrays) -> Array:
     -------
     ndarray, shape (p, ndof)
         For the cart, column 0 is the rigid-body mode, exactly 0.
+
+    Raises
+    ------
+    ValueError
+        Naming the parameters, for a chain whose frequencies cannot be computed
+        within the double range (see :func:`pendpaper.positions.reduced` and
+        :func:`pendpaper.positions.restored_frequencies`).
     """
+    unit, units = reduced(arrays)
+    return restored_frequencies(arrays, units, _spectrum(unit))
+
+
+def _spectrum(arrays: ChainArrays) -> Array:
+    """:func:`spectrum` of chains already in reduced units (or in units that keep the arithmetic in range)."""
     omega = _sliced_spectrum(arrays)
     if omega is None and arrays.pivot == "tilt":
         omega = np.sqrt(np.clip(_hinged_eigenvalues(hinged_band(arrays)), 0.0, None))  # positive definite
@@ -280,7 +315,7 @@ def _bidiagonal_lowest(arrays: ChainArrays, count: int) -> Array:
     """The ``count`` lowest frequencies of one fixed or cart chain: dqds stopped early, ``O(n count)``."""
     size = arrays.masses.shape[1] + (arrays.cart_mass is not None)
     if count > SLICED_MAX_SHARE * size:
-        return spectrum(arrays)[0, :count]
+        return _spectrum(arrays)[0, :count]
     omega = lowest_singular_values(*(a[0] for a in bidiagonal(arrays)), count=count)
     if arrays.pivot == "cart":
         omega[0] = 0.0
@@ -339,13 +374,14 @@ def _hinged_modes(chain: Chain, count: int) -> Modes:
     """
     arrays = ChainArrays.from_chain(chain)
     band = hinged_band(arrays)[0]
+    band = np.ldexp(band, -np.frexp(np.abs(band).max())[1])  # exactly: LAPACK's own rescaling of dsbevx fails far out
     if count <= _INVERSE_ITERATION_MAX:
         z = scipy.linalg.eig_banded(band, lower=True, select="i", select_range=(0, count - 1))[1]
     else:
         z = scipy.linalg.eig_banded(band, lower=True)[1][:, :count]
     u = z / np.sqrt(chain.masses)[:, None]
     theta = np.diff(u, axis=0, prepend=0.0) / chain.lengths[:, None]
-    return Modes(spectrum(arrays)[0, :count], _paper_shapes(chain, theta, rigid=False))
+    return Modes(_spectrum(arrays)[0, :count], _paper_shapes(chain, theta, rigid=False))
 
 
 def _lanczos_pays(chain: Chain, count: int) -> bool:
@@ -386,8 +422,33 @@ def _structured(chain: Chain, count: int, vectors: bool) -> Modes:
             return _bidiagonal_modes(chain, count)
         return Modes(_bidiagonal_lowest(ChainArrays.from_chain(chain), count), np.empty((chain.ndof, 0)))
     if not vectors:
-        return Modes(spectrum(ChainArrays.from_chain(chain))[0, :count], np.empty((chain.ndof, 0)))
+        return Modes(_spectrum(ChainArrays.from_chain(chain))[0, :count], np.empty((chain.ndof, 0)))
     return _hinged_modes(chain, count)
+
+
+def _solve(chain: Chain, count: int, method: str, vectors: bool) -> Modes:
+    """The ``count`` lowest modes, solved in reduced units (:func:`pendpaper.positions.reduced`) and scaled back.
+
+    Angles scale with ``1 / sqrt(m l^2)`` and the cart's travel with ``1 / sqrt(m)`` (M-normalization).
+    """
+    arrays = ChainArrays.from_chain(chain)
+    unit, units = reduced(arrays)
+    with np.errstate(**({"all": "ignore"} if vectors else {})):  # shapes beyond the double range are refused below
+        found = (_dense if method == "dense" else _structured)(unit.chain(), count, vectors)
+    omega = restored_frequencies(arrays, units, found.frequencies[None])[0]
+    if not vectors:
+        return Modes(omega, found.shapes)
+    half_mass, rigid = int(units.mass[0]) // 2, int(chain.pivot == "cart")
+    exponents = np.full(chain.ndof, -(half_mass + int(units.length[0])))
+    exponents[:rigid] = -half_mass
+    with np.errstate(over="ignore", under="ignore"):
+        shapes = np.ldexp(found.shapes, exponents[:, None])
+    largest = np.abs(shapes).max(axis=0, initial=0.0)
+    if not (np.all(largest >= np.finfo(np.float64).tiny) and np.isfinite(shapes).all()):
+        raise ValueError(f"masses and lengths give M-normalized mode shapes beyond the double range (link angles "
+                         f"scale as 1 / sqrt(m l^2)): heaviest bob {chain.masses.max()!r} kg, longest link "
+                         f"{chain.lengths.max()!r} m")
+    return Modes(omega, _signed(shapes))
 
 
 def natural_frequencies(chain: Chain, k: int | None = None, method: str = "auto") -> Array:
@@ -410,6 +471,18 @@ def natural_frequencies(chain: Chain, k: int | None = None, method: str = "auto"
     ndarray, shape (k,) or (ndof,)
         For the cart pivot the first entry is the rigid-body mode, exactly 0.
 
+    Raises
+    ------
+    ValueError
+        For a bad ``k`` or ``method``, or a chain beyond the double range (see
+        :func:`pendpaper.positions.reduced`): a bob lighter than about ``1e-307``
+        of the heaviest (a subnormal ratio: a ``1e-320`` kg bob beside a 1 kg one),
+        a link shorter than about ``1e-307`` of the longest, a cart mass or a hinge
+        stiffness (relative to ``m g l``) beyond ``1e+-307``, squared frequencies
+        overflowing in the reduced units, or a frequency in rad/s beyond the double
+        range.  ``method="dense"`` may also refuse a chain whose paper matrices are
+        not numerically positive definite.
+
     Notes
     -----
     The ``k`` lowest of a fixed or cart chain (``k`` up to a fifth of the modes)
@@ -423,9 +496,7 @@ def natural_frequencies(chain: Chain, k: int | None = None, method: str = "auto"
     >>> pp.natural_frequencies(pp.Chain.uniform(2, "cart")).round(3)
     array([0.   , 3.527, 6.813])
     """
-    count = _check(chain, k, method)
-    solve = _dense if method == "dense" else _structured
-    return solve(chain, count, vectors=False).frequencies
+    return _solve(chain, _check(chain, k, method), method, vectors=False).frequencies
 
 
 def modes(chain: Chain, k: int | None = None, method: str = "auto") -> Modes:
@@ -439,6 +510,4 @@ def modes(chain: Chain, k: int | None = None, method: str = "auto") -> Modes:
     tilt chain, where the banded eigensolver's reduction to tridiagonal form keeps
     an ``n x n`` matrix (``method="dense"`` needs ``O(n^2)`` always).
     """
-    count = _check(chain, k, method)
-    solve = _dense if method == "dense" else _structured
-    return solve(chain, count, vectors=True)
+    return _solve(chain, _check(chain, k, method), method, vectors=True)

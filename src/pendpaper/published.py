@@ -24,9 +24,10 @@ from typing import Any
 
 import numpy as np
 
+from ._validation import integer
 from .chain import STANDARD_GRAVITY, Chain
 from .modal import natural_frequencies
-from .sweep import chain_at
+from .sweep import extremum
 
 STATUSES = ("reproduced", "discrepancy")
 QUANTITIES = ("frequency", "argmin")
@@ -45,9 +46,7 @@ def chain_for(system: dict[str, Any]) -> Chain:
     unknown = set(system) - {"pivot", "n", *_BASELINE}
     if unknown:
         raise ValueError(f"system has unknown key(s) {sorted(unknown)}: {system!r}")
-    n = system["n"]
-    if isinstance(n, bool) or not isinstance(n, int) or n < 1:
-        raise ValueError(f"system n must be an integer >= 1, got {n!r}")
+    n = integer("system n", system["n"], low=1)
     full = {**_BASELINE, **system}
 
     def per_link(name: str) -> Any:
@@ -154,18 +153,10 @@ class Record:
         index = self.mode if c.pivot == "cart" else self.mode - 1
         if self.quantity == "frequency":
             return float(natural_frequencies(c)[index])
-        from scipy.optimize import minimize_scalar  # only this quantity needs it; keeps `import pendpaper` light
-
         assert self.sweep is not None
         sw = self.sweep
-
-        def omega(x: float) -> float:
-            return float(natural_frequencies(chain_at(c, sw["parameter"], x, sw.get("link")))[index])
-
         grid = np.linspace(sw["start"], sw["stop"], 91)
-        i = int(np.argmin([omega(x) for x in grid]))
-        lo, hi = grid[max(i - 1, 0)], grid[min(i + 1, grid.size - 1)]
-        return float(minimize_scalar(omega, bounds=(lo, hi), method="bounded", options={"xatol": 1e-8}).x)
+        return extremum(c, sw["parameter"], grid, index, link=sw.get("link")).at
 
 
 @dataclass(frozen=True)

@@ -19,19 +19,26 @@ where the damping model gives the complex factor ``s``:
 Neither couples a bob to the ground directly, so above the resonances a chain of
 ``n`` links isolates as ``omega^(-2n)`` (structural damping), and viscous link
 damping ends that roll-off above ``omega = 1 / beta``.
+
+The dynamic stiffness is assembled in the reduced units of
+:func:`pendpaper.positions.reduced_chain` (powers of two: exact), so extreme masses,
+lengths or ``g`` do not overflow; a chain beyond the double range, or an ``omega``
+at which the response itself overflows, raises a :class:`ValueError`.  A response
+that underflows (far above the resonances) is 0.
 """
 
 from __future__ import annotations
 
-import numbers
 from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 from scipy.linalg import solve_banded
 
-from .chain import Chain, _positive_scalar
-from .massspring import mass_spring_line
+from ._validation import integer, positive
+from .chain import Chain
+from .massspring import MassSpringLine, mass_spring_line
+from .positions import Units, reduced_chain
 
 
 @dataclass(frozen=True)
@@ -47,7 +54,7 @@ class ViscousLinks:
     beta: float
 
     def __post_init__(self) -> None:
-        object.__setattr__(self, "beta", _positive_scalar("beta", self.beta, allow_zero=True))
+        object.__setattr__(self, "beta", positive("beta", self.beta, allow_zero=True))
 
     def factor(self, omega: NDArray[np.float64]) -> NDArray[np.complex128]:
         """``s(omega) = 1 + i omega beta``."""
@@ -67,7 +74,7 @@ class Structural:
     eta: float
 
     def __post_init__(self) -> None:
-        object.__setattr__(self, "eta", _positive_scalar("eta", self.eta, allow_zero=True))
+        object.__setattr__(self, "eta", positive("eta", self.eta, allow_zero=True))
 
     def factor(self, omega: NDArray[np.float64]) -> NDArray[np.complex128]:
         """``s(omega) = 1 + i eta`` at every frequency."""
@@ -93,6 +100,26 @@ def _check(chain: Chain, damping: object) -> None:
         raise ValueError(f"damping must be a ViscousLinks or Structural model, got {damping!r}")
 
 
+def _reduced(chain: Chain, omega: NDArray[np.float64]) -> tuple[MassSpringLine, NDArray[np.float64], Units]:
+    """The chain's mass-spring line and ``omega`` in the reduced units of :func:`pendpaper.positions.reduced_chain`.
+
+    There the stiffness is ``2**-(mass + 2 time)`` times the given one, the masses ``2**-mass`` times, and
+    ``omega`` is ``2**-time`` times: the dynamic stiffness is scaled by ``2**-(mass + 2 time)`` as a whole,
+    which keeps a chain of 1e308 kg bobs or with ``g = 1e308`` in range.
+    """
+    unit, units = reduced_chain(chain)
+    with np.errstate(over="ignore", under="ignore"):
+        return mass_spring_line(unit), np.ldexp(omega, -units.time[0]), units
+
+
+def _finite(response: NDArray[np.complex128], omega: NDArray[np.float64]) -> NDArray[np.complex128]:
+    bad = ~np.isfinite(response).reshape(omega.size, -1).all(axis=1)
+    if bad.any():
+        raise ValueError(f"omega must keep the response within the double range, got {omega[bad][0]!r} rad/s, where "
+                         f"it overflows (omega, or omega times the damping, far beyond the chain's frequencies)")
+    return response
+
+
 def _solve(stiffness: NDArray[np.float64], masses: NDArray[np.float64], factor: NDArray[np.complex128],
            omega: NDArray[np.float64], rhs: NDArray[np.complex128]) -> NDArray[np.complex128]:
     """Solve ``(s K - omega^2 M) u = rhs`` at every frequency, ``K`` banded; returns ``(len(omega), ndof)``."""
@@ -102,10 +129,11 @@ def _solve(stiffness: NDArray[np.float64], masses: NDArray[np.float64], factor: 
     for d in range(-bands, bands + 1):  # LAPACK band storage: ab[bands + i - j, j] = K[i, j]
         ab[bands - d, max(d, 0) : size + min(d, 0)] = np.diag(stiffness, d)
     out = np.empty((omega.size, size), dtype=complex)
-    for i, (w, s) in enumerate(zip(omega, factor, strict=True)):
-        z = s * ab
-        z[bands] -= w**2 * masses
-        out[i] = solve_banded((bands, bands), z, rhs[i] if rhs.ndim == 2 else rhs)
+    with np.errstate(over="ignore", invalid="ignore"):  # an overflow is refused by _finite
+        for i, (w, s) in enumerate(zip(omega, factor, strict=True)):
+            z = s * ab
+            z[bands] -= w**2 * masses
+            out[i] = solve_banded((bands, bands), z, rhs[i] if rhs.ndim == 2 else rhs, check_finite=False)
     return out
 
 
@@ -145,15 +173,14 @@ def ground_transmissibility(
     _check(chain, damping)
     if chain.pivot == "cart":
         raise ValueError("chain must have a 'fixed' or 'tilt' pivot for a ground transmissibility, got pivot='cart'")
-    b = chain.n if bob is None else bob
-    if isinstance(b, bool) or not isinstance(b, numbers.Integral) or not 1 <= b <= chain.n:
-        raise ValueError(f"bob must be a bob number 1..{chain.n}, got {bob!r}")
+    b = chain.n if bob is None else integer("bob", bob, low=1, high=chain.n, what="a bob number")
     w = _frequencies(omega, positive=False)
-    pm = mass_spring_line(chain)
-    s = damping.factor(w)
-    # bobs free, pivot prescribed: Z_ff u = -Z_f0 x_0, and Z_f0 = s K_f0 (the pivot carries no mass here)
-    rhs = -s[:, None] * pm.stiffness[1:, 0][None, :]
-    return _solve(pm.stiffness[1:, 1:], pm.masses[1:], s, w, rhs)[:, b - 1]
+    pm, w_reduced, _ = _reduced(chain, w)
+    with np.errstate(over="ignore", invalid="ignore"):
+        s = damping.factor(w)
+        # bobs free, pivot prescribed: Z_ff u = -Z_f0 x_0, and Z_f0 = s K_f0 (the pivot carries no mass here)
+        rhs = -s[:, None] * pm.stiffness[1:, 0][None, :]
+    return _finite(_solve(pm.stiffness[1:, 1:], pm.masses[1:], s, w_reduced, rhs)[:, b - 1], w)
 
 
 def cart_force_response(chain: Chain, omega: ArrayLike, damping: Damping) -> NDArray[np.complex128]:
@@ -180,10 +207,14 @@ def cart_force_response(chain: Chain, omega: ArrayLike, damping: Damping) -> NDA
     if chain.pivot != "cart":
         raise ValueError(f"chain must have pivot='cart' for a force on the cart, got pivot={chain.pivot!r}")
     w = _frequencies(omega, positive=True)
-    pm = mass_spring_line(chain)
+    pm, w_reduced, units = _reduced(chain, w)
     force = np.zeros(chain.ndof, dtype=complex)
     force[0] = 1.0
-    return _solve(pm.stiffness, pm.masses, damping.factor(w), w, force)
+    with np.errstate(over="ignore", under="ignore", invalid="ignore"):
+        u = _solve(pm.stiffness, pm.masses, damping.factor(w), w_reduced, force)
+        scale = -int(units.mass[0] + 2 * units.time[0])  # back from the reduced units of the dynamic stiffness
+        u = np.ldexp(u.real, scale) + 1j * np.ldexp(u.imag, scale)
+    return _finite(u, w)
 
 
 def loglog_slope(omega: ArrayLike, response: ArrayLike) -> float:

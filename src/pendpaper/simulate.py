@@ -31,7 +31,6 @@ At ``q = 0`` the matrix ``M(q)`` and the Hessian of ``V`` are the paper's linear
 
 from __future__ import annotations
 
-import numbers
 from collections.abc import Callable
 from dataclasses import dataclass
 from typing import NamedTuple
@@ -43,6 +42,7 @@ import scipy.special
 from numpy.typing import ArrayLike, NDArray
 from scipy.linalg.lapack import dposv
 
+from ._validation import finite, integer, positive
 from .chain import Chain
 from .matrices import hinge_difference
 from .modal import modes as linear_modes
@@ -66,20 +66,6 @@ def _check_chain(chain: object) -> Chain:
     return chain
 
 
-def _positive(name: str, value: object) -> float:
-    if isinstance(value, bool) or not isinstance(value, numbers.Real) or not np.isfinite(value) or value <= 0:
-        raise ValueError(f"{name} must be a finite number > 0, got {value!r}")
-    return float(value)
-
-
-def _count(name: str, value: object, low: int, high: int | None = None) -> int:
-    bad = isinstance(value, bool) or not isinstance(value, numbers.Integral)
-    if bad or value < low or (high is not None and value > high):
-        bound = f"in {low}..{high}" if high is not None else f">= {low}"
-        raise ValueError(f"{name} must be an integer {bound}, got {value!r}")
-    return int(value)
-
-
 def _vector(name: str, value: object, size: int) -> NDArray[np.float64]:
     try:
         arr = np.asarray(value, dtype=float)
@@ -96,12 +82,22 @@ def _check_alpha(chain: Chain, alpha: object) -> Alpha:
             raise ValueError(f"alpha (the platform tilt) applies only to pivot='tilt', got a function for "
                              f"pivot={chain.pivot!r}")
         return alpha  # type: ignore[return-value]
-    if isinstance(alpha, bool) or not isinstance(alpha, numbers.Real) or not np.isfinite(alpha):
-        raise ValueError(f"alpha must be a finite angle in rad or a function of time, got {alpha!r}")
-    if alpha != 0 and chain.pivot != "tilt":
+    angle = finite("alpha", alpha)
+    if angle != 0 and chain.pivot != "tilt":
         raise ValueError(f"alpha (the platform tilt) applies only to pivot='tilt', got {alpha!r} for "
                          f"pivot={chain.pivot!r}")
-    return float(alpha)
+    return angle
+
+
+def _tilt_of(alpha: Alpha) -> Callable[[float], float]:
+    """``alpha(t)`` as a checked function of time: a :class:`ValueError` for a value that is not a finite angle."""
+    if not callable(alpha):
+        return lambda t: alpha
+
+    def tilt(t: float) -> float:
+        return finite(f"alpha(t) at t = {float(t)!r}", alpha(t))
+
+    return tilt
 
 
 # ---------------------------------------------------------------------------- the model
@@ -312,14 +308,20 @@ def equations_of_motion(chain: Chain, alpha: Alpha = 0.0) -> Callable[[float, ND
     chain = _check_chain(chain)
     alpha = _check_alpha(chain, alpha)
     model, nd = _Model(chain), chain.ndof
-    tilt_of = alpha if callable(alpha) else (lambda t, a=alpha: a)
+    tilt_of = _tilt_of(alpha)
 
     def rhs(t: float, y: NDArray[np.float64]) -> NDArray[np.float64]:
+        if not np.isfinite(y).all():  # an integrator would shrink its step for ever
+            raise ValueError(f"y must be finite, got {y!r} at t = {float(t)!r} (the integration diverged)")
         q, qdot = y[:nd], y[nd:]
         # M(q) is symmetric positive definite: Cholesky (LAPACK dposv), far cheaper than np.linalg.solve here
-        _, qddot, info = dposv(*model.dynamics(q, qdot, tilt_of(t)))
+        with np.errstate(over="ignore", invalid="ignore"):
+            _, qddot, info = dposv(*model.dynamics(q, qdot, tilt_of(t)))
         if info:
             raise RuntimeError(f"mass matrix not positive definite at t = {t!r}, q = {q!r}")
+        if not np.isfinite(qddot).all():
+            raise ValueError(f"q and qdot must keep the accelerations finite, got q = {q!r}, qdot = {qdot!r} at "
+                             f"t = {float(t)!r}, where they overflow")
         return np.concatenate((qdot, qddot))
 
     return rhs
@@ -419,9 +421,9 @@ def simulate(
     chain = _check_chain(chain)
     q0 = _vector("q0", q0, chain.ndof)
     qdot0 = np.zeros(chain.ndof) if qdot0 is None else _vector("qdot0", qdot0, chain.ndof)
-    t_end = _positive("t_end", t_end)
-    samples = _count("samples", samples, 2)
-    rtol, atol = _positive("rtol", rtol), _positive("atol", atol)
+    t_end = positive("t_end", t_end)
+    samples = integer("samples", samples, low=2)
+    rtol, atol = positive("rtol", rtol), positive("atol", atol)
     if method not in METHODS:
         raise ValueError(f"method must be one of {METHODS}, got {method!r}")
     alpha = _check_alpha(chain, alpha)
@@ -432,7 +434,7 @@ def simulate(
     )
     if sol.status != 0:
         raise RuntimeError(f"integration failed at t = {sol.t[-1]:.6g} s: {sol.message}")
-    tilt = np.array([alpha(ti) for ti in t], dtype=float) if callable(alpha) else np.full(samples, alpha)
+    tilt = np.array([_tilt_of(alpha)(ti) for ti in t]) if callable(alpha) else np.full(samples, alpha)
     nd = chain.ndof
     return Trajectory(chain, sol.t, sol.y[:nd].T.copy(), sol.y[nd:].T.copy(), tilt)
 
@@ -454,8 +456,8 @@ def _signal(trajectory: Trajectory, coordinate: int | str | ArrayLike) -> NDArra
             raise ValueError(f"coordinate must be {BOTTOM_X!r}, an index 0..{nd - 1} or {nd} weights, "
                              f"got {coordinate!r}")
         return trajectory.bottom_x()
-    if isinstance(coordinate, numbers.Integral) and not isinstance(coordinate, bool):
-        return trajectory.q[:, _count("coordinate", coordinate, 0, nd - 1)]
+    if np.ndim(coordinate) == 0:
+        return trajectory.q[:, integer("coordinate", coordinate, low=0, high=nd - 1)]
     return trajectory.q @ _vector("coordinate", coordinate, nd)
 
 
@@ -477,7 +479,7 @@ def spectrum(trajectory: Trajectory, coordinate: int | str | ArrayLike = BOTTOM_
     """
     if not isinstance(trajectory, Trajectory):
         raise ValueError(f"trajectory must be a Trajectory from simulate(), got {trajectory!r}")
-    pad = _count("pad", pad, 1)
+    pad = integer("pad", pad, low=1)
     dt = trajectory.t[1] - trajectory.t[0]
     highest = natural_frequencies(trajectory.chain)[-1]
     if highest >= np.pi / dt:
@@ -512,7 +514,7 @@ def peak_frequencies(
         Peak frequencies in rad/s, ascending.
     """
     spec = spectrum(trajectory, coordinate, pad=pad)
-    count = trajectory.chain.n if count is None else _count("count", count, 1)
+    count = trajectory.chain.n if count is None else integer("count", count, low=1)
     a = spec.amplitude
     inner = np.flatnonzero((a[1:-1] > a[:-2]) & (a[1:-1] >= a[2:])) + 1
     lobe = MAIN_LOBE * pad
@@ -534,7 +536,7 @@ def peak_frequencies(
 # ---------------------------------------------------------------------------- initial states, backbones
 def _mode_index(chain: Chain, mode: int) -> int:
     """Column of mode ``mode`` (1-based, non-zero modes) in :func:`pendpaper.modes`."""
-    return _count("mode", mode, 1, chain.n) - (chain.pivot != "cart")
+    return integer("mode", mode, low=1, high=chain.n) - (chain.pivot != "cart")
 
 
 def excite_modes(chain: Chain, amplitude: float, modes: ArrayLike | None = None) -> NDArray[np.float64]:
@@ -555,7 +557,7 @@ def excite_modes(chain: Chain, amplitude: float, modes: ArrayLike | None = None)
         rest there, a small-amplitude response shows every selected mode.
     """
     chain = _check_chain(chain)
-    amplitude = _positive("amplitude", amplitude)
+    amplitude = positive("amplitude", amplitude)
     chosen = range(1, chain.n + 1) if modes is None else np.atleast_1d(modes).tolist()
     shapes = linear_modes(chain).shapes
     cart = int(chain.pivot == "cart")
@@ -684,7 +686,7 @@ def backbone(
     chain = _check_chain(chain)
     column = _mode_index(chain, mode)
     if link is not None:
-        link = _count("link", link, 1, chain.n)
+        link = integer("link", link, low=1, high=chain.n)
     amps = np.atleast_1d(np.asarray(amplitudes, dtype=float))
     if amps.ndim != 1 or not (np.isfinite(amps).all() and (amps >= 0).all() and (amps < np.pi).all()):
         raise ValueError(f"amplitudes must be angles in [0, pi) rad, got {amplitudes!r}")
@@ -693,7 +695,7 @@ def backbone(
     omega, phi = lin.frequencies[column], lin.shapes[cart:, column]
     if link is not None and abs(phi[link - 1]) < 1e-9 * np.abs(phi).max():
         raise ValueError(f"link {link} does not move in mode {mode}; measure the amplitude on another link")
-    shooting = _Shooting(chain, omega, _positive("rtol", rtol), _positive("atol", atol))
+    shooting = _Shooting(chain, omega, positive("rtol", rtol), positive("atol", atol))
 
     def measure(angles: NDArray[np.float64]) -> float:
         return float(np.abs(angles).max() if link is None else abs(angles[link - 1]))

@@ -14,12 +14,13 @@
 
 from __future__ import annotations
 
-import numbers
 from collections.abc import Sequence
+from typing import NamedTuple
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from ._validation import integer, positive
 from .chain import Chain
 from .modal import METHODS, natural_frequencies, spectrum
 from .positions import ChainArrays
@@ -40,8 +41,7 @@ def chain_at(chain: Chain, parameter: str, value: float, link: int | None = None
     if link is not None:
         raise ValueError(f"link applies only to per-link parameters {tuple(_PER_LINK)}, got link={link!r}")
     if parameter == "mass_scale":
-        if isinstance(value, bool) or not isinstance(value, numbers.Real) or not np.isfinite(value) or value <= 0:
-            raise ValueError(f"mass_scale must be a finite number > 0, got {value!r}")
+        value = positive("mass_scale", value)
         cart = None if chain.cart_mass is None else chain.cart_mass * value
         return chain.replace(masses=chain.masses * value, cart_mass=cart)
     return chain.replace(**{parameter: value})
@@ -84,6 +84,13 @@ def vary(
     ndarray, shape (len(values), chain.ndof)
         Row ``i`` holds the ascending frequencies (rad/s) at ``values[i]``.
 
+    Raises
+    ------
+    ValueError
+        For a bad parameter, link or value, or a point whose chain is beyond the
+        double range (:func:`pendpaper.natural_frequencies`; the message gives the
+        point's row as ``chain i of p``).
+
     Examples
     --------
     >>> import pendpaper as pp
@@ -106,6 +113,113 @@ def vary(
 def grow(chain: Chain, counts: Sequence[int], where: str = "below") -> list[NDArray[np.float64]]:
     """Frequencies as ``counts[i]`` unit links (1 kg, 1 m, k_r = 1) are added ``"below"`` or ``"above"``.
 
-    Returns one array per count, since the number of modes changes.
+    Parameters
+    ----------
+    chain : Chain
+        The chain to grow.
+    counts : sequence of int
+        How many links to add, each >= 0 (Python or NumPy integers; not floats).
+    where : {"below", "above"}
+        Add them below the bottom bob or between the pivot and the top link.
+
+    Returns
+    -------
+    list of ndarray
+        One array of frequencies per count, since the number of modes changes.
     """
-    return [natural_frequencies(chain.add_links(int(c), where)) for c in counts]
+    if isinstance(counts, (str, bytes)) or (not isinstance(counts, Sequence) and np.ndim(counts) != 1):
+        raise ValueError(f"counts must be a sequence of integers >= 0, got {counts!r}")
+    sizes = [integer(f"counts[{i}]", c, low=0) for i, c in enumerate(counts)]
+    return [natural_frequencies(chain.add_links(c, where)) for c in sizes]
+
+
+class Extremum(NamedTuple):
+    """Where a frequency (or a gap between two) is least or greatest along a sweep.
+
+    Attributes
+    ----------
+    at : float
+        The parameter's value there.
+    value : float
+        The frequency (or gap) there, rad/s.
+    interior : bool
+        True for a stationary point inside the range; False when the extremum
+        is at an end of it (then ``at`` is that end).
+    """
+
+    at: float
+    value: float
+    interior: bool
+
+
+def extremum(
+    chain: Chain,
+    parameter: str,
+    values: ArrayLike,
+    mode: int | tuple[int, int],
+    *,
+    link: int | None = None,
+    kind: str = "min",
+) -> Extremum:
+    """The least (or greatest) frequency of one mode, or gap between two, along a sweep, located to ~1e-8.
+
+    The sweep ``values`` brackets it on a grid, and bounded Brent minimization
+    between the grid's neighbours of the best point locates it, so the result
+    does not carry the grid's resolution.
+
+    Parameters
+    ----------
+    chain : Chain
+        The chain swept.
+    parameter, link :
+        As for :func:`vary`.
+    values : array_like
+        The grid over the range, increasing (at least 3 points).
+    mode : int or (int, int)
+        A column of :func:`vary`'s result (0-based, as in NumPy: ``-1`` the highest;
+        for a cart chain column 0 is the zero rigid-body mode), or a pair
+        ``(i, j)`` for the gap ``w[:, i] - w[:, j]``.
+    kind : {"min", "max"}
+        Least or greatest.
+
+    Returns
+    -------
+    Extremum
+
+    Raises
+    ------
+    ValueError
+        For a bad ``kind`` or ``mode``, or ``values`` not increasing.
+
+    Examples
+    --------
+    >>> import pendpaper as pp
+    >>> dip = pp.sweep.extremum(pp.Chain.uniform(3, "cart"), "mass", [1, 2, 3, 4], -1, link=1)
+    >>> round(dip.at, 3), dip.interior
+    (2.051, True)
+    """
+    from scipy.optimize import minimize_scalar  # only here: keeps `import pendpaper` light
+
+    if kind not in ("min", "max"):
+        raise ValueError(f"kind must be 'min' or 'max', got {kind!r}")
+    grid = np.asarray(values, dtype=float)
+    if grid.ndim != 1 or grid.size < 3 or not np.all(np.diff(grid) > 0):
+        raise ValueError(f"values must be an increasing grid of at least 3 points, got {values!r}")
+    columns = (mode,) if not isinstance(mode, tuple) else mode
+    if len(columns) not in (1, 2):
+        raise ValueError(f"mode must be a column or a pair of columns, got {mode!r}")
+    columns = tuple(integer("mode", c, low=-chain.ndof, high=chain.ndof - 1) for c in columns)
+    sign = 1.0 if kind == "min" else -1.0
+
+    def along(w: NDArray[np.float64]) -> NDArray[np.float64]:
+        return sign * (w[:, columns[0]] - (w[:, columns[1]] if len(columns) == 2 else 0.0))
+
+    on_grid = along(vary(chain, parameter, grid, link=link))
+    i = int(np.argmin(on_grid))
+    if i in (0, grid.size - 1):
+        return Extremum(float(grid[i]), float(sign * on_grid[i]), False)
+    found = minimize_scalar(lambda x: float(along(vary(chain, parameter, [x], link=link))[0]),
+                            bounds=(grid[i - 1], grid[i + 1]), method="bounded",
+                            options={"xatol": 1e-10 * max(1.0, abs(grid[i]))})
+    best = min((found.fun, found.x), (on_grid[i], grid[i]))
+    return Extremum(float(best[1]), float(sign * best[0]), True)

@@ -16,7 +16,6 @@ always simple.  Every near-crossing of a chain is a veering.
 
 from __future__ import annotations
 
-import numbers
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import NamedTuple
@@ -26,6 +25,7 @@ from numpy.typing import ArrayLike, NDArray
 from scipy.linalg import eigh
 from scipy.optimize import linear_sum_assignment, minimize_scalar
 
+from ._validation import finite, integer
 from .chain import Chain
 from .massspring import dof_masses, mass_spring_line, positions
 from .modal import modes
@@ -139,9 +139,9 @@ class ModeSweep:
         p, ndof = values.size, shapes.shape[1]
         if mass is not None and mass.shape not in ((p, ndof), (p, ndof, ndof)):
             raise ValueError(f"mass must have shape ({p}, {ndof}) or ({p}, {ndof}, {ndof}), got {mass.shape}")
-        if isinstance(self.first_mode, bool) or not isinstance(self.first_mode, numbers.Integral):
-            raise ValueError(f"first_mode must be an integer, got {self.first_mode!r}")
-        for name, value in (("values", values), ("frequencies", freqs), ("shapes", shapes), ("mass", mass)):
+        first_mode = integer("first_mode", self.first_mode)
+        for name, value in (("values", values), ("frequencies", freqs), ("shapes", shapes), ("mass", mass),
+                            ("first_mode", first_mode)):
             object.__setattr__(self, name, value)
 
     @classmethod
@@ -168,9 +168,7 @@ class ModeSweep:
     def gap(self, lower: int) -> NDArray[np.float64]:
         """``omega_{lower+1} - omega_lower`` at every value (``lower`` a mode number)."""
         last = self.first_mode + self.frequencies.shape[1] - 2
-        if isinstance(lower, bool) or not isinstance(lower, numbers.Integral) or not self.first_mode <= lower <= last:
-            raise ValueError(f"lower must be a mode number in {self.first_mode}..{last}, got {lower!r}")
-        j = int(lower) - self.first_mode
+        j = integer("lower", lower, low=self.first_mode, high=last, what="a mode number") - self.first_mode
         return self.frequencies[:, j + 1] - self.frequencies[:, j]
 
     def weight(self, i: int, j: int) -> NDArray[np.float64] | None:
@@ -325,7 +323,7 @@ def veering_points(sweep: ModeSweep, pairs: Sequence[int] | None = None, *, spre
         veering (the modes swap shapes) from a mere shallow approach.  With a
         ``solve`` the location is refined between grid points.
     """
-    if isinstance(spread, bool) or not isinstance(spread, numbers.Real) or not spread > 1:
+    if not finite("spread", spread) > 1:
         raise ValueError(f"spread must be a number > 1, got {spread!r}")
     lowers = range(sweep.first_mode, sweep.first_mode + sweep.frequencies.shape[1] - 1) if pairs is None else pairs
     gaps = np.diff(sweep.frequencies, axis=1)
@@ -365,8 +363,7 @@ def link_mode(chain: Chain, link: int) -> tuple[float, NDArray[np.float64]]:
     shape : ndarray, shape (ndof,)
         Its shape in horizontal positions (cart first), zero off the link's masses.
     """
-    if isinstance(link, bool) or not isinstance(link, numbers.Integral) or not 1 <= link <= chain.n:
-        raise ValueError(f"link must be a link number 1..{chain.n}, got {link!r}")
+    link = integer("link", link, low=1, high=chain.n, what="a link number")
     pm = mass_spring_line(chain)
     first = chain.ndof - chain.n  # 1 for the cart: position u_0 is a degree of freedom
     ends = [k for k in (link - 1, link) if k >= 1 - first]

@@ -16,6 +16,7 @@ from importlib import import_module
 
 from matplotlib.figure import Figure
 
+from .._validation import integer
 from .captions import CAPTIONS
 
 MODULES = ("schematics", "translation", "tilt")
@@ -64,7 +65,7 @@ globals().update({key: spec.function for key, spec in FIGURES.items()})
 
 def figure(ref: int | str) -> Figure:
     """Draw a paper figure by number (``12``) or id (``"fig12"``)."""
-    key = f"fig{ref:02d}" if isinstance(ref, int) and not isinstance(ref, bool) else str(ref)
+    key = ref if isinstance(ref, str) else f"fig{integer('figure', ref):02d}"
     if key not in FIGURES:
         raise ValueError(f"figure must be a paper figure number 1-50 or id 'fig01'..'fig50', got {ref!r}")
     return FIGURES[key].function()

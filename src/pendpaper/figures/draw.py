@@ -24,6 +24,7 @@ from matplotlib.lines import Line2D
 from matplotlib.patches import Arc, Circle, ConnectionPatch, FancyArrowPatch, FancyBboxPatch, Polygon
 from numpy.typing import ArrayLike, NDArray
 
+from .._validation import integer
 from ..chain import Chain
 from ..simulate import bob_positions
 
@@ -186,11 +187,7 @@ def _kinds(labels: bool | Collection[str]) -> set[str]:
 
 
 def _link_numbers(name: str, values: Collection[int], n: int) -> set[int]:
-    out = set(values)
-    bad = [k for k in out if isinstance(k, bool) or not isinstance(k, (int, np.integer)) or not 1 <= k <= n]
-    if bad:
-        raise ValueError(f"{name} must hold link numbers 1..{n}, got {list(values)!r}")
-    return out
+    return {integer(name, k, low=1, high=n, what="a link number") for k in values}
 
 
 def draw_chain(

@@ -13,6 +13,7 @@ style sheets or fonts, so the page plays offline.
 from __future__ import annotations
 
 import base64
+import hashlib
 import io
 import re
 from collections.abc import Sequence
@@ -25,6 +26,7 @@ from matplotlib.figure import Figure
 from matplotlib.patches import Rectangle
 from numpy.typing import NDArray
 
+from .._validation import finite, integer
 from ..chain import Chain
 from ..modal import modes
 from ..simulate import bob_positions
@@ -54,7 +56,7 @@ def scaled_modes(chain: Chain, amplitude: float = 0.35) -> tuple[NDArray[np.floa
     shapes : ndarray, shape (ndof, ndof)
         One scaled mode per column, the paper's coordinates.
     """
-    if isinstance(amplitude, bool) or not isinstance(amplitude, (int, float)) or not 0 < amplitude <= 1:
+    if not 0 < finite("amplitude", amplitude) <= 1:
         raise ValueError(f"amplitude must be in (0, 1] rad, got {amplitude!r}")
     omega, shapes = modes(chain)
     weights = np.ones(chain.ndof)
@@ -169,8 +171,7 @@ def mode_animation(chains: Sequence[Chain], amplitude: float = 0.35, frames: int
     interval : float
         Delay between frames in ms.
     """
-    if isinstance(frames, bool) or not isinstance(frames, int) or frames < 4:
-        raise ValueError(f"frames must be an integer >= 4, got {frames!r}")
+    frames = integer("frames", frames, low=4)
     fig, panels = _grid(chains, amplitude, still=False)
     fig.draw_without_rendering()  # lay out once; the frames only move lines
     fig.set_layout_engine("none")
@@ -192,6 +193,19 @@ def _palette_png(match: re.Match) -> str:
     return f'{match.group(1)}"data:image/png;base64,{base64.b64encode(out.getvalue()).decode("ascii")}"'
 
 
+def _deterministic_id(html: str) -> str:
+    """Replace the random element id matplotlib gives an animation (``uuid4().hex``) by a hash of its content.
+
+    Two animations on one page still get different ids, and re-executing a notebook writes the same bytes.
+    """
+    ids = set(re.findall(r"_anim_img([0-9a-f]{32})", html))
+    if len(ids) != 1:
+        raise RuntimeError(f"expected one animation id in matplotlib's HTML, found {sorted(ids)}")
+    (random_id,) = ids
+    stable = hashlib.sha256(html.replace(random_id, "").encode()).hexdigest()[:32]
+    return html.replace(random_id, stable)
+
+
 def animation_html(animation: FuncAnimation, dpi: int = 60) -> str:
     """Self-contained HTML for an animation: PNG frames inline, controls without external fonts.
 
@@ -203,10 +217,10 @@ def animation_html(animation: FuncAnimation, dpi: int = 60) -> str:
     RuntimeError
         If the HTML still refers to anything outside itself (``://``).
     """
-    if isinstance(dpi, bool) or not isinstance(dpi, int) or not 20 <= dpi <= 300:
-        raise ValueError(f"dpi must be an integer in 20..300, got {dpi!r}")
+    dpi = integer("dpi", dpi, low=20, high=300)
     with mpl.rc_context({"savefig.bbox": "standard", "savefig.dpi": dpi, "animation.frame_format": "png"}):
         html = animation.to_jshtml(default_mode="loop")
+    html = _deterministic_id(html)
     html = re.sub(r'(frames\[\d+\] = )"data:image/png;base64,([^"]*)"', _palette_png, html)
     html = re.sub(r'<link rel="stylesheet"\s+href="[^"]*font-awesome[^"]*">', "", html)
     for icon, text in _ICONS.items():

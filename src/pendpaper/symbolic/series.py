@@ -6,6 +6,8 @@ from collections.abc import Iterable
 
 import sympy as sp
 
+from .._validation import integer
+
 
 def taylor_polynomial(expr: sp.Expr, variables: Iterable[sp.Basic], degree: int) -> sp.Expr:
     """The Taylor polynomial of ``expr`` about ``variables = 0``, to total degree ``degree``.
@@ -21,8 +23,7 @@ def taylor_polynomial(expr: sp.Expr, variables: Iterable[sp.Basic], degree: int)
         If ``degree`` is not an integer >= 0, or ``expr`` is not a polynomial in the variables
         and in functions of them (e.g. ``1 / (1 + v)``).
     """
-    if isinstance(degree, bool) or not isinstance(degree, int) or degree < 0:
-        raise ValueError(f"degree must be an integer >= 0, got {degree!r}")
+    degree = integer("degree", degree, low=0)
     eps = sp.Dummy("eps")
     scaled = sp.sympify(expr).xreplace({v: eps * v for v in variables})
 

@@ -11,13 +11,13 @@ derivative is taken by the chain rule in :func:`pendpaper.symbolic.lagrange.time
 
 from __future__ import annotations
 
-import numbers
 from dataclasses import dataclass
 from functools import cache
 from typing import TYPE_CHECKING
 
 import sympy as sp
 
+from .._validation import integer
 from ..chain import PIVOTS
 
 if TYPE_CHECKING:
@@ -114,9 +114,7 @@ def check_arguments(pivot: object, n: object) -> tuple[str, int]:
     """Validate ``pivot`` and ``n``; return them normalized or raise :class:`ValueError`."""
     if not isinstance(pivot, str) or pivot not in PIVOTS:
         raise ValueError(f"pivot must be one of {PIVOTS}, got {pivot!r}")
-    if isinstance(n, bool) or not isinstance(n, numbers.Integral) or n < 1:
-        raise ValueError(f"n must be an integer >= 1, got {n!r}")
-    return pivot, int(n)
+    return pivot, integer("n", n, low=1)
 
 
 class PrimedAngle(sp.Symbol):

@@ -1,0 +1,141 @@
+"""Argument checks shared by the package: each returns the value normalized or raises a ValueError.
+
+Every message names the parameter and quotes the bad value, e.g.
+``k must be a link number in 1..3, got 4`` or
+``masses must be > 0, got -2.0 at index 1 of [1, -2]``.
+
+Integers are Python ints, NumPy integers (``np.int64``, ...) and 0-d integer
+arrays; ``bool`` is not an integer here, and neither is a float, even an
+integral-valued one such as ``2.0``: a count or an index given as a float is
+taken for a mistake, not rounded.  Real numbers are Python or NumPy ints and
+floats (and 0-d arrays of them), again not ``bool``.
+"""
+
+from __future__ import annotations
+
+import numbers
+
+import numpy as np
+from numpy.typing import NDArray
+
+
+def _scalar(value: object) -> object:
+    """A 0-d array as its element (``np.array(3)`` -> ``np.int64(3)``); anything else unchanged."""
+    return value[()] if isinstance(value, np.ndarray) and value.ndim == 0 else value
+
+
+def _is_number(value: object, kind: type) -> bool:
+    return isinstance(value, kind) and not isinstance(value, (bool, np.bool_))
+
+
+def integer(name: str, value: object, *, low: int | None = None, high: int | None = None,
+            what: str = "an integer") -> int:
+    """``value`` as an ``int``, checked to lie in ``low..high`` (either bound optional).
+
+    Parameters
+    ----------
+    name : str
+        The parameter's name, for the message.
+    value : object
+        A Python or NumPy integer, or a 0-d integer array.
+    low, high : int, optional
+        Inclusive bounds.
+    what : str
+        What the value is, for the message: ``"an integer"``, ``"a link number"``, ...
+
+    Returns
+    -------
+    int
+
+    Raises
+    ------
+    ValueError
+        ``"{name} must be {what} in {low}..{high}, got {value!r}"`` (or ``>= low``,
+        ``<= high``) for a non-integer or out-of-range value.
+
+    Examples
+    --------
+    >>> integer("k", np.int64(2), low=1, high=3)
+    2
+    """
+    x = _scalar(value)
+    if not _is_number(x, numbers.Integral) or (low is not None and x < low) or (high is not None and x > high):
+        if low is not None and high is not None:
+            bound = f" in {low}..{high}"
+        elif low is not None or high is not None:
+            bound = f" >= {low}" if low is not None else f" <= {high}"
+        else:
+            bound = ""
+        raise ValueError(f"{name} must be {what}{bound}, got {value!r}")
+    return int(x)  # type: ignore[call-overload]
+
+
+def finite(name: str, value: object) -> float:
+    """``value`` as a finite ``float``.
+
+    Raises
+    ------
+    ValueError
+        ``"{name} must be a real number, got ..."`` (a string, ``bool``, complex, ...)
+        or ``"{name} must be finite, got ..."`` (``nan``, ``inf``).
+    """
+    x = _scalar(value)
+    if not _is_number(x, numbers.Real):
+        raise ValueError(f"{name} must be a real number, got {value!r}")
+    out = float(x)  # type: ignore[arg-type]
+    if not np.isfinite(out):
+        raise ValueError(f"{name} must be finite, got {value!r}")
+    return out
+
+
+def positive(name: str, value: object, *, allow_zero: bool = False) -> float:
+    """``value`` as a finite ``float`` that is ``> 0`` (``>= 0`` with ``allow_zero``).
+
+    Raises
+    ------
+    ValueError
+        As :func:`finite`, or ``"{name} must be > 0, got ..."`` (``>= 0``).
+    """
+    x = finite(name, value)
+    if x < 0 or (x == 0 and not allow_zero):
+        raise ValueError(f"{name} must be {'>= 0' if allow_zero else '> 0'}, got {value!r}")
+    return x
+
+
+def finite_array(name: str, value: object) -> NDArray[np.float64]:
+    """``value`` as a one-dimensional ``float64`` array of finite numbers (a copy).
+
+    Raises
+    ------
+    ValueError
+        For a string, a ragged or non-numeric sequence (``bool`` included), a
+        shape other than one-dimensional, or a non-finite entry (the message
+        gives its index).
+    """
+    if isinstance(value, (str, bytes)):
+        raise ValueError(f"{name} must be a sequence of real numbers, got {value!r}")
+    try:
+        arr = np.asarray(value)
+    except (ValueError, TypeError) as exc:  # ragged input
+        raise ValueError(f"{name} must be a sequence of real numbers, got {value!r}") from exc
+    if arr.dtype == bool or not (np.issubdtype(arr.dtype, np.integer) or np.issubdtype(arr.dtype, np.floating)):
+        raise ValueError(f"{name} must be a sequence of real numbers, got {value!r}")
+    if arr.ndim != 1:
+        raise ValueError(f"{name} must be one-dimensional (one value per link), got shape {arr.shape}: {value!r}")
+    arr = arr.astype(np.float64)
+    bad = ~np.isfinite(arr)
+    if bad.any():
+        i = int(np.flatnonzero(bad)[0])
+        raise ValueError(f"{name} must be finite, got {float(arr[i])!r} at index {i} of {value!r}")
+    return arr
+
+
+def positive_array(name: str, value: object, *, allow_zero: bool = False) -> NDArray[np.float64]:
+    """:func:`finite_array` with every entry ``> 0`` (``>= 0`` with ``allow_zero``)."""
+    arr = finite_array(name, value)
+    bad = arr < 0 if allow_zero else arr <= 0
+    if bad.any():
+        i = int(np.flatnonzero(bad)[0])
+        raise ValueError(f"{name} must be {'>= 0' if allow_zero else '> 0'}, got {float(arr[i])!r} at index {i} "
+                         f"of {value!r}")
+    return arr

@@ -1,0 +1,109 @@
+"""The committed notebooks: canonical (byte-stable re-execution), and every number their prose shows guarded.
+
+nbval re-executes every notebook and compares the cells marked ``# NBVAL_CHECK_OUTPUT``.  These tests check,
+without executing anything, that what nbval compares covers the prose: each notebook ends with the guard cell
+(``pendpaper.prose.check``), whose stored lines name every ``{glue:text}`` and ``{glue:md}`` use of the page at
+the page's format, and agree with the glued values stored for the book build.
+"""
+
+from __future__ import annotations
+
+import json
+import re
+from pathlib import Path
+
+import pytest
+from canonical import WALL_CLOCK, canonical
+
+from pendpaper.prose import CONTINUATION, Use, page_uses, shown
+
+ROOT = Path(__file__).resolve().parent.parent
+NOTEBOOKS = sorted((ROOT / "book").glob("*.ipynb"))
+GUARD = re.compile(r'^prose\.check\("([^"]+)"\)\s*$', re.MULTILINE)
+MACHINE = re.compile(r"machine-dependent, checked in \[[^\]]+\]")
+
+
+def cells(path: Path) -> list[dict]:
+    return json.loads(path.read_text(encoding="utf-8"))["cells"]
+
+
+def source(cell: dict) -> str:
+    return "".join(cell["source"])
+
+
+def markdown_uses(path: Path) -> list[Use]:
+    return page_uses("\n".join(source(c) for c in cells(path) if c["cell_type"] == "markdown"))
+
+
+def stored_glue(path: Path) -> dict[str, object]:
+    """The glued values stored in the notebook (what a build from the committed outputs shows)."""
+    out = {}
+    for cell in cells(path):
+        for output in cell.get("outputs", []):
+            name = output.get("metadata", {}).get("scrapbook", {}).get("name")
+            if name is not None:
+                data = {mime.removeprefix("application/papermill.record/"): v for mime, v in output["data"].items()}
+                out[name] = data.get("text/markdown") or data["text/plain"]
+    return out
+
+
+def guard_lines(path: Path) -> dict[str, str]:
+    last = [c for c in cells(path) if c["cell_type"] == "code"][-1]
+    text = "".join("".join(o.get("text", "")) for o in last["outputs"] if o["output_type"] == "stream")
+    entries: dict[str, str] = {}
+    for line in text.splitlines():
+        if line.startswith(CONTINUATION):
+            key = list(entries)[-1]
+            entries[key] += "\n" + line.removeprefix(CONTINUATION)
+        else:
+            key, value = line.split(" = ", 1)
+            entries[key] = value
+    return entries
+
+
+def test_every_notebook_is_found():
+    assert len(NOTEBOOKS) >= 16
+
+
+@pytest.mark.parametrize("path", NOTEBOOKS, ids=lambda p: p.name)
+def test_committed_notebook_is_canonical(path):
+    """`make notebooks` writes this form; re-executing unchanged code then changes no byte."""
+    assert canonical(path) == path.read_text(encoding="utf-8"), (
+        f"{path.name} is not in the canonical stored form: run `make notebooks NOTEBOOKS=book/{path.name}`")
+
+
+@pytest.mark.parametrize("path", NOTEBOOKS, ids=lambda p: p.name)
+def test_wall_clock_cells_store_no_output_and_their_notebook_runs_at_build(path):
+    nb = json.loads(path.read_text(encoding="utf-8"))
+    timed = [c for c in nb["cells"] if WALL_CLOCK in c.get("metadata", {}).get("tags", [])]
+    assert all(c["outputs"] == [] for c in timed)
+    if timed:
+        assert nb["metadata"].get("mystnb", {}).get("execution_mode") == "force", path.name
+
+
+@pytest.mark.parametrize("path", NOTEBOOKS, ids=lambda p: p.name)
+def test_notebook_ends_with_the_prose_guard_for_itself(path):
+    last = [c for c in cells(path) if c["cell_type"] == "code"][-1]
+    assert source(last).startswith("# NBVAL_CHECK_OUTPUT")
+    assert GUARD.findall(source(last)) == [path.name]
+
+
+@pytest.mark.parametrize("path", NOTEBOOKS, ids=lambda p: p.name)
+def test_glue_goes_through_the_guard(path):
+    """myst_nb.glue called directly would put a number on the page that the guard cannot see."""
+    code = "\n".join(source(c) for c in cells(path) if c["cell_type"] == "code")
+    assert "myst_nb" not in code
+
+
+@pytest.mark.parametrize("path", NOTEBOOKS, ids=lambda p: p.name)
+def test_every_number_the_page_shows_is_guarded_at_its_displayed_precision(path):
+    uses = list(dict.fromkeys(markdown_uses(path)))
+    lines = guard_lines(path)
+    assert list(lines) == [u.label for u in uses], "the guard's stored lines must name every use on the page"
+    glued = stored_glue(path)
+    for use in uses:
+        line = lines[use.label]
+        if MACHINE.fullmatch(line):
+            continue
+        assert line == shown(use, glued[use.key]), (use.label, line, glued[use.key])
+
