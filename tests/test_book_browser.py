@@ -50,6 +50,9 @@ SCREENSHOTS = {  # page -> what to bring into view first
     "book/06-1-translating-pivot": "figure",
 }
 GENERATED_PAGES = ["genindex", "search", "py-modindex"]
+# The performance chapter runs at build time (its timings are the build's own), in a kernel that myst-nb starts
+# over TCP on localhost; ipykernel says so on its stderr.  That is the kernel's notice, not a problem of the book.
+KERNEL_OVER_TCP = re.compile(r"^\[IPKernelApp\] WARNING \| Kernel is running over TCP without encryption\.")
 UNTYPESET_TEX = re.compile(r"\\(frac|begin|omega|theta|ddot|dot|sqrt|mathbf)\b|\$\$")
 
 
@@ -84,7 +87,8 @@ def book(tmp_path_factory: pytest.TempPathFactory) -> Path:
                "--path-output", str(out), "--config", str(out / "_config.yml"), str(ROOT)]
     done = subprocess.run(command, capture_output=True, text=True, cwd=ROOT, timeout=600)
     log = done.stdout + done.stderr
-    problems = [line for line in log.splitlines() if "WARNING" in line or "ERROR" in line]
+    problems = [line for line in log.splitlines()
+                if ("WARNING" in line or "ERROR" in line) and not KERNEL_OVER_TCP.search(line)]
     shown = problems or log.splitlines()[-40:]
     assert done.returncode == 0 and not problems, "strict build failed:\n" + "\n".join(shown)
     return out / "_build" / "html"

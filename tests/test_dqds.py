@@ -1,9 +1,13 @@
 """dqds stopped early (pendpaper.dqds) and the sliced full spectrum built on it (pendpaper.modal.spectrum)."""
 
+from itertools import pairwise, zip_longest
+
+import mpmath
 import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
+from profiles import examples
 
 import pendpaper as pp
 import pendpaper.dqds
@@ -37,7 +41,48 @@ def random_bidiagonal(size, seed):
     return d, f
 
 
-@settings(max_examples=150, deadline=None)
+def exact_singular_values(d, f, digits=40):
+    """The singular values of the bidiagonal ``(d, f)``, ascending, as mpmath numbers: bisection on Sturm counts.
+
+    Each block between zero couplings apart: it has one zero singular value if it has a zero on its diagonal (its
+    rank is one short, the couplings being nonzero), and the others are the positive eigenvalues of its Golub-Kahan
+    form, the zero-diagonal tridiagonal with off-diagonal ``d_1, f_1, d_2, ...``, found by bisection in the logarithm.
+    Sturm counts of that form are relatively robust (Demmel & Kahan 1990), so ``digits`` need not grow with the range
+    of the entries; mpmath's exponent does not overflow.
+    """
+    values = []
+    with mpmath.workdps(digits):
+        cuts = [0, *(np.flatnonzero(np.asarray(f) == 0) + 1), len(d)]
+        for start, stop in pairwise(cuts):
+            pairs = zip_longest(d[start:stop], f[start : stop - 1])
+            squares = [mpmath.mpf(float(x)) ** 2 for pair in pairs for x in pair if x is not None]
+
+            def count_below(x, squares=squares, size=stop - start):
+                pivot, count = -x, 0
+                for square in squares:
+                    count += pivot < 0
+                    pivot = -x - square / (pivot if pivot != 0 else mpmath.mpf(10) ** -10000)
+                return count + (pivot < 0) - size
+
+            zeros = int(np.any(np.asarray(d[start:stop]) == 0))
+            values += [mpmath.mpf(0)] * zeros
+            for i in range(zeros, stop - start):
+                low, high = mpmath.log(mpmath.mpf(10) ** -2000), mpmath.log(sum(mpmath.sqrt(s) for s in squares) + 1)
+                while high - low > 1e-24:
+                    middle = (low + high) / 2
+                    low, high = (low, middle) if count_below(mpmath.exp(middle)) > i else (middle, high)
+                values.append(mpmath.exp((low + high) / 2))
+    return sorted(values)
+
+
+def relative_errors(got, exact):
+    """``|got - exact| / exact`` for each value, as floats; 0 where both are 0, infinite where only ``exact`` is."""
+    assert len(got) == len(exact)
+    return np.array([float(abs(mpmath.mpf(float(g)) - x) / x) if x else (0.0 if g == 0 else np.inf)
+                     for g, x in zip(got, exact, strict=True)])
+
+
+@settings(max_examples=examples(150), deadline=None)
 @given(size=st.integers(1, 120), seed=st.integers(0, 2**32 - 1))
 def test_all_singular_values_match_lapack_dlasq1(size, seed):
     d, f = random_bidiagonal(size, seed)
@@ -48,7 +93,7 @@ def test_all_singular_values_match_lapack_dlasq1(size, seed):
     np.testing.assert_allclose(got, expected, rtol=8 * size * EPS, atol=0)
 
 
-@settings(max_examples=100, deadline=None)
+@settings(max_examples=examples(100), deadline=None)
 @given(size=st.integers(2, 120), seed=st.integers(0, 2**32 - 1), data=st.data())
 def test_stopping_early_returns_exactly_the_smallest_of_the_full_run(size, seed, data):
     """The steps before the stop are those of the full run, so the values are identical, not just close."""
@@ -57,6 +102,74 @@ def test_stopping_early_returns_exactly_the_smallest_of_the_full_run(size, seed,
     count = data.draw(st.integers(1, size))
     np.testing.assert_array_equal(lowest_singular_values(d, f, count=count), full[:count])
     cut = data.draw(st.sampled_from(list(np.unique(full[full > 0])) or [1.0]))
+    np.testing.assert_array_equal(lowest_singular_values(d, f, below=cut), full[full < cut])
+
+
+def test_a_zero_diagonal_entry_keeps_its_tiny_coupling():
+    """The counterexample hypothesis found (size 54, seed 1680): d_1 = 0 with f_1 = 7e-37 beside d_2 = 8e-4.
+
+    Reversed to the bottom, the zero was deflated at the first step by dlasq3's test of the previous array's e against
+    the q above it -- but there was no previous array: the coupling was dropped, and the second smallest singular
+    value, 1.15879934e-43, came out 2.5e-9 off.  dlasq2's opening dqd sweeps provide that array.
+    """
+    d, f = random_bidiagonal(54, 1680)
+    assert d[0] == 0 and 0 < f[0] < 1e-36
+    exact = exact_singular_values(d, f)
+    assert abs(exact[1] / mpmath.mpf("1.15879934126549676e-43") - 1) < 1e-17
+    got = lowest_singular_values(d, f)
+    assert got[0] == 0 and relative_errors(got, exact).max() < 8 * EPS  # 3.6 eps measured (dlasq1: 2.8)
+    np.testing.assert_allclose(got, bidiagonal_singular_values(d[None], f[None])[0], rtol=8 * EPS, atol=0)
+    np.testing.assert_array_equal(lowest_singular_values(d, f, count=2), got[:2])
+
+
+@pytest.mark.parametrize(("d", "f"), [
+    pytest.param([0, 1, 2, 3], [1, 1, 1], id="zero-first"),
+    pytest.param([1, 2, 3, 0], [1, 1, 1], id="zero-last"),
+    pytest.param([1, 0, 0, 3, 4], [1, 1, 1, 1], id="two-zeros-adjacent"),
+    pytest.param([0, 2, 3, 0, 4], [1, 1, 1, 1], id="two-zeros-apart"),
+    pytest.param([0, 0, 0, 0], [1, 2, 3], id="zero-diagonal"),
+    pytest.param([1, 0, 2, 3], [0, 1, 0], id="zeros-both"),
+    pytest.param([1, 1, 1, 0], [1, 1e10, 1e-15], id="zero-last-below-a-tiny-coupling"),
+    pytest.param([1, 1, 1, 1e-20], [1, 1e10, 1e-15], id="tiny-last-below-a-tiny-coupling"),
+    pytest.param([0, 1, 1, 1], [1e-15, 1e10, 1], id="zero-first-above-a-tiny-coupling"),
+    pytest.param([0, 1, 1, 0, 1], [1, 1e-200, 1, 0], id="zeros-around-a-tiny-coupling"),
+    pytest.param([1, 2, 3, 4, 5], [1, 1e-40, 1, 1e-40], id="negligible-couplings"),
+    pytest.param([1e10, 1, 1e-10, 1e-20], [1e-30, 1e-40, 1e-50], id="negligible-couplings-graded"),
+    pytest.param([2.3e-39, 1.3e-16, 3.1e-14, 1.3e16, 4.5e-8, 3.6e-42, 6.8e-28, 7.2e-39],
+                 [1.3e-42, 2.2e21, 6.5e22, 1.1e-30, 3.2e14, 1.6e17, 1.3e17], id="65-decades-smallest-4e-191"),
+    pytest.param([1e300, 2e299, 1e-300, 3e-299], [1e299, 0, 1e-300], id="600-decades-zero-coupling"),
+    pytest.param([1e300, 2e299, 1e-300, 3e-299], [1e299, 1e259, 1e-300], id="600-decades-negligible-coupling"),
+    pytest.param([1e-300, 3e-299, 1e300, 2e299], [1e-300, 1e259, 1e299], id="600-decades-reversed"),
+    pytest.param([1e300, 2e299, 0, 3e-299, 1e-300], [1e299, 1e259, 1e-300, 2e-300], id="600-decades-zero-below"),
+    pytest.param([1e300, 1e-300, 1, 1e150], [0, 0, 0], id="600-decades-diagonal"),
+    pytest.param(10.0 ** np.arange(300, -301, -100), 10.0 ** np.arange(200, -301, -100), id="600-decades-graded"),
+])
+def test_hand_made_bidiagonals_against_mpmath(d, f):
+    """Zero entries, zero and negligible couplings, entries over 600 decades: each value to a few ulps per row."""
+    d, f = np.array(d, dtype=float), np.array(f, dtype=float)
+    exact = exact_singular_values(d, f)
+    got = lowest_singular_values(d, f)
+    assert got.shape == d.shape and np.all(np.diff(got) >= 0)
+    assert relative_errors(got, exact).max() < 2 * d.size * EPS  # zeros exactly zero
+    for count in range(1, d.size + 1):
+        np.testing.assert_array_equal(lowest_singular_values(d, f, count=count), got[:count])
+
+
+@settings(max_examples=examples(50), deadline=None)
+@given(sizes=st.lists(st.integers(1, 12), min_size=2, max_size=4), seed=st.integers(0, 2**32 - 1), data=st.data())
+def test_blocks_too_far_apart_to_share_a_scale_are_solved_apart(sizes, seed, data):
+    """Blocks 2^620 apart in scale (one scale serves 2^458) joined by zero couplings: their values merged, exactly."""
+    rng = np.random.default_rng(seed)
+    shifts = data.draw(st.permutations([-950 + 620 * k for k in range(len(sizes))]))
+    blocks = [(np.ldexp(rng.uniform(1, 2, n), s), np.ldexp(rng.uniform(0, 1, n - 1), s))
+              for n, s in zip(sizes, shifts, strict=True)]
+    d = np.concatenate([block[0] for block in blocks])
+    f = np.concatenate([np.r_[block[1], 0.0] for block in blocks])[:-1]
+    full = lowest_singular_values(d, f)
+    np.testing.assert_array_equal(full, np.sort(np.concatenate([lowest_singular_values(*block) for block in blocks])))
+    count = data.draw(st.integers(1, d.size))
+    np.testing.assert_array_equal(lowest_singular_values(d, f, count=count), full[:count])
+    cut = data.draw(st.sampled_from(list(full)))
     np.testing.assert_array_equal(lowest_singular_values(d, f, below=cut), full[full < cut])
 
 
@@ -85,15 +198,29 @@ def test_scaling_keeps_extreme_magnitudes(scale):
     ([1.0, -2.0], [1.0], {}, "q must hold finite non-negative"),
     ([1.0, 2.0], [np.nan], {}, "e must hold finite non-negative"),
     ([1.0, 2.0], [np.inf], {}, "e must hold finite non-negative"),
-    ([1.0, 2.0], [1.0], {"count": 0}, "count must be in 1..2, got 0"),
-    ([1.0, 2.0], [1.0], {"count": 3}, "count must be in 1..2, got 3"),
-    ([1.0, 2.0], [1.0], {"count": 1.5}, "count must be in 1..2, got 1.5"),
+    ([1.0, 2.0], [1.0], {"count": 0}, "count must be an integer in 1..2, got 0"),
+    ([1.0, 2.0], [1.0], {"count": 3}, "count must be an integer in 1..2, got 3"),
+    ([1.0, 2.0], [1.0], {"count": 1.5}, "count must be an integer in 1..2, got 1.5"),
     ([1.0, 2.0], [1.0], {"below": 0.0}, "below must be positive, got 0.0"),
     ([1.0, 2.0], [1.0], {"below": np.nan}, "below must be positive, got nan"),
 ])
 def test_bad_input_is_named(q, e, kwargs, message):
     with pytest.raises(ValueError, match=message):
         lowest_eigenvalues(q, e, **kwargs)
+
+
+@pytest.mark.parametrize(("kwargs", "message"), [
+    ({"count": 0}, r"count must be .*1\.\.4, got 0"),
+    ({"count": 5}, r"count must be .*1\.\.4, got 5"),
+    ({"count": 1.5}, r"count must be .*1\.\.4, got 1\.5"),
+    ({"count": True}, r"count must be .*1\.\.4, got True"),
+    ({"below": -1.0}, r"below must be .*, got -1\.0"),
+    ({"below": np.nan}, r"below must be .*, got nan"),
+])
+def test_bad_input_is_named_when_blocks_are_solved_apart(kwargs, message):
+    """Entries over 600 decades take the path that scales and solves the blocks apart: the same checks."""
+    with pytest.raises(ValueError, match=message):
+        lowest_singular_values([1e300, 2e299, 1e-300, 3e-299], [1e299, 0, 1e-300], **kwargs)
 
 
 def test_tridiagonal_helpers_against_numpy():

@@ -15,27 +15,42 @@ smallest of ``N`` cost ``O(N k)``, all of them ``O(N^2)``.  The relative error o
 each is of order ``N eps`` at worst: about ``1e-14`` for 3000 rows and ``1e-12``
 for a million on the all-ones bidiagonal, whose singular values are known.
 
-Two things of ``dlasq2`` are left out: its two opening zero-shift sweeps (the
-first ``dlasq3`` step starts from the Gershgorin-type shift of each block
-instead), and its flipping of a block whose smallest ``d`` lies near the top, a
-convergence heuristic (``dlasq3`` still reverses the array when that pays).
+``dlasq2``'s opening is kept: twice its split test (Li's: an ``e`` negligible
+against the differential ``d`` of a zero-shift dqd sweep is dropped), each
+followed by that sweep (``dlasq6``, guarded against underflow).  Both matter
+for accuracy, not just speed.  One of ``dlasq3``'s deflation tests weighs the
+``e`` of the previous array against the current ``q`` above the bottom one,
+which bounds the current ``e`` only if a dqd step led from the one array to the
+other: without the sweeps, a bottom ``q`` of zero was deflated with its coupling
+still in place.  And the sweeps carry a zero ``q`` to the bottom and split it
+off exactly, where ``dlasq5`` (in its last two steps) can underflow to a zero
+``d`` that ``dlasq3`` accepts as converged.  Left out is the flipping of a block
+whose smallest ``d`` lies near the top, a convergence heuristic (``dlasq3``
+still reverses the array when that pays).
 """
 
 from __future__ import annotations
 
 import ctypes
-import numbers
+import math
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from ._lapack import DLASQ3
+from ._lapack import DLASQ3, _lapack_function
+from ._validation import integer
 
 Array = NDArray[np.float64]
 
 _TOL2 = (100 * np.finfo(np.float64).eps) ** 2  # dlasq2's tolerance for a negligible e, squared
 _SCALED_EXPONENT = int(np.log2(np.finfo(np.float64).eps / np.finfo(np.float64).tiny)) // 2  # 485
+# Scaled as in _scaled_lowest_singular_values, an entry down to 2^-995 of the largest squares to a normal number
+# (2 (484 - 995) >= -1022), and dqds resolves singular values down to about 2^-537 of the largest entry of their
+# block (below that, d / q can underflow past 2^-1074): blocks whose entries span at most 2^(995 - 537) share a scale
+_GROUP_RANGE = (2 * (_SCALED_EXPONENT - 1) - np.finfo(np.float64).minexp) // 2 - (
+    np.finfo(np.float64).nmant - np.finfo(np.float64).minexp) // 2
 _CBIAS = 1.5  # dlasq2 reverses the array if its last q exceeds the first by this factor
+_DLASQ6 = _lapack_function("dlasq6", 10)  # one dqd sweep: (i0, n0, z, pp, dmin, dmin1, dmin2, dn, dnm1, dnm2)
 
 
 class _Dqds:
@@ -51,7 +66,7 @@ class _Dqds:
             q, e = q[::-1], e[::-1]
         self.z = z = np.zeros(4 * size + 4)
         z[0 : 4 * size : 4] = z[1 : 4 * size : 4] = q
-        z[2 : 4 * size - 4 : 4] = z[3 : 4 * size - 4 : 4] = e  # e_N = 0
+        z[2 : 4 * size - 4 : 4] = e  # e_N = 0
         self.ints = np.zeros(8, dtype=np.intc)  # i0 n0 pp nfail iter ndiv ieee ttype
         self.reals = np.zeros(11)  # dmin sigma desig qmax dmin1 dmin2 dn dn1 dn2 g tau
         self.ints[6] = 1  # IEEE arithmetic: dlasq5 may divide by zero and test for NaN
@@ -60,6 +75,13 @@ class _Dqds:
         addresses = [i, i + ci, z.ctypes.data, i + 2 * ci] + [r + j * cr for j in range(4)]
         addresses += [i + j * ci for j in range(3, 8)] + [r + j * cr for j in range(4, 11)]
         self.args = [ctypes.c_void_p(a) for a in addresses]
+        # dlasq2's opening: twice its split test, then a zero-shift dqd sweep (dlasq6, guarded against underflow)
+        self.ints[:2] = 1, size
+        for pp in (0, 1) if size > 2 else ():
+            e_now = z[pp + 2 : 4 * size - 4 : 4]
+            e_now[_negligible_couplings(np.sqrt(z[pp : 4 * size : 4]), np.sqrt(e_now))] = 0.0
+            self.ints[2] = pp
+            _DLASQ6(*(self.args[j] for j in (0, 1, 2, 3, 4, 13, 14, 15, 16, 17)))
 
     def start_block(self, n0: int, sigma: float) -> int:
         """Set up the last unreduced block ending at ``n0`` (1-based); return its top ``i0``.
@@ -144,9 +166,8 @@ def lowest_eigenvalues(q: ArrayLike, e: ArrayLike, count: int | None = None, bel
         bad = ~(np.isfinite(values) & (values >= 0))
         if bad.any():
             raise ValueError(f"{name} must hold finite non-negative numbers, got {values[bad][:3]!r}")
-    if count is not None and (isinstance(count, bool) or not isinstance(count, numbers.Integral)
-                              or not 1 <= count <= size):
-        raise ValueError(f"count must be in 1..{size}, got {count!r}")
+    if count is not None:
+        count = integer("count", count, low=1, high=size)
     if not below > 0:
         raise ValueError(f"below must be positive, got {below!r}")
     wanted = size if count is None else count
@@ -191,8 +212,13 @@ def lowest_singular_values(diagonal: ArrayLike, superdiagonal: ArrayLike, count:
     The eigenvalues of ``B^T B`` by :func:`lowest_eigenvalues`, whose ``count`` and
     ``below`` (here a singular value) these are, in ``O(N k)`` for the ``k``
     returned.  The matrix is first scaled by a power of two so that squaring its
-    entries neither overflows nor loses them (singular values down to about
-    ``1e-300`` of the largest).
+    entries neither overflows nor loses them, as in ``dlasq1``.  If its entries
+    span more than about 138 decades, it is split where ``dlasq2`` would split
+    it (``_negligible_couplings``), and the parts are scaled and solved
+    apart, or together while their entries span less.  What no scaling helps: a
+    singular value below about ``1e-160`` of the largest entry of its
+    unreduced block can underflow in LAPACK's dqds transform and come out as
+    zero, as it can in ``dlasq1``.
 
     Parameters
     ----------
@@ -206,10 +232,96 @@ def lowest_singular_values(diagonal: ArrayLike, superdiagonal: ArrayLike, count:
     ndarray
     """
     d, f = np.abs(np.asarray(diagonal, dtype=np.float64)), np.abs(np.asarray(superdiagonal, dtype=np.float64))
+    valid = d.ndim == 1 and d.size > 0 and f.shape == (d.size - 1,) and np.isfinite(d).all() and np.isfinite(f).all()
+    groups, f = _scale_groups(d, f) if valid else ([(0, d.size)], f)
+    if len(groups) == 1:
+        return _scaled_lowest_singular_values(d, f, count, below)
+    if count is not None:
+        count = integer("count", count, low=1, high=d.size)
+    # each group stopped early returns the smallest of its full run, so the merged smallest are the full run's
+    found = np.empty(0)
+    for start, stop in groups:
+        known = count is not None and found.size >= count
+        cap = min(below, np.partition(found, count - 1)[count - 1]) if known else below
+        if not known or cap > 0:  # (none lies below zero)
+            wanted = None if count is None else min(count, stop - start)
+            found = np.r_[found, _scaled_lowest_singular_values(d[start:stop], f[start : stop - 1], wanted, cap)]
+    return np.sort(found)[:count]
+
+
+def _scaled_lowest_singular_values(d: Array, f: Array, count: int | None, below: float) -> Array:
+    """:func:`lowest_singular_values` of ``d, f >= 0`` squared at one scale."""
     # like dlasq1: the largest entry to about sqrt(eps / tiny), so the squares span the whole exponent range
     exponent = np.frexp(max(float(np.max(d, initial=0.0)), float(np.max(f, initial=0.0))))[1] - _SCALED_EXPONENT
     d, f = np.ldexp(d, -exponent), np.ldexp(f, -exponent)
-    # stop the squares a little past the bound, then cut the singular values at it exactly
-    squared_below = np.ldexp(below, -exponent) ** 2 * (1 + 4 * np.finfo(np.float64).eps) if below > 0 else below
+    # stop the squares a little past the bound (kept above zero: 2^-537 squares to the least subnormal; overflowing
+    # to infinity is harmless), then cut the singular values at it exactly; a bound not positive is for
+    # lowest_eigenvalues to name
+    squared_below = below
+    if below > 0:
+        with np.errstate(over="ignore"):
+            squared_below = max(np.ldexp(below, -exponent), 2.0**-537) ** 2 * (1 + 4 * np.finfo(np.float64).eps)
     values = np.ldexp(np.sqrt(lowest_eigenvalues(d**2, f**2, count, squared_below)), exponent)
     return values[values < below]
+
+
+def _scale_groups(d: Array, f: Array) -> tuple[list[tuple[int, int]], Array]:
+    """Row ranges ``start:stop`` of ``B`` to scale and solve apart, and ``f`` with the couplings between them zeroed.
+
+    One range if the nonzero entries span at most ``2^_GROUP_RANGE``.  Otherwise the
+    couplings of ``_negligible_couplings`` are zeroed and the blocks between
+    them gathered, in order, into runs whose nonzero entries span at most that.
+    """
+    exponents = np.frexp(np.r_[d, f])[1].astype(np.float64)
+    exponents[np.r_[d, f] == 0] = np.nan
+    if np.all(np.isnan(exponents)) or np.nanmax(exponents) - np.nanmin(exponents) <= _GROUP_RANGE:
+        return [(0, d.size)], f
+    f = np.where(_negligible_couplings(d, f), 0.0, f)
+    exponents[d.size :][f == 0] = np.nan
+    # the exponents of row k: d_k and f_k; then their range over each block
+    rows = np.stack([exponents[: d.size], np.r_[exponents[d.size :], np.nan]])
+    starts = np.r_[0, np.flatnonzero(f == 0) + 1]
+    highs = np.fmax.reduceat(np.fmax(*rows), starts)
+    lows = np.fmin.reduceat(np.fmin(*rows), starts)
+    groups: list[tuple[int, int]] = []
+    top, low, high = 0, np.nan, np.nan
+    for start, block_low, block_high in zip(starts.tolist(), lows.tolist(), highs.tolist(), strict=True):
+        if start > top and np.fmax(high, block_high) - np.fmin(low, block_low) > _GROUP_RANGE:
+            groups.append((top, start))
+            top, low, high = start, block_low, block_high
+        else:
+            low, high = np.fmin(low, block_low), np.fmax(high, block_high)
+    return [*groups, (top, d.size)], f
+
+
+def _negligible_couplings(d: Array, f: Array) -> NDArray[np.bool_]:
+    """The couplings ``f_k`` that ``dlasq2``'s opening split test (Li's) drops, the zero ones included.
+
+    In the qd array the test drops ``e_k <= tol^2 D``, ``D`` the differential ``d``
+    of a zero-shift dqd sweep, first up from the bottom and then down from the top,
+    restarting below each drop.  Here on the bidiagonal, which need not be
+    squared: ``f_k <= tol mu``, ``mu`` the square root of ``D``, which the sweep
+    maps to ``d_j mu / hypot(mu, f_k)``.  As ``mu <= d_j``, only a coupling below
+    ``tol`` times a neighbouring diagonal entry can be dropped; the sweeps (a
+    Python loop) stop at the last of those, and are skipped if there is none.
+    """
+    tol = 100 * np.finfo(np.float64).eps
+    dropped = f == 0
+    upward = np.flatnonzero(~dropped & (f <= tol * d[1:]))
+    downward = np.flatnonzero(~dropped & (f <= tol * d[:-1]))
+    if upward.size == downward.size == 0:
+        return dropped
+    d_list, f_list, marks = d.tolist(), f.tolist(), dropped.tolist()
+    mu = d_list[-1]
+    for k in range(len(f_list) - 1, int(upward[0]) - 1 if upward.size else len(f_list), -1):
+        if marks[k] or f_list[k] <= tol * mu:  # f_k couples rows k and k + 1 (from 0)
+            marks[k], mu = True, d_list[k]
+        else:
+            mu = d_list[k] * (mu / math.hypot(mu, f_list[k]))
+    mu = d_list[0]
+    for k in range(int(downward[-1]) + 1 if downward.size else 0):
+        if marks[k] or f_list[k] <= tol * mu:
+            marks[k], mu = True, d_list[k + 1]
+        else:
+            mu = d_list[k + 1] * (mu / math.hypot(mu, f_list[k]))
+    return np.array(marks, dtype=bool)
