@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 import pendpaper as pp
-from pendpaper import continuum, published, response, simulate, sweep, veering
+from pendpaper import continuum, nonlinear, published, response, sweep, veering
 from pendpaper._validation import finite, finite_array, integer, positive, positive_array
 from pendpaper.symbolic import chain_symbols
 from pendpaper.symbolic.series import taylor_polynomial
@@ -61,7 +61,7 @@ def test_real_number_checks():
 
 # ---------------------------------------------------------------------------------------------- NumPy integers
 def _trajectory():
-    return simulate.simulate(pp.Chain.uniform(2, "fixed"), [0.01, 0.01], t_end=10.0, samples=np.int64(200),
+    return nonlinear.simulate(pp.Chain.uniform(2, "fixed"), [0.01, 0.01], t_end=10.0, samples=np.int64(200),
                              rtol=1e-8)
 
 
@@ -84,9 +84,9 @@ def _trajectory():
         lambda two: published.chain_for({"pivot": "cart", "n": two}).masses,
         lambda two: chain_symbols("cart", two).n,
         lambda two: taylor_polynomial(chain_symbols("fixed", 1).q[0] ** 3, chain_symbols("fixed", 1).q, two),
-        lambda two: simulate.excite_modes(pp.Chain.uniform(3, "fixed"), 0.1, np.array([two])),
-        lambda two: simulate.backbone(pp.Chain.uniform(2, "fixed"), two, [0.0], link=two).frequency,
-        lambda two: simulate.peak_frequencies(_trajectory(), two, coordinate=np.int64(1), pad=two),
+        lambda two: nonlinear.excite_modes(pp.Chain.uniform(3, "fixed"), 0.1, np.array([two])),
+        lambda two: nonlinear.backbone(pp.Chain.uniform(2, "fixed"), two, [0.0], link=two).frequency,
+        lambda two: nonlinear.peak_frequencies(_trajectory(), two, coordinate=np.int64(1), pad=two),
     ],
 )
 def test_numpy_integers_are_accepted_wherever_an_int_is(call, two):
@@ -115,7 +115,7 @@ def test_mode_sweep_and_drawing_take_numpy_integers():
 @pytest.mark.parametrize("bad", [True, 2.0, np.float64(2.0), "2", np.array([2])])
 def test_counts_and_numbers_are_not_floats_or_strings(bad):
     chain = pp.Chain.uniform(3, "cart")
-    for call, name in [(lambda: pp.Chain.uniform(bad), "n"), (lambda: chain.with_link(bad, mass=1.0), "k"),
+    for call, name in [(lambda: pp.Chain.uniform(bad), "n"), (lambda: chain.with_link(bad, mass=1.0), "link"),
                        (lambda: chain.add_links(bad), "count"), (lambda: pp.natural_frequencies(chain, k=bad), "k"),
                        (lambda: published.chain_for({"pivot": "cart", "n": bad}), "system n"),
                        (lambda: continuum.hanging_chain_roots(bad), "k")]:
@@ -166,20 +166,20 @@ TILT = pp.Chain.uniform(2, "tilt")
 def test_a_tilt_function_that_fails_is_refused_at_once(alpha, message):
     # the integrator used to shrink its step for ever on a NaN: now the first bad value raises
     with pytest.raises(ValueError, match=message):
-        simulate.simulate(TILT, [0.1, 0.1], t_end=1.0, samples=11, alpha=alpha)
+        nonlinear.simulate(TILT, [0.1, 0.1], t_end=1.0, samples=11, alpha=alpha)
     with pytest.raises(ValueError, match=message.split(" at t")[0]):
-        simulate.equations_of_motion(TILT, alpha)(0.0 if "0\\.0" in message else 0.6, np.zeros(4))
+        nonlinear.equations_of_motion(TILT, alpha)(0.0 if "0\\.0" in message else 0.6, np.zeros(4))
 
 
 def test_a_tilt_function_of_numpy_scalars_is_fine():
-    tr = simulate.simulate(TILT, [0.1, 0.1], t_end=1.0, samples=11, alpha=lambda t: np.float32(0.01) * np.sin(t))
+    tr = nonlinear.simulate(TILT, [0.1, 0.1], t_end=1.0, samples=11, alpha=lambda t: np.float32(0.01) * np.sin(t))
     assert np.isfinite(tr.q).all() and tr.alpha.dtype == np.float64
 
 
 def test_a_diverging_state_is_refused_naming_it():
-    rhs = simulate.equations_of_motion(pp.Chain.uniform(2, "fixed"))
+    rhs = nonlinear.equations_of_motion(pp.Chain.uniform(2, "fixed"))
     with pytest.raises(ValueError, match=r"y must be finite, got array\(\[.*nan.*\]\) at t = 0\.5"):
         rhs(0.5, np.array([0.1, np.nan, 0.0, 0.0]))
     with pytest.raises(ValueError, match=r"q and qdot must keep the accelerations finite, got .*1\.e\+200"):
-        simulate.simulate(pp.Chain.uniform(2, "fixed"), [0.1, 0.1], [1e200, 0.0], t_end=1.0, samples=11)
+        nonlinear.simulate(pp.Chain.uniform(2, "fixed"), [0.1, 0.1], [1e200, 0.0], t_end=1.0, samples=11)
 

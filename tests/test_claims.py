@@ -53,7 +53,7 @@ def test_paper_counterexamples_are_the_baseline_ones():
     """The first counterexamples found are on the paper's own equal-link chains where they exist."""
     top = claims.evaluate("tilt-top-mass").counterexample
     assert (top.before.n, top.mode_before) == (8, 2)
-    assert top.omega_after - top.omega_before > 0.01
+    assert top.value_after - top.value_before > 0.01
     middle = claims.evaluate("tilt-middle-mass").counterexample
     assert middle.before == pp.Chain.uniform(5, "tilt") and middle.after.masses[2] == 10
     assert middle.mode_before == 3 and middle.direction == "fall"
@@ -172,7 +172,7 @@ def test_heavy_cart_tends_to_fixed_pivot_as_one_over_m0():
 def test_every_claim_that_fails_has_an_erratum_and_its_label_is_in_the_book():
     entries = {}
     for name in ("conclusions", "results_tilt"):
-        text = files("pendpaper").joinpath(f"data/errata/{name}.toml").read_text(encoding="utf-8")
+        text = files("pendpaper").joinpath(f"paper/data/errata/{name}.toml").read_text(encoding="utf-8")
         entries.update({e["id"]: e for e in tomllib.loads(text)["erratum"]})
     failing = {f"claim-{cid}" for cid in IDS if claims.evaluate(cid).verdict != "holds"}
     recorded = {eid for eid in entries if eid.removeprefix("claim-") in claims.CLAIMS}
@@ -186,4 +186,4 @@ def test_every_claim_that_fails_has_an_erratum_and_its_label_is_in_the_book():
         assert f"({e['label']})=" in starts, e["id"]
     for eid in failing:  # the counterexample's numbers are the ones the erratum quotes
         w = claims.evaluate(eid.removeprefix("claim-")).counterexample
-        assert f"{w.omega_before:.5f}" in entries[eid]["evidence"], eid
+        assert f"{w.value_before:.5f}" in entries[eid]["evidence"], eid

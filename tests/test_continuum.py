@@ -2,9 +2,6 @@
 
 import numpy as np
 import pytest
-from scipy.special import j0, j1, jn_zeros
-
-import pendpaper as pp
 from pendpaper.continuum import (
     convergence,
     hanging_chain_frequencies,
@@ -12,7 +9,10 @@ from pendpaper.continuum import (
     hanging_chain_shape,
     uniform_chain,
 )
-from pendpaper.massspring import positions
+from scipy.special import j0, j1, jn_zeros
+
+import pendpaper as pp
+from pendpaper.model import horizontal_displacements
 
 COUNTS = [100, 200, 400, 800, 1600]
 
@@ -53,7 +53,7 @@ def test_cart_chain_converges_to_the_cart_bessel_condition():
 def shape_error(n, k=3):
     """Largest difference between the discrete modes (scaled to 1 at the bottom bob) and J0."""
     chain = uniform_chain(n, 1.0, 1.0)
-    u = positions(chain, pp.modes(chain, k=k).shapes)
+    u = horizontal_displacements(chain, pp.modes(chain, k=k).shapes)
     height = 1.0 - np.arange(1, n + 1) / n  # bob i hangs i links below the pivot
     limit = np.column_stack([hanging_chain_shape(height, w) for w in hanging_chain_frequencies(k, 1.0)])
     return np.abs(u / u[-1] - limit).max(axis=0)

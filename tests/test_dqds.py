@@ -1,4 +1,4 @@
-"""dqds stopped early (pendpaper.dqds) and the sliced full spectrum built on it (pendpaper.modal.spectrum)."""
+"""dqds stopped early (pendpaper._linalg.dqds) and the sliced full spectrum (pendpaper.modal.batch_frequencies)."""
 
 from itertools import pairwise, zip_longest
 
@@ -10,20 +10,21 @@ from hypothesis import strategies as st
 from profiles import examples
 
 import pendpaper as pp
-import pendpaper.dqds
-from pendpaper._lapack import bidiagonal_singular_values, tridiagonal_count_below, tridiagonal_eigenvalues
-from pendpaper.dqds import lowest_eigenvalues, lowest_singular_values
+import pendpaper._linalg.dqds
+from pendpaper._linalg.dqds import lowest_eigenvalues, lowest_singular_values
+from pendpaper._linalg.lapack import bidiagonal_singular_values, tridiagonal_count_below, tridiagonal_eigenvalues
 from pendpaper.modal import (
     LANCZOS_MIN_LINKS,
     SLICE,
     SLICED_MIN_LINKS,
-    _hinged_eigenvalues,
-    _sliced_spectrum,
-    spectrum,
+    batch_frequencies,
+    reference_frequencies,
     spectrum_cut,
 )
-from pendpaper.positions import ChainArrays, bidiagonal, hinged_band, link_gram
-from pendpaper.reference import reference_frequencies
+from pendpaper.modal._bidiagonal import _sliced
+from pendpaper.modal._forms import bidiagonal, hinged_band, link_gram
+from pendpaper.modal._hinged import _hinged_eigenvalues
+from pendpaper.model import ChainArrays
 
 EPS = np.finfo(float).eps
 
@@ -246,9 +247,9 @@ def test_sliced_spectrum_agrees_with_dqds_throughout(pivot, n, spread):
     """Uniform or mildly graded chains are sliced; a wide random spread is left to dqds alone."""
     chain = pp.Chain.uniform(n, pivot) if spread == 0 else random_chain(pivot, n, n, spread)
     arrays = ChainArrays.from_chain(chain)
-    sliced = _sliced_spectrum(arrays)
+    sliced = _sliced(arrays)
     assert (sliced is None) == (spread > 1)
-    omega = spectrum(arrays)[0]
+    omega = batch_frequencies(arrays)[0]
     expected = bidiagonal_singular_values(*bidiagonal(arrays))[0]
     rigid = int(pivot == "cart")
     assert (omega[0] == expected[0] == 0.0) if rigid else (omega[0] > 0)
@@ -264,8 +265,8 @@ def test_sliced_spectrum_agrees_with_dqds_throughout(pivot, n, spread):
 def test_sliced_spectrum_against_mpmath_on_both_sides_of_the_cut(pivot):
     chain = pp.Chain.uniform(SLICED_MIN_LINKS, pivot)
     arrays = ChainArrays.from_chain(chain)
-    assert _sliced_spectrum(arrays) is not None
-    assert _sliced_spectrum(ChainArrays.from_chain(pp.Chain.uniform(SLICED_MIN_LINKS - 1, pivot))) is None
+    assert _sliced(arrays) is not None
+    assert _sliced(ChainArrays.from_chain(pp.Chain.uniform(SLICED_MIN_LINKS - 1, pivot))) is None
     omega = pp.natural_frequencies(chain)
     gram_d, gram_e = (a[0] for a in link_gram(arrays))
     cut = np.sqrt(spectrum_cut(gram_d, gram_e))
@@ -281,8 +282,9 @@ def test_long_tilt_chain_lowest_modes_from_lanczos_beside_the_banded_solver():
     """Each mode from the solver with the smaller error bound: at most eps omega_max / omega_1 relative to omega^2."""
     chain = pp.Chain.uniform(LANCZOS_MIN_LINKS, "tilt")
     arrays = ChainArrays.from_chain(chain)
-    assert _sliced_spectrum(ChainArrays.from_chain(pp.Chain.uniform(LANCZOS_MIN_LINKS - 1, "tilt"))) is None
-    omega = spectrum(arrays)[0]
+    short = ChainArrays.from_chain(pp.Chain.uniform(LANCZOS_MIN_LINKS - 1, "tilt"))  # below it, the banded solver alone
+    np.testing.assert_array_equal(batch_frequencies(short), np.sqrt(_hinged_eigenvalues(hinged_band(short))))
+    omega = batch_frequencies(arrays)[0]
     banded = np.sqrt(_hinged_eigenvalues(hinged_band(arrays)))[0]
     np.testing.assert_array_equal(omega, pp.natural_frequencies(chain))
     np.testing.assert_array_equal(omega[32:], banded[32:])  # above the Lanczos modes, the banded values
@@ -298,13 +300,13 @@ def test_long_tilt_chain_lowest_modes_from_lanczos_beside_the_banded_solver():
 def dqds_steps(monkeypatch):
     """A list that grows by one at every dqds step (LAPACK ``dlasq3`` call)."""
     steps = []
-    real = pendpaper.dqds.DLASQ3
+    real = pendpaper._linalg.dqds.DLASQ3
 
     def counted(*args):
         steps.append(1)
         real(*args)
 
-    monkeypatch.setattr(pendpaper.dqds, "DLASQ3", counted)
+    monkeypatch.setattr(pendpaper._linalg.dqds, "DLASQ3", counted)
     return steps
 
 

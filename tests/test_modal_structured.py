@@ -5,17 +5,23 @@ import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
+from pendpaper.sweep import chain_at, grow, vary
 from profiles import examples
 
 import pendpaper as pp
-import pendpaper.lanczos
+import pendpaper._linalg.lanczos
 import pendpaper.modal
-from pendpaper._lapack import bidiagonal_singular_values
-from pendpaper.lanczos import NoConvergence, largest_eigenpairs
-from pendpaper.modal import LANCZOS_MIN_LINKS, spectrum
-from pendpaper.positions import ChainArrays, bidiagonal, flexibility, golub_kahan_path, hinged_band, link_gram
-from pendpaper.reference import hanging_chain_limit, long_chain_reference, reference_frequencies
-from pendpaper.sweep import chain_at, grow, vary
+from pendpaper._linalg.lanczos import NoConvergence, largest_eigenpairs
+from pendpaper._linalg.lapack import bidiagonal_singular_values
+from pendpaper.modal import (
+    LANCZOS_MIN_LINKS,
+    batch_frequencies,
+    hanging_chain_limit,
+    long_chain_reference,
+    reference_frequencies,
+)
+from pendpaper.modal._forms import bidiagonal, flexibility, golub_kahan_path, hinged_band, link_gram
+from pendpaper.model import ChainArrays
 
 PIVOTS = ("fixed", "cart", "tilt")
 
@@ -194,7 +200,8 @@ def test_lowest_modes_of_a_long_chain(pivot):
     assert np.abs(md.shapes.T @ m @ md.shapes - np.eye(count)).max() < 1e-10
     assert relative_residual(chain, md).max() < 1e-12
     if pivot != "tilt":  # the full dqds spectrum of the same chain
-        np.testing.assert_allclose(omega, spectrum(ChainArrays.from_chain(chain))[0, :count], rtol=1e-13, atol=0)
+        full = batch_frequencies(ChainArrays.from_chain(chain))[0, :count]
+        np.testing.assert_allclose(omega, full, rtol=1e-13, atol=0)
 
 
 def test_arpack_takes_over_when_lanczos_runs_out_of_steps(monkeypatch):
@@ -204,7 +211,7 @@ def test_arpack_takes_over_when_lanczos_runs_out_of_steps(monkeypatch):
     def no_luck(*args, **kwargs):
         raise NoConvergence("forced")
 
-    monkeypatch.setattr(pendpaper.modal, "largest_eigenpairs", no_luck)
+    monkeypatch.setattr(pendpaper.modal._hinged, "largest_eigenpairs", no_luck)
     got = pp.modes(chain, k=4)
     np.testing.assert_allclose(got.frequencies, expected.frequencies, rtol=1e-13)
     np.testing.assert_allclose(got.shapes, expected.shapes, atol=1e-9)
@@ -212,7 +219,7 @@ def test_arpack_takes_over_when_lanczos_runs_out_of_steps(monkeypatch):
 
 @pytest.mark.parametrize("pivot", PIVOTS)
 def test_flexibility_is_the_inverse_problem(pivot):
-    """``H`` of :func:`pendpaper.positions.flexibility` has the eigenvalues ``1 / omega^2`` of the elastic modes."""
+    """``H`` of :func:`pendpaper.modal._forms.flexibility` has the eigenvalues ``1 / omega^2`` of the elastic modes."""
     chain = random_chain(pivot, 30, 11)
     operator = flexibility(chain)
     h = operator.apply(np.eye(chain.n))

@@ -2,12 +2,12 @@
 
 import numpy as np
 import pytest
+from pendpaper.continuum import uniform_chain
+from pendpaper.response import Structural, ViscousLinks, cart_force_response, ground_transmissibility, loglog_slope
 from scipy.linalg import eigh
 
 import pendpaper as pp
-from pendpaper.continuum import uniform_chain
-from pendpaper.massspring import dof_masses, mass_spring_line, positions
-from pendpaper.response import Structural, ViscousLinks, cart_force_response, ground_transmissibility, loglog_slope
+from pendpaper.model import dof_masses, horizontal_displacements, mass_spring_line
 
 CHAINS = [
     pp.Chain.fixed([1.0, 2.0, 0.5], [0.7, 1.0, 1.3]),
@@ -29,10 +29,10 @@ def test_mass_spring_line_has_the_papers_frequencies(chain):
 @pytest.mark.parametrize("chain", CHAINS, ids=lambda c: c.pivot)
 def test_positions_carry_the_kinetic_energy(chain):
     md = pp.modes(chain)
-    x = positions(chain, md.shapes)
+    x = horizontal_displacements(chain, md.shapes)
     masses = dof_masses(chain)
     assert np.allclose(x.T @ (masses[:, None] * x), np.eye(chain.ndof), atol=1e-10)
-    assert np.allclose(positions(chain, md.shapes[:, 1]), x[:, 1])
+    assert np.allclose(horizontal_displacements(chain, md.shapes[:, 1]), x[:, 1])
 
 
 @pytest.mark.parametrize("n", [1, 2, 3, 4])

@@ -9,7 +9,7 @@ from profiles import examples
 from scipy.optimize import fsolve
 
 import pendpaper as pp
-from pendpaper import simulate as sm
+from pendpaper import nonlinear as sm
 
 PIVOTS = ("fixed", "cart", "tilt")
 

@@ -231,7 +231,7 @@ def test_ledger_raises_on_a_changed_outcome_and_on_a_missing_equation(capsys):
 
 
 def test_every_equation_erratum_has_its_target_in_a_chapter():
-    entries = tomllib.loads(files("pendpaper").joinpath("data/errata/equations.toml").read_text())["erratum"]
+    entries = tomllib.loads(files("pendpaper").joinpath("paper/data/errata/equations.toml").read_text())["erratum"]
     sources = "".join("".join(cell["source"]) for path in BOOK.glob("0[2-5]-*.ipynb")
                       for cell in json.loads(path.read_text())["cells"] if cell["cell_type"] == "markdown")
     for entry in entries:

@@ -5,15 +5,73 @@ system under a translating and tilting pivot", Arch. Appl. Mech. 93, 3699-3740
 (2023).  Frequencies are angular frequencies in rad/s (the paper labels them
 "Hz").
 
+The package is layered; each layer uses only the ones above it in this list:
+
+* :mod:`pendpaper.model` -- :class:`Chain` and its matrices, in the paper's link
+  angles and in horizontal bob positions;
+* :mod:`pendpaper.modal` -- :func:`natural_frequencies` and :func:`modes`, by
+  structured solvers built on private numerical kernels (``pendpaper._linalg``);
+* the studies -- :mod:`pendpaper.sweep`, :mod:`pendpaper.veering`,
+  :mod:`pendpaper.continuum`, :mod:`pendpaper.response` -- and the nonlinear
+  chain, :mod:`pendpaper.nonlinear`;
+* the paper's bookkeeping -- :mod:`pendpaper.published`, :mod:`pendpaper.errata`,
+  :mod:`pendpaper.claims`;
+* :mod:`pendpaper.figures` (matplotlib) and :mod:`pendpaper.symbolic` (sympy), loaded
+  on first use, and the command line, ``python -m pendpaper``.
+
 >>> import pendpaper as pp
 >>> c = pp.Chain.uniform(2, pivot="cart")
 >>> pp.natural_frequencies(c).round(3)
 array([0.   , 3.527, 6.813])
 """
 
-from . import errata, matrices, published, sweep
-from .chain import Chain
-from .modal import Modes, modes, natural_frequencies
+import importlib
+import sys
+from types import ModuleType
 
-__all__ = ["Chain", "Modes", "errata", "matrices", "modes", "natural_frequencies", "published", "sweep"]
+from . import modal, model, nonlinear
+from .modal import Modes, modes, natural_frequencies
+from .model import Chain
+from .paper import claims, errata, published
+from .studies import continuum, response, sweep, veering
+
+# The studies and the paper's bookkeeping are public as pendpaper.sweep, pendpaper.published, ...: importable
+# under those names too (``from pendpaper.sweep import vary``), which is also the ``__module__`` of what they
+# export (pendpaper._namespace).
+for _module in (sweep, veering, continuum, response, published, errata, claims):
+    sys.modules[f"{__name__}.{_module.__name__.rsplit('.', 1)[-1]}"] = _module
+del _module
+
+_LAZY = ("figures", "symbolic", "prose")
+"""Namespaces that need matplotlib, sympy or MyST-NB: imported when first used, so ``import pendpaper`` stays light."""
+
+__all__ = [
+    "Chain",
+    "Modes",
+    "claims",
+    "continuum",
+    "errata",
+    "figures",
+    "modal",
+    "model",
+    "modes",
+    "natural_frequencies",
+    "nonlinear",
+    "prose",
+    "published",
+    "response",
+    "sweep",
+    "symbolic",
+    "veering",
+]
 __version__ = "0.1.0"
+
+
+def __getattr__(name: str) -> ModuleType:
+    if name in _LAZY:
+        return importlib.import_module(f".{name}", __name__)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
+
+def __dir__() -> list[str]:
+    return sorted(set(globals()) | set(_LAZY))

@@ -24,8 +24,8 @@ import numpy as np
 
 from . import __version__
 from ._validation import finite, integer, positive
-from .chain import PIVOTS, STANDARD_GRAVITY, Chain
 from .modal import modes, natural_frequencies
+from .model import PIVOTS, STANDARD_GRAVITY, Chain
 
 FORMATS = ("png", "pdf", "svg")
 
@@ -108,7 +108,7 @@ def _report(results: Iterable[tuple[str, float, Path]], total: int, width: int) 
 # ---------------------------------------------------------------------------------------------- check
 def run_check(args: argparse.Namespace) -> int:
     """``pendpaper check``: the table of the paper's printed numbers against ours; 1 if any status drifts."""
-    from . import published
+    from .paper import published
 
     try:
         published.check(section=args.section, figure=args.figure)

@@ -18,10 +18,10 @@ from matplotlib.figure import Figure
 from matplotlib.ticker import MaxNLocator
 from numpy.typing import ArrayLike
 
-from ..chain import Chain
 from ..modal import natural_frequencies
-from ..published import Record, records
-from ..sweep import chain_at, grow, vary
+from ..model import Chain
+from ..paper.published import Record, records
+from ..studies.sweep import chain_at, grow, vary
 from .style import mode_legend, new_figure, plot_modes
 
 # The sweep grids the paper's studies share (Figs. 8-50).

@@ -3,7 +3,7 @@
 Each panel draws one chain (a row) in one of its normal modes (a column): the
 links and bobs at the mode's turning point, the opposite turning point faint,
 and the hanging rest state as a thin grey line.  The geometry is the exact one
-of the displaced chain (:func:`pendpaper.simulate.bob_positions`) with the
+of the displaced chain (:func:`pendpaper.nonlinear.bob_positions`) with the
 linear mode shape scaled to a visible amplitude.  Animations move every panel
 through one period of its own mode, ``q(s) = Q_k cos(2 pi s)``, and are exported
 as self-contained HTML (:func:`animation_html`): frames embedded, no external
@@ -27,9 +27,9 @@ from matplotlib.patches import Rectangle
 from numpy.typing import NDArray
 
 from .._validation import finite, integer
-from ..chain import Chain
 from ..modal import modes
-from ..simulate import bob_positions
+from ..model import Chain
+from ..nonlinear import bob_positions
 from .style import mode_colors, new_figure, paper_style
 
 PIVOT_TITLE = {"fixed": "fixed pivot", "cart": "cart (translating pivot)", "tilt": "tilting pivot"}

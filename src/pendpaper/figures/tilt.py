@@ -26,7 +26,7 @@ from collections.abc import Sequence
 import numpy as np
 from matplotlib.figure import Figure
 
-from ..chain import Chain
+from ..model import Chain
 from .common import ADDED, LENGTHS, MASSES, growth_figure, sweep_figure
 
 STIFFNESSES = np.linspace(1.0, 10.0, 181)

@@ -22,8 +22,8 @@ from collections.abc import Sequence
 import numpy as np
 from matplotlib.figure import Figure
 
-from ..chain import Chain
 from ..modal import natural_frequencies
+from ..model import Chain
 from .common import ADDED, LENGTHS, MASSES, growth_figure, sweep_figure
 from .style import WIDTH_IN, mode_legend
 

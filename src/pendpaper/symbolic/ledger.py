@@ -21,7 +21,7 @@ from importlib.resources import files
 
 import sympy as sp
 
-ERRATA_FOLDER = "data/errata"
+ERRATA_FOLDER = "paper/data/errata"
 
 
 def agree(derived: sp.Basic, printed: sp.Basic) -> bool:
@@ -72,7 +72,7 @@ def show(lhs: str, expr: sp.Basic) -> None:
 
 @cache
 def errata_ids() -> frozenset[str]:
-    """The ids of every erratum in the package's ``data/errata/*.toml`` files."""
+    """The ids of every erratum in the package's ``paper/data/errata/*.toml`` files."""
     folder = files("pendpaper").joinpath(ERRATA_FOLDER)
     return frozenset(entry["id"] for path in folder.iterdir() if path.name.endswith(".toml")
                      for entry in tomllib.loads(path.read_text(encoding="utf-8")).get("erratum", []))

@@ -18,10 +18,10 @@ from typing import TYPE_CHECKING
 import sympy as sp
 
 from .._validation import integer
-from ..chain import PIVOTS
+from ..model import PIVOTS
 
 if TYPE_CHECKING:
-    from ..chain import Chain
+    from ..model import Chain
 
 Triple = tuple[sp.Symbol, sp.Symbol, sp.Symbol]
 """A quantity, its first and its second time derivative."""

@@ -37,8 +37,8 @@ import math
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from ._lapack import DLASQ3, _lapack_function
-from ._validation import integer
+from .._validation import integer
+from .lapack import DLASQ3, _lapack_function
 
 Array = NDArray[np.float64]
 

@@ -4,7 +4,7 @@ Two sources feed :func:`collect`:
 
 * the published-number registry (:mod:`pendpaper.published`): every printed
   number the model does not reproduce, with its note;
-* the files ``data/errata/*.toml``: equations, units, captions and claims,
+* the files ``paper/data/errata/*.toml``: equations, units, captions and claims,
   each entry written next to the chapter that shows the evidence.
 
 Each :class:`Erratum` names a MyST ``label`` in the book where the deciding
@@ -18,6 +18,7 @@ from collections import Counter
 from dataclasses import dataclass
 from importlib.resources import files
 
+from .._namespace import publish
 from .published import reproduce
 
 KINDS = ("number", "equation", "unit", "caption", "claim", "text")
@@ -85,7 +86,7 @@ def _from_registry() -> list[Erratum]:
 
 def _from_files() -> list[Erratum]:
     out = []
-    folder = files("pendpaper").joinpath("data/errata")
+    folder = files("pendpaper").joinpath("paper/data/errata")
     for entry in sorted(folder.iterdir(), key=lambda p: p.name):
         if not entry.name.endswith(".toml"):
             continue
@@ -114,3 +115,12 @@ def collect() -> list[Erratum]:
     if dupes:
         raise ValueError(f"erratum ids must be unique, repeated: {dupes}")
     return items
+
+
+__all__ = [
+    "KINDS",
+    "Erratum",
+    "collect",
+    "published_label",
+]
+publish("pendpaper.errata", __all__, globals())

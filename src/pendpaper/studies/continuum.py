@@ -29,9 +29,10 @@ from numpy.typing import ArrayLike, NDArray
 from scipy.optimize import brentq
 from scipy.special import j0, j1, jn_zeros
 
-from ._validation import integer, positive
-from .chain import STANDARD_GRAVITY, Chain
-from .modal import natural_frequencies
+from .._namespace import publish
+from .._validation import integer, positive
+from ..modal import natural_frequencies
+from ..model import STANDARD_GRAVITY, Chain
 
 
 def hanging_chain_roots(k: int, cart_ratio: float | None = None) -> NDArray[np.float64]:
@@ -191,3 +192,14 @@ def convergence(
     errors = freqs / limit - 1
     slopes, intercepts = np.polyfit(np.log(ns[fit]), np.log(np.abs(errors[fit])), 1)
     return Convergence(ns, freqs, limit, errors, -slopes, np.sign(errors[fit][-1]) * np.exp(intercepts))
+
+
+__all__ = [
+    "Convergence",
+    "convergence",
+    "hanging_chain_frequencies",
+    "hanging_chain_roots",
+    "hanging_chain_shape",
+    "uniform_chain",
+]
+publish("pendpaper.continuum", __all__, globals())

@@ -1,6 +1,6 @@
 """The largest eigenpairs of a symmetric operator: Lanczos with full reorthogonalization.
 
-Used on a chain's flexibility (:func:`pendpaper.positions.flexibility`), whose
+Used on a chain's flexibility (:func:`pendpaper.modal._forms.flexibility`), whose
 eigenvalues ``1 / omega^2`` fall off like ``1 / k^2``: the few largest separate
 quickly, in a few dozen steps, so the Krylov basis is kept whole (no restarts) and
 every new vector is orthogonalized against all before it (classical Gram-Schmidt,

@@ -18,8 +18,8 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING, Any
 
-from .chain import Chain
-from .modal import natural_frequencies
+from ..model import Chain
+from ._solve import natural_frequencies
 
 if TYPE_CHECKING:
     from collections.abc import Sequence

@@ -12,8 +12,8 @@ order the link angles are ``theta_j = (u_j - u_{j-1}) / l_j`` (the matrix ``G`` 
 
 Keeping the pivot's position as coordinate 0 -- free for the cart, prescribed for a
 fixed or tilting pivot -- is what a forced response needs (:mod:`pendpaper.response`):
-the column of ``K`` at ``u_0`` is how ground motion enters.  The batched, banded
-forms used by the solvers are in :mod:`pendpaper.positions`.
+the column of ``K`` at ``u_0`` is how ground motion enters.  The batched, factored
+forms the solvers use are in :mod:`pendpaper.modal._forms`.
 """
 
 from __future__ import annotations
@@ -23,10 +23,15 @@ from typing import TYPE_CHECKING, NamedTuple
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .positions import relative_positions
-
 if TYPE_CHECKING:
-    from .chain import Chain
+    from ._chain import Chain
+
+Array = NDArray[np.float64]
+
+
+def relative_positions(lengths: Array, theta: Array) -> Array:
+    """Bob positions relative to the pivot, ``u_i - u_0 = sum_{j<=i} l_j theta_j``; ``theta`` shape (n, k)."""
+    return np.cumsum(lengths[:, None] * theta, axis=0)
 
 
 class MassSpringLine(NamedTuple):
@@ -76,7 +81,7 @@ def dof_masses(chain: Chain) -> NDArray[np.float64]:
     return mass_spring_line(chain).masses[-chain.ndof :]
 
 
-def positions(chain: Chain, shapes: ArrayLike) -> NDArray[np.float64]:
+def horizontal_displacements(chain: Chain, shapes: ArrayLike) -> NDArray[np.float64]:
     """Horizontal displacements of the degrees of freedom, for shapes given in the paper's coordinates.
 
     Parameters

@@ -23,7 +23,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 if TYPE_CHECKING:
-    from .chain import Chain
+    from ._chain import Chain
 
 
 def hinge_difference(n: int) -> NDArray[np.float64]:

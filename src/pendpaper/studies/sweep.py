@@ -20,10 +20,10 @@ from typing import NamedTuple
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from ._validation import integer, positive
-from .chain import Chain
-from .modal import METHODS, natural_frequencies, spectrum
-from .positions import ChainArrays
+from .._namespace import publish
+from .._validation import integer, positive
+from ..modal import METHODS, batch_frequencies, natural_frequencies
+from ..model import Chain, ChainArrays
 
 PARAMETERS = ("mass", "length", "stiffness", "cart_mass", "mass_scale", "g")
 _PER_LINK = {"mass": "mass", "length": "length", "stiffness": "stiffness"}
@@ -107,7 +107,7 @@ def vary(
     if method == "dense":
         return np.array([natural_frequencies(chain_at(chain, parameter, float(v), link), method=method)
                          for v in vals]).reshape(vals.size, chain.ndof)
-    return spectrum(_sweep_arrays(chain, parameter, vals, link))
+    return batch_frequencies(_sweep_arrays(chain, parameter, vals, link))
 
 
 def grow(chain: Chain, counts: Sequence[int], where: str = "below") -> list[NDArray[np.float64]]:
@@ -223,3 +223,14 @@ def extremum(
                             options={"xatol": 1e-10 * max(1.0, abs(grid[i]))})
     best = min((found.fun, found.x), (on_grid[i], grid[i]))
     return Extremum(float(best[1]), float(sign * best[0]), True)
+
+
+__all__ = [
+    "PARAMETERS",
+    "Extremum",
+    "chain_at",
+    "extremum",
+    "grow",
+    "vary",
+]
+publish("pendpaper.sweep", __all__, globals())

@@ -17,13 +17,14 @@ Every parameter is checked on construction; a bad one raises a
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Literal
+from typing import Literal, NamedTuple
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from ._validation import integer, positive, positive_array
+from .._validation import integer, positive, positive_array
 
+Array = NDArray[np.float64]
 Pivot = Literal["fixed", "cart", "tilt"]
 PIVOTS: tuple[str, ...] = ("fixed", "cart", "tilt")
 STANDARD_GRAVITY = 9.81
@@ -195,14 +196,14 @@ class Chain:
         return float(self.lengths.sum())
 
     def mass_matrix(self) -> NDArray[np.float64]:
-        """The paper's linearized mass matrix, eqs. (40)/(45) or (78); see :mod:`pendpaper.matrices`."""
-        from .matrices import mass_matrix
+        """The paper's linearized mass matrix, eqs. (40)/(45) or (78); see :mod:`pendpaper.model`."""
+        from ._matrices import mass_matrix
 
         return mass_matrix(self)
 
     def stiffness_matrix(self) -> NDArray[np.float64]:
-        """The paper's linearized stiffness matrix, eqs. (40)/(44) or (77); see :mod:`pendpaper.matrices`."""
-        from .matrices import stiffness_matrix
+        """The paper's linearized stiffness matrix, eqs. (40)/(44) or (77); see :mod:`pendpaper.model`."""
+        from ._matrices import stiffness_matrix
 
         return stiffness_matrix(self)
 
@@ -235,14 +236,14 @@ class Chain:
 
     def with_link(
         self,
-        k: int,
+        link: int,
         *,
         mass: float | None = None,
         length: float | None = None,
         stiffness: float | None = None,
     ) -> Chain:
-        """A copy with link ``k`` (1-based, top = 1, as in the paper) changed."""
-        k = integer("k", k, low=1, high=self.n, what="a link number")
+        """A copy with link ``link`` (1-based, top = 1, as in the paper) changed."""
+        link = integer("link", link, low=1, high=self.n, what="a link number")
         changes: dict[str, object] = {}
         for field_name, arg, value, current in (
             ("masses", "mass", mass, self.masses),
@@ -254,7 +255,7 @@ class Chain:
             if current is None:
                 raise ValueError(f"stiffness applies only to pivot='tilt', got {value!r} for pivot={self.pivot!r}")
             arr = np.array(current, dtype=float)
-            arr[k - 1] = positive(arg, value, allow_zero=arg == "stiffness")
+            arr[link - 1] = positive(arg, value, allow_zero=arg == "stiffness")
             changes[field_name] = arr
         return self.replace(**changes)
 
@@ -306,3 +307,46 @@ class Chain:
         )
 
     __hash__ = None  # type: ignore[assignment]
+
+
+class ChainArrays(NamedTuple):
+    """The parameters of ``p`` chains of one pivot and one length ``n``, one row per chain.
+
+    Attributes
+    ----------
+    pivot : str
+        ``"fixed"``, ``"cart"`` or ``"tilt"``.
+    masses, lengths : ndarray, shape (p, n)
+    cart_mass : ndarray, shape (p,), or None
+    stiffness : ndarray, shape (p, n), or None
+        Hinge stiffnesses (tilt pivot).
+    g : ndarray, shape (p,)
+    """
+
+    pivot: str
+    masses: Array
+    lengths: Array
+    cart_mass: Array | None
+    stiffness: Array | None
+    g: Array
+
+    @classmethod
+    def from_chain(cls, chain: Chain, points: int = 1) -> ChainArrays:
+        """``points`` copies of ``chain`` (rows are writable, to be varied)."""
+        def rows(a: Array) -> Array:
+            return np.tile(a, (points, 1))
+
+        cart = None if chain.cart_mass is None else np.full(points, chain.cart_mass)
+        stiffness = None if chain.stiffness is None else rows(chain.stiffness)
+        return cls(chain.pivot, rows(chain.masses), rows(chain.lengths), cart, stiffness, np.full(points, chain.g))
+
+    def chain(self, row: int = 0) -> Chain:
+        """Chain ``row`` as a :class:`Chain`."""
+        cart = None if self.cart_mass is None else float(self.cart_mass[row])
+        stiffness = None if self.stiffness is None else self.stiffness[row]
+        return Chain(self.pivot, self.masses[row], self.lengths[row], cart, stiffness, float(self.g[row]))
+
+    @property
+    def hanging_mass(self) -> Array:
+        """``T_j = m_j + ... + m_n``, shape (p, n)."""
+        return np.cumsum(self.masses[:, ::-1], axis=1)[:, ::-1]

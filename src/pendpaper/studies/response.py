@@ -35,10 +35,10 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 from scipy.linalg import solve_banded
 
-from ._validation import integer, positive
-from .chain import Chain
-from .massspring import MassSpringLine, mass_spring_line
-from .positions import Units, reduced_chain
+from .._namespace import publish
+from .._validation import integer, positive
+from ..modal import Units, reduced_chain
+from ..model import Chain, MassSpringLine, mass_spring_line
 
 
 @dataclass(frozen=True)
@@ -224,3 +224,15 @@ def loglog_slope(omega: ArrayLike, response: ArrayLike) -> float:
     if h.shape != w.shape or w.size < 2 or np.any(h == 0):
         raise ValueError(f"response must be non-zero with one value per omega ({w.size}), got shape {h.shape}")
     return float(np.polyfit(np.log(w), np.log(h), 1)[0])
+
+
+__all__ = [
+    "DAMPING_MODELS",
+    "Damping",
+    "Structural",
+    "ViscousLinks",
+    "cart_force_response",
+    "ground_transmissibility",
+    "loglog_slope",
+]
+publish("pendpaper.response", __all__, globals())

@@ -25,10 +25,10 @@ from numpy.typing import ArrayLike, NDArray
 from scipy.linalg import eigh
 from scipy.optimize import linear_sum_assignment, minimize_scalar
 
-from ._validation import finite, integer
-from .chain import Chain
-from .massspring import dof_masses, mass_spring_line, positions
-from .modal import modes
+from .._namespace import publish
+from .._validation import finite, integer
+from ..modal import modes
+from ..model import Chain, dof_masses, horizontal_displacements, mass_spring_line
 from .sweep import chain_at
 
 Solution = tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64] | None]
@@ -180,7 +180,7 @@ def chain_modes(chain: Chain) -> Solution:
     """The non-zero modes of a chain as a sweep step: frequencies, shapes in horizontal positions, masses."""
     md = modes(chain)
     rigid = int(chain.pivot == "cart")
-    shapes = positions(chain, md.shapes[:, rigid:])
+    shapes = horizontal_displacements(chain, md.shapes[:, rigid:])
     return md.frequencies[rigid:], shapes, dof_masses(chain)
 
 
@@ -371,3 +371,17 @@ def link_mode(chain: Chain, link: int) -> tuple[float, NDArray[np.float64]]:
     shape = np.zeros(chain.ndof)
     shape[[k - 1 + first for k in ends]] = vectors[:, -1]
     return float(np.sqrt(w2[-1])), shape
+
+
+__all__ = [
+    "ModeSweep",
+    "Solution",
+    "TrackedModes",
+    "Veering",
+    "chain_modes",
+    "link_mode",
+    "mac",
+    "track_modes",
+    "veering_points",
+]
+publish("pendpaper.veering", __all__, globals())

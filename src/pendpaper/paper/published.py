@@ -1,6 +1,6 @@
 """The published-number registry: every number the paper prints, recomputed.
 
-The paper's printed values live in ``data/published.toml`` as the *reference*
+The paper's printed values live in ``paper/data/published.toml`` as the *reference*
 a computation is compared against.  :func:`reproduce` recomputes each from the
 model now and calls it ``"reproduced"`` when it agrees within one unit of the
 last printed digit (the paper truncates as often as it rounds), otherwise
@@ -24,10 +24,11 @@ from typing import Any
 
 import numpy as np
 
-from ._validation import integer
-from .chain import STANDARD_GRAVITY, Chain
-from .modal import natural_frequencies
-from .sweep import extremum
+from .._namespace import publish
+from .._validation import integer
+from ..modal import natural_frequencies
+from ..model import STANDARD_GRAVITY, Chain
+from ..studies.sweep import extremum
 
 STATUSES = ("reproduced", "discrepancy")
 QUANTITIES = ("frequency", "argmin")
@@ -35,7 +36,7 @@ _BASELINE = {"masses": 1.0, "lengths": 1.0, "cart_mass": 1.0, "stiffness": 1.0, 
 
 
 def chain_for(system: dict[str, Any]) -> Chain:
-    """The :class:`~pendpaper.chain.Chain` a registry ``system`` describes.
+    """The :class:`~pendpaper.model.Chain` a registry ``system`` describes.
 
     ``system`` has ``pivot`` and ``n``; ``masses``, ``lengths`` and ``stiffness``
     may be scalars (every link) or lists (top first); anything unlisted is the
@@ -144,7 +145,7 @@ class Record:
         return ", ".join(parts)
 
     def chain(self) -> Chain:
-        """The system as a :class:`~pendpaper.chain.Chain`."""
+        """The system as a :class:`~pendpaper.model.Chain`."""
         return chain_for(self.system)
 
     def compute(self) -> float:
@@ -217,7 +218,7 @@ def _record(raw: dict[str, Any]) -> Record:
 
 @cache
 def _records() -> tuple[Record, ...]:
-    data = tomllib.loads(files("pendpaper").joinpath("data/published.toml").read_text(encoding="utf-8"))
+    data = tomllib.loads(files("pendpaper").joinpath("paper/data/published.toml").read_text(encoding="utf-8"))
     recs = tuple(_record(raw) for raw in data["record"])
     dupes = [rid for rid, count in Counter(r.id for r in recs).items() if count > 1]
     if dupes:
@@ -303,3 +304,17 @@ def check(
     if drifted:
         raise AssertionError(f"published numbers drifted from their expected status: {drifted}")
     return results
+
+
+__all__ = [
+    "QUANTITIES",
+    "STATUSES",
+    "Record",
+    "Reproduction",
+    "chain_for",
+    "check",
+    "records",
+    "reproduce",
+    "summary",
+]
+publish("pendpaper.published", __all__, globals())

@@ -1,0 +1,180 @@
+"""The modal API: the dispatch of :func:`natural_frequencies`, :func:`modes` and :func:`batch_frequencies`."""
+
+from __future__ import annotations
+
+import numpy as np
+from numpy.typing import NDArray
+
+from .._validation import integer
+from ..model import Chain, ChainArrays
+from ._bidiagonal import _bidiagonal_lowest, _bidiagonal_modes, bidiagonal_frequencies
+from ._dense import _dense
+from ._hinged import _hinged_modes, _lanczos, _lanczos_pays, hinged_frequencies
+from ._shapes import Modes, _signed
+from ._units import reduced, restored_frequencies
+
+Array = NDArray[np.float64]
+METHODS = ("auto", "structured", "dense")
+
+
+def _check(chain: Chain, k: int | None, method: str) -> int:
+    if not isinstance(chain, Chain):
+        raise ValueError(f"chain must be a pendpaper.Chain, got {chain!r}")
+    if method not in METHODS:
+        raise ValueError(f"method must be one of {METHODS}, got {method!r}")
+    if k is None:
+        return chain.ndof
+    return integer("k", k, low=1, high=chain.ndof)
+
+
+def batch_frequencies(arrays: ChainArrays) -> Array:
+    """Every natural frequency (rad/s, ascending) of each chain of a batch, by the structured solver.
+
+    Fixed and cart chains: the singular values of the bidiagonal ``C``, by dqds
+    (LAPACK ``dlasq1``), to high relative accuracy.  For one long chain (at least
+    ``SLICED_MIN_LINKS``) the spectrum is cut at ``SLICE`` times the Gershgorin
+    bound ``G`` of the tridiagonal ``C C^T``, and the two sides are computed at
+    once on two threads: above the cut by LAPACK's ``dsterf`` on ``C C^T``, whose
+    error is of order ``eps G`` and so at most ``eps / SLICE`` (``2e-13``) relative
+    to each ``omega^2`` there; below it, the ``omega`` by dqds stopped at the cut
+    (:mod:`pendpaper.dqds`).  The cut is low, so that the dqds side ends well
+    before ``dsterf`` even when the second core is shared (OpenBLAS keeps its
+    threads spinning for a while after a multithreaded call); the whole then takes
+    about as long as ``dsterf`` alone, against 1.2 times that for dqds on every
+    mode.  When more than ``SLICED_MAX_SHARE`` of the modes lie below the cut,
+    dqds takes them all.
+    Tilt chains: the pentadiagonal ``M^{-1/2} K M^{-1/2}`` by LAPACK's banded
+    eigensolver ``dsbevd``, accurate relative to the highest frequency; for one
+    chain of at least ``LANCZOS_MIN_LINKS`` links, beside it on a second thread,
+    the ``LANCZOS_MAX_MODES`` lowest by Lanczos, which replace the banded values
+    wherever their error bound ``eps omega^2 / omega_1^2`` is the smaller of the
+    two (below ``omega^2 = omega_1 omega_max``): at 3000 links the lowest mode's
+    error falls from about ``2e-10`` to rounding.
+
+    Each chain is solved in the reduced units of :func:`pendpaper.positions.reduced`
+    (powers of two: exact), so that masses, lengths or ``g`` near the ends of the
+    double range neither overflow nor underflow on the way.
+
+    Parameters
+    ----------
+    arrays : ChainArrays
+        ``p`` chains of one pivot and one length.
+
+    Returns
+    -------
+    ndarray, shape (p, ndof)
+        For the cart, column 0 is the rigid-body mode, exactly 0.
+
+    Raises
+    ------
+    ValueError
+        Naming the parameters, for a chain whose frequencies cannot be computed
+        within the double range (see :func:`pendpaper.positions.reduced` and
+        :func:`pendpaper.positions.restored_frequencies`).
+    """
+    unit, units = reduced(arrays)
+    return restored_frequencies(arrays, units, _spectrum(unit))
+
+
+def _spectrum(arrays: ChainArrays) -> Array:
+    """:func:`batch_frequencies` of chains already in reduced units (or in units that keep the arithmetic in range)."""
+    return (hinged_frequencies if arrays.pivot == "tilt" else bidiagonal_frequencies)(arrays)
+
+
+def _structured(chain: Chain, count: int, vectors: bool) -> Modes:
+    if _lanczos_pays(chain, count):
+        return _lanczos(chain, count, vectors)
+    if chain.pivot != "tilt":
+        if vectors:
+            return _bidiagonal_modes(chain, count)
+        return Modes(_bidiagonal_lowest(ChainArrays.from_chain(chain), count), np.empty((chain.ndof, 0)))
+    if not vectors:
+        return Modes(_spectrum(ChainArrays.from_chain(chain))[0, :count], np.empty((chain.ndof, 0)))
+    return _hinged_modes(chain, count)
+
+
+def _solve(chain: Chain, count: int, method: str, vectors: bool) -> Modes:
+    """The ``count`` lowest modes, solved in reduced units (:func:`pendpaper.positions.reduced`) and scaled back.
+
+    Angles scale with ``1 / sqrt(m l^2)`` and the cart's travel with ``1 / sqrt(m)`` (M-normalization).
+    """
+    arrays = ChainArrays.from_chain(chain)
+    unit, units = reduced(arrays)
+    with np.errstate(**({"all": "ignore"} if vectors else {})):  # shapes beyond the double range are refused below
+        found = (_dense if method == "dense" else _structured)(unit.chain(), count, vectors)
+    omega = restored_frequencies(arrays, units, found.frequencies[None])[0]
+    if not vectors:
+        return Modes(omega, found.shapes)
+    half_mass, rigid = int(units.mass[0]) // 2, int(chain.pivot == "cart")
+    exponents = np.full(chain.ndof, -(half_mass + int(units.length[0])))
+    exponents[:rigid] = -half_mass
+    with np.errstate(over="ignore", under="ignore"):
+        shapes = np.ldexp(found.shapes, exponents[:, None])
+    largest = np.abs(shapes).max(axis=0, initial=0.0)
+    if not (np.all(largest >= np.finfo(np.float64).tiny) and np.isfinite(shapes).all()):
+        raise ValueError(f"masses and lengths give M-normalized mode shapes beyond the double range (link angles "
+                         f"scale as 1 / sqrt(m l^2)): heaviest bob {chain.masses.max()!r} kg, longest link "
+                         f"{chain.lengths.max()!r} m")
+    return Modes(omega, _signed(shapes))
+
+
+def natural_frequencies(chain: Chain, k: int | None = None, method: str = "auto") -> Array:
+    """Natural (angular) frequencies of a chain, in rad/s, ascending.
+
+    Parameters
+    ----------
+    chain : Chain
+        The system.
+    k : int, optional
+        Return only the ``k`` lowest (``1 <= k <= chain.ndof``).
+    method : {"auto", "structured", "dense"}
+        ``"dense"`` solves ``det(K - w^2 M) = 0`` with the paper's matrices;
+        ``"auto"`` and ``"structured"`` use the structured solvers described in
+        :mod:`pendpaper.modal` (high relative accuracy; ``O(n^2)`` for every
+        frequency, ``O(n k)`` for the ``k`` lowest of a long chain).
+
+    Returns
+    -------
+    ndarray, shape (k,) or (ndof,)
+        For the cart pivot the first entry is the rigid-body mode, exactly 0.
+
+    Raises
+    ------
+    ValueError
+        For a bad ``k`` or ``method``, or a chain beyond the double range (see
+        :func:`pendpaper.positions.reduced`): a bob lighter than about ``1e-307``
+        of the heaviest (a subnormal ratio: a ``1e-320`` kg bob beside a 1 kg one),
+        a link shorter than about ``1e-307`` of the longest, a cart mass or a hinge
+        stiffness (relative to ``m g l``) beyond ``1e+-307``, squared frequencies
+        overflowing in the reduced units, or a frequency in rad/s beyond the double
+        range.  ``method="dense"`` may also refuse a chain whose paper matrices are
+        not numerically positive definite.
+
+    Notes
+    -----
+    The ``k`` lowest of a fixed or cart chain (``k`` up to a fifth of the modes)
+    come from dqds stopped early, the full spectrum from dqds run to the end (or,
+    for one chain of at least ``SLICED_MIN_LINKS`` links, cut in two and computed
+    on two threads): the two agree to rounding, not to the bit.
+
+    Examples
+    --------
+    >>> import pendpaper as pp
+    >>> pp.natural_frequencies(pp.Chain.uniform(2, "cart")).round(3)
+    array([0.   , 3.527, 6.813])
+    """
+    return _solve(chain, _check(chain, k, method), method, vectors=False).frequencies
+
+
+def modes(chain: Chain, k: int | None = None, method: str = "auto") -> Modes:
+    """Natural frequencies and M-orthonormal mode shapes; see :class:`Modes`.
+
+    Parameters are those of :func:`natural_frequencies`.
+
+    Notes
+    -----
+    Memory is ``O(n k)`` except for more than ``LANCZOS_MAX_MODES`` shapes of a
+    tilt chain, where the banded eigensolver's reduction to tridiagonal form keeps
+    an ``n x n`` matrix (``method="dense"`` needs ``O(n^2)`` always).
+    """
+    return _solve(chain, _check(chain, k, method), method, vectors=True)

@@ -1,0 +1,74 @@
+"""The nonlinear chain: equations of motion, time integration, spectra and backbone curves.
+
+The paper linearizes its Lagrangians (eqs. 26-28, 69-70) and studies only the
+small-oscillation frequencies.  Here the Lagrangians are kept whole.
+
+Coordinates are the paper's: the link angles ``theta_1 ... theta_n`` from the
+downward vertical (absolute angles, top link first), preceded for the cart pivot
+by the cart position ``theta_0`` in metres.  For the tilt pivot the angle of link
+1 is its absolute angle ``theta'_1 = theta_1 + alpha`` (eq. 59), which is the
+paper's ``theta_1`` at zero tilt.  With ``T_j = m_j + ... + m_n``:
+
+* kinetic energy ``T = qdot^T M(q) qdot / 2`` with
+  ``M_ij = l_i l_j T_max(i,j) cos(theta_i - theta_j)`` and, for the cart,
+  ``M_00 = m_0 + sum m`` and ``M_0j = l_j T_j cos(theta_j)`` (eqs. 23, 62);
+* potential energy, zero in the hanging rest state,
+  ``V = g sum_j l_j T_j (1 - cos theta_j)`` (eqs. 24, 66), plus for the tilt
+  pivot the hinge springs
+  ``k_r1 (theta_1 - alpha)^2 / 2 + sum_{i>=2} k_ri (theta_i - theta_{i-1})^2 / 2``
+  (eq. 67), with the platform tilt ``alpha(t)`` a prescribed input (default 0:
+  free vibration).
+
+The Euler-Lagrange equations are ``M(q) qddot = f(q, qdot, t)`` with
+
+* ``f_j = -sum_k l_j l_k T_max(j,k) sin(theta_j - theta_k) thetadot_k^2
+  - g l_j T_j sin(theta_j) - dV_hinge/dtheta_j`` for the angles,
+* ``f_0 = sum_j l_j T_j sin(theta_j) thetadot_j^2`` for the cart.
+
+At ``q = 0`` the matrix ``M(q)`` and the Hessian of ``V`` are the paper's linear
+``M`` and ``K`` (:mod:`pendpaper.model`).
+
+The modules behind it: ``_model`` (the equations of motion and energies),
+``_integration`` (:func:`simulate`, :func:`excite_modes`), ``_spectra``
+(:func:`spectrum`, :func:`peak_frequencies`) and ``_backbones`` (:func:`backbone`).
+"""
+
+from .._namespace import publish
+from ._backbones import MAX_STEP, Backbone, backbone, simple_pendulum_ratio
+from ._integration import INTEGRATORS, Trajectory, excite_modes, simulate
+from ._model import (
+    Alpha,
+    bob_positions,
+    energy,
+    equations_of_motion,
+    mass_matrix_at,
+    potential_energy,
+    stiffness_matrix_at,
+)
+from ._spectra import BOTTOM_X, KAISER_BETA, MAIN_LOBE, Spectrum, peak_frequencies, spectrum
+
+__all__ = [
+    "BOTTOM_X",
+    "INTEGRATORS",
+    "KAISER_BETA",
+    "MAIN_LOBE",
+    "MAX_STEP",
+    "Alpha",
+    "Backbone",
+    "Spectrum",
+    "Trajectory",
+    "backbone",
+    "bob_positions",
+    "energy",
+    "equations_of_motion",
+    "excite_modes",
+    "mass_matrix_at",
+    "peak_frequencies",
+    "potential_energy",
+    "simple_pendulum_ratio",
+    "simulate",
+    "spectrum",
+    "stiffness_matrix_at",
+]
+
+publish(__name__, __all__, globals())

@@ -1,0 +1,162 @@
+"""Time integration of the nonlinear equations of motion, and initial states built from the linear modes."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.integrate
+from numpy.typing import ArrayLike, NDArray
+
+from .._validation import integer, positive
+from ..modal import modes as linear_modes
+from ..model import Chain
+from ._model import Alpha, _check_alpha, _check_chain, _tilt_of, _vector, bob_positions, energy, equations_of_motion
+
+INTEGRATORS = ("RK45", "RK23", "DOP853", "Radau", "BDF", "LSODA")
+"""The :func:`scipy.integrate.solve_ivp` methods :func:`simulate` accepts."""
+
+
+@dataclass(frozen=True, eq=False)
+class Trajectory:
+    """A computed motion, sampled uniformly in time.
+
+    Attributes
+    ----------
+    chain : Chain
+    t : ndarray, shape (samples,)
+        Times in s, uniformly spaced from 0.
+    q, qdot : ndarray, shape (samples, ndof)
+        Coordinates and their rates (paper's coordinates, ``theta_0`` first for the cart).
+    alpha : ndarray, shape (samples,)
+        Platform tilt in rad at each sample (zero except for a tilted tilt pivot).
+    """
+
+    chain: Chain
+    t: NDArray[np.float64]
+    q: NDArray[np.float64]
+    qdot: NDArray[np.float64]
+    alpha: NDArray[np.float64]
+
+    @property
+    def y(self) -> NDArray[np.float64]:
+        """States ``(q, qdot)``, shape ``(samples, 2 * ndof)``."""
+        return np.hstack((self.q, self.qdot))
+
+    @property
+    def duration(self) -> float:
+        """Length of the record in s."""
+        return float(self.t[-1] - self.t[0])
+
+    @property
+    def resolution(self) -> float:
+        """Frequency resolution ``2 pi / duration`` of the record's spectrum, rad/s."""
+        return 2.0 * np.pi / self.duration
+
+    def energy(self) -> NDArray[np.float64]:
+        """Total mechanical energy at each sample, J; see :func:`energy`."""
+        return energy(self.chain, self.y, self.alpha)
+
+    def bottom_x(self) -> NDArray[np.float64]:
+        """Horizontal position of the bottom bob at each sample, m."""
+        return bob_positions(self.chain, self.q)[0][:, -1]
+
+
+def simulate(
+    chain: Chain,
+    q0: ArrayLike,
+    qdot0: ArrayLike | None = None,
+    *,
+    t_end: float,
+    samples: int = 4096,
+    alpha: Alpha = 0.0,
+    rtol: float = 1e-11,
+    atol: float = 1e-12,
+    method: str = "DOP853",
+) -> Trajectory:
+    """Integrate the nonlinear equations of motion from ``(q0, qdot0)`` over ``[0, t_end]``.
+
+    Parameters
+    ----------
+    chain : Chain
+    q0 : array_like, shape (ndof,)
+        Initial configuration (rad; the cart position in m).
+    qdot0 : array_like, shape (ndof,), optional
+        Initial rates; default at rest.
+    t_end : float
+        End time in s (> 0).
+    samples : int
+        Number of uniformly spaced output times, including 0 and ``t_end`` (>= 2).
+    alpha : float or callable
+        Platform tilt (tilt pivot only); see :func:`equations_of_motion`.
+    rtol, atol : float
+        Integrator tolerances (> 0).
+    method : str
+        A :func:`scipy.integrate.solve_ivp` method; the default DOP853 is an
+        explicit Runge-Kutta method of order 8.
+
+    Returns
+    -------
+    Trajectory
+
+    Examples
+    --------
+    >>> import pendpaper as pp
+    >>> from pendpaper.nonlinear import simulate
+    >>> tr = simulate(pp.Chain.uniform(2, "cart"), [0, 0.1, 0.1], t_end=1.0, samples=11)
+    >>> tr.q.shape
+    (11, 3)
+    """
+    chain = _check_chain(chain)
+    q0 = _vector("q0", q0, chain.ndof)
+    qdot0 = np.zeros(chain.ndof) if qdot0 is None else _vector("qdot0", qdot0, chain.ndof)
+    t_end = positive("t_end", t_end)
+    samples = integer("samples", samples, low=2)
+    rtol, atol = positive("rtol", rtol), positive("atol", atol)
+    if method not in INTEGRATORS:
+        raise ValueError(f"method must be one of {INTEGRATORS}, got {method!r}")
+    alpha = _check_alpha(chain, alpha)
+    t = np.linspace(0.0, t_end, samples)
+    sol = scipy.integrate.solve_ivp(
+        equations_of_motion(chain, alpha), (0.0, t_end), np.concatenate((q0, qdot0)),
+        method=method, t_eval=t, rtol=rtol, atol=atol,
+    )
+    if sol.status != 0:
+        raise RuntimeError(f"integration failed at t = {sol.t[-1]:.6g} s: {sol.message}")
+    tilt = np.array([_tilt_of(alpha)(ti) for ti in t]) if callable(alpha) else np.full(samples, alpha)
+    nd = chain.ndof
+    return Trajectory(chain, sol.t, sol.y[:nd].T.copy(), sol.y[nd:].T.copy(), tilt)
+
+
+def _mode_index(chain: Chain, mode: int) -> int:
+    """Column of mode ``mode`` (1-based, non-zero modes) in :func:`pendpaper.modes`."""
+    return integer("mode", mode, low=1, high=chain.n) - (chain.pivot != "cart")
+
+
+def excite_modes(chain: Chain, amplitude: float, modes: ArrayLike | None = None) -> NDArray[np.float64]:
+    """A configuration superposing linear mode shapes, each scaled to the same largest link angle.
+
+    Parameters
+    ----------
+    chain : Chain
+    amplitude : float
+        Largest link angle of each mode's contribution, rad (> 0).
+    modes : sequence of int, optional
+        Mode numbers (1-based, the non-zero modes); default all ``1 ... n``.
+
+    Returns
+    -------
+    ndarray, shape (ndof,)
+        Initial angles (and cart position) for :func:`simulate`: released from
+        rest there, a small-amplitude response shows every selected mode.
+    """
+    chain = _check_chain(chain)
+    amplitude = positive("amplitude", amplitude)
+    chosen = range(1, chain.n + 1) if modes is None else np.atleast_1d(modes).tolist()
+    shapes = linear_modes(chain).shapes
+    cart = int(chain.pivot == "cart")
+    q0 = np.zeros(chain.ndof)
+    for k in chosen:
+        phi = shapes[:, _mode_index(chain, k)]
+        q0 += amplitude * phi / np.abs(phi[cart:]).max()
+    return q0

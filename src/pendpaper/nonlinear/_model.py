@@ -1,0 +1,312 @@
+"""The full nonlinear equations of motion: the model, its energies and its right-hand side.
+
+The paper linearizes its Lagrangians (eqs. 26-28, 69-70) and studies only the
+small-oscillation frequencies.  Here the Lagrangians are kept whole.
+
+Coordinates are the paper's: the link angles ``theta_1 ... theta_n`` from the
+downward vertical (absolute angles, top link first), preceded for the cart pivot
+by the cart position ``theta_0`` in metres.  For the tilt pivot the angle of link
+1 is its absolute angle ``theta'_1 = theta_1 + alpha`` (eq. 59), which is the
+paper's ``theta_1`` at zero tilt.  With ``T_j = m_j + ... + m_n``:
+
+* kinetic energy ``T = qdot^T M(q) qdot / 2`` with
+  ``M_ij = l_i l_j T_max(i,j) cos(theta_i - theta_j)`` and, for the cart,
+  ``M_00 = m_0 + sum m`` and ``M_0j = l_j T_j cos(theta_j)`` (eqs. 23, 62);
+* potential energy, zero in the hanging rest state,
+  ``V = g sum_j l_j T_j (1 - cos theta_j)`` (eqs. 24, 66), plus for the tilt
+  pivot the hinge springs
+  ``k_r1 (theta_1 - alpha)^2 / 2 + sum_{i>=2} k_ri (theta_i - theta_{i-1})^2 / 2``
+  (eq. 67), with the platform tilt ``alpha(t)`` a prescribed input (default 0:
+  free vibration).
+
+The Euler-Lagrange equations are ``M(q) qddot = f(q, qdot, t)`` with
+
+* ``f_j = -sum_k l_j l_k T_max(j,k) sin(theta_j - theta_k) thetadot_k^2
+  - g l_j T_j sin(theta_j) - dV_hinge/dtheta_j`` for the angles,
+* ``f_0 = sum_j l_j T_j sin(theta_j) thetadot_j^2`` for the cart.
+
+At ``q = 0`` the matrix ``M(q)`` and the Hessian of ``V`` are the paper's linear
+``M`` and ``K`` (:mod:`pendpaper.model`).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+from scipy.linalg.lapack import dposv
+
+from .._validation import finite
+from ..model import Chain, hinge_difference
+
+Alpha = float | Callable[[float], float]
+"""A platform tilt: a constant angle in rad, or a function of time ``alpha(t)``."""
+
+
+# ---------------------------------------------------------------------------- validation
+def _check_chain(chain: object) -> Chain:
+    if not isinstance(chain, Chain):
+        raise ValueError(f"chain must be a pendpaper.Chain, got {chain!r}")
+    return chain
+
+
+def _vector(name: str, value: object, size: int) -> NDArray[np.float64]:
+    try:
+        arr = np.asarray(value, dtype=float)
+    except (TypeError, ValueError) as exc:
+        raise ValueError(f"{name} must be {size} real numbers, got {value!r}") from exc
+    if arr.shape != (size,) or not np.isfinite(arr).all():
+        raise ValueError(f"{name} must be {size} finite real numbers (one per coordinate), got {value!r}")
+    return arr
+
+
+def _check_alpha(chain: Chain, alpha: object) -> Alpha:
+    if callable(alpha):
+        if chain.pivot != "tilt":
+            raise ValueError(f"alpha (the platform tilt) applies only to pivot='tilt', got a function for "
+                             f"pivot={chain.pivot!r}")
+        return alpha  # type: ignore[return-value]
+    angle = finite("alpha", alpha)
+    if angle != 0 and chain.pivot != "tilt":
+        raise ValueError(f"alpha (the platform tilt) applies only to pivot='tilt', got {alpha!r} for "
+                         f"pivot={chain.pivot!r}")
+    return angle
+
+
+def _tilt_of(alpha: Alpha) -> Callable[[float], float]:
+    """``alpha(t)`` as a checked function of time: a :class:`ValueError` for a value that is not a finite angle."""
+    if not callable(alpha):
+        return lambda t: alpha
+
+    def tilt(t: float) -> float:
+        return finite(f"alpha(t) at t = {float(t)!r}", alpha(t))
+
+    return tilt
+
+
+# ---------------------------------------------------------------------------- the model
+class _Model:
+    """The chain's constants, arranged for fast evaluation of ``M(q)``, ``f`` and the energies.
+
+    Every method broadcasts over leading axes: ``q`` and ``qdot`` have shape ``(..., ndof)``.
+    """
+
+    def __init__(self, chain: Chain) -> None:
+        idx = np.arange(chain.n)
+        tail = chain.hanging_mass
+        self.cart = int(chain.pivot == "cart")
+        self.ndof = chain.ndof
+        self.lengths = chain.lengths
+        self.inertia = np.outer(chain.lengths, chain.lengths) * tail[np.maximum.outer(idx, idx)]
+        self.moment = chain.lengths * tail  # l_j T_j
+        self.weight = chain.g * self.moment  # g l_j T_j
+        self.total = (chain.cart_mass or 0.0) + chain.total_mass
+        self.masses = chain.masses
+        self.cart_mass = chain.cart_mass or 0.0
+        self.stiffness = chain.stiffness
+
+    def _hinge_stretch(self, theta: NDArray[np.float64], alpha: ArrayLike) -> NDArray[np.float64]:
+        """``theta_i - theta_{i-1}`` with ``theta_0 = alpha``: the angle across each hinge."""
+        stretch = theta.copy()
+        stretch[..., 1:] -= theta[..., :-1]
+        stretch[..., 0] -= alpha
+        return stretch
+
+    def dynamics(
+        self, q: NDArray[np.float64], qdot: NDArray[np.float64], alpha: ArrayLike
+    ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+        """``M(q)`` and ``f(q, qdot)``, sharing the trigonometry (this is the integrator's inner loop)."""
+        theta, rate2 = q[..., self.cart :], qdot[..., self.cart :] ** 2
+        across = theta[..., :, None] - theta[..., None, :]
+        m_theta = self.inertia * np.cos(across)
+        sin_theta = np.sin(theta)
+        f = -((self.inertia * np.sin(across)) @ rate2[..., None])[..., 0] - self.weight * sin_theta
+        if self.stiffness is not None:
+            torque = self.stiffness * self._hinge_stretch(theta, alpha)
+            f[..., :-1] += torque[..., 1:]
+            f -= torque
+        if not self.cart:
+            return m_theta, f
+        m = np.empty((*q.shape[:-1], self.ndof, self.ndof))
+        m[..., 0, 0] = self.total
+        m[..., 0, 1:] = m[..., 1:, 0] = self.moment * np.cos(theta)
+        m[..., 1:, 1:] = m_theta
+        f0 = (sin_theta * rate2) @ self.moment
+        return m, np.concatenate((f0[..., None], f), axis=-1)
+
+    def potential(self, q: NDArray[np.float64], alpha: ArrayLike) -> NDArray[np.float64]:
+        theta = q[..., self.cart:]
+        v = np.sum(self.weight * (1.0 - np.cos(theta)), axis=-1)
+        if self.stiffness is not None:
+            v = v + 0.5 * np.sum(self.stiffness * self._hinge_stretch(theta, alpha) ** 2, axis=-1)
+        return v
+
+    def kinetic(self, q: NDArray[np.float64], qdot: NDArray[np.float64]) -> NDArray[np.float64]:
+        """From the bob velocities (eqs. 22-23), independently of :meth:`dynamics`."""
+        theta, rate = q[..., self.cart:], qdot[..., self.cart:]
+        vx = np.cumsum(self.lengths * rate * np.cos(theta), axis=-1)
+        vy = np.cumsum(self.lengths * rate * np.sin(theta), axis=-1)
+        t = 0.0
+        if self.cart:
+            vx = vx + qdot[..., :1]
+            t = 0.5 * self.cart_mass * qdot[..., 0] ** 2
+        return t + 0.5 * np.sum(self.masses * (vx**2 + vy**2), axis=-1)
+
+
+def _states(chain: Chain, y: ArrayLike, name: str = "y") -> NDArray[np.float64]:
+    arr = np.asarray(y, dtype=float)
+    if arr.ndim < 1 or arr.shape[-1] != 2 * chain.ndof:
+        raise ValueError(f"{name} must have last axis 2*ndof = {2 * chain.ndof} (q then qdot), got shape {arr.shape}")
+    return arr
+
+
+def _configurations(chain: Chain, q: ArrayLike, name: str = "q") -> NDArray[np.float64]:
+    arr = np.asarray(q, dtype=float)
+    if arr.ndim < 1 or arr.shape[-1] != chain.ndof:
+        raise ValueError(f"{name} must have last axis ndof = {chain.ndof}, got shape {arr.shape}")
+    return arr
+
+
+# ---------------------------------------------------------------------------- public model API
+def mass_matrix_at(chain: Chain, q: ArrayLike) -> NDArray[np.float64]:
+    """The configuration-dependent mass matrix ``M(q)``.
+
+    Parameters
+    ----------
+    chain : Chain
+    q : array_like, shape (..., ndof)
+        Configurations in the paper's coordinates.
+
+    Returns
+    -------
+    ndarray, shape (..., ndof, ndof)
+        Symmetric positive definite; equal to ``chain.mass_matrix()`` at ``q = 0``.
+    """
+    chain = _check_chain(chain)
+    q = _configurations(chain, q)
+    return _Model(chain).dynamics(q, np.zeros_like(q), 0.0)[0]
+
+
+def stiffness_matrix_at(chain: Chain, q: ArrayLike) -> NDArray[np.float64]:
+    """The tangent stiffness, the Hessian of :func:`potential_energy`: ``K(q) = d^2 V / dq^2``.
+
+    Gravity contributes ``g l_j T_j cos(theta_j)`` on the diagonal (it weakens as a
+    link swings out and changes sign past the horizontal); the hinge springs
+    contribute the constant ``D^T diag(k_r) D`` of eq. (77).
+
+    Parameters
+    ----------
+    chain : Chain
+    q : array_like, shape (..., ndof)
+
+    Returns
+    -------
+    ndarray, shape (..., ndof, ndof)
+        Equal to ``chain.stiffness_matrix()`` at ``q = 0``.
+    """
+    chain = _check_chain(chain)
+    q = _configurations(chain, q)
+    cart = int(chain.pivot == "cart")
+    out = np.zeros((*q.shape[:-1], chain.ndof, chain.ndof))
+    if chain.stiffness is not None:
+        d = hinge_difference(chain.n)
+        out[..., cart:, cart:] = d.T @ (chain.stiffness[:, None] * d)
+    idx = np.arange(cart, chain.ndof)
+    out[..., idx, idx] += chain.g * chain.lengths * chain.hanging_mass * np.cos(q[..., cart:])
+    return out
+
+
+def potential_energy(chain: Chain, q: ArrayLike, alpha: ArrayLike = 0.0) -> NDArray[np.float64]:
+    """Gravity plus hinge-spring potential energy in J, zero in the hanging rest state at zero tilt.
+
+    Parameters
+    ----------
+    chain : Chain
+    q : array_like, shape (..., ndof)
+    alpha : float or array_like broadcastable to ``q.shape[:-1]``
+        Platform tilt in rad (tilt pivot only).
+    """
+    chain = _check_chain(chain)
+    return _Model(chain).potential(_configurations(chain, q), alpha)
+
+
+def energy(chain: Chain, y: ArrayLike, alpha: ArrayLike = 0.0) -> NDArray[np.float64]:
+    """Total mechanical energy (kinetic + gravity + hinge springs) in J.
+
+    Parameters
+    ----------
+    chain : Chain
+    y : array_like, shape (..., 2 * ndof)
+        States ``(q, qdot)`` along the last axis (the layout of :func:`equations_of_motion`).
+    alpha : float or array_like
+        Platform tilt in rad at each state (tilt pivot only).
+
+    Returns
+    -------
+    ndarray
+        One value per state (shape ``y.shape[:-1]``); conserved when the tilt is
+        constant.  The kinetic part is computed from the bob velocities,
+        independently of :func:`mass_matrix_at`.
+    """
+    chain = _check_chain(chain)
+    y = _states(chain, y)
+    model = _Model(chain)
+    q, qdot = y[..., : chain.ndof], y[..., chain.ndof :]
+    return model.kinetic(q, qdot) + model.potential(q, alpha)
+
+
+def bob_positions(chain: Chain, q: ArrayLike) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """Horizontal and vertical positions of the pivot and the bobs (eqs. 21, 60).
+
+    Returns
+    -------
+    x, y : ndarray, shape (..., n + 1)
+        Point 0 is the pivot (the cart's position for the cart pivot), points
+        ``1 ... n`` the bobs; ``y`` is negative below the pivot.
+    """
+    chain = _check_chain(chain)
+    q = _configurations(chain, q)
+    cart = int(chain.pivot == "cart")
+    theta = q[..., cart:]
+    x0 = q[..., :1] if cart else np.zeros((*q.shape[:-1], 1))
+    x = np.concatenate((x0, x0 + np.cumsum(chain.lengths * np.sin(theta), axis=-1)), axis=-1)
+    y = np.concatenate((np.zeros_like(x0), -np.cumsum(chain.lengths * np.cos(theta), axis=-1)), axis=-1)
+    return x, y
+
+
+def equations_of_motion(chain: Chain, alpha: Alpha = 0.0) -> Callable[[float, NDArray[np.float64]], NDArray]:
+    """The first-order system ``y' = rhs(t, y)``, ``y = (q, qdot)``, for :func:`scipy.integrate.solve_ivp`.
+
+    Parameters
+    ----------
+    chain : Chain
+    alpha : float or callable
+        Platform tilt in rad, constant or a function ``alpha(t)`` (tilt pivot only;
+        default 0, free vibration).
+
+    Returns
+    -------
+    callable
+        ``rhs(t, y) -> dy/dt``, ``y`` of shape ``(2 * ndof,)``.
+    """
+    chain = _check_chain(chain)
+    alpha = _check_alpha(chain, alpha)
+    model, nd = _Model(chain), chain.ndof
+    tilt_of = _tilt_of(alpha)
+
+    def rhs(t: float, y: NDArray[np.float64]) -> NDArray[np.float64]:
+        if not np.isfinite(y).all():  # an integrator would shrink its step for ever
+            raise ValueError(f"y must be finite, got {y!r} at t = {float(t)!r} (the integration diverged)")
+        q, qdot = y[:nd], y[nd:]
+        # M(q) is symmetric positive definite: Cholesky (LAPACK dposv), far cheaper than np.linalg.solve here
+        with np.errstate(over="ignore", invalid="ignore"):
+            _, qddot, info = dposv(*model.dynamics(q, qdot, tilt_of(t)))
+        if info:
+            raise RuntimeError(f"mass matrix not positive definite at t = {t!r}, q = {q!r}")
+        if not np.isfinite(qddot).all():
+            raise ValueError(f"q and qdot must keep the accelerations finite, got q = {q!r}, qdot = {qdot!r} at "
+                             f"t = {float(t)!r}, where they overflow")
+        return np.concatenate((qdot, qddot))
+
+    return rhs
