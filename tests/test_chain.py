@@ -102,12 +102,12 @@ def test_variants():
 @pytest.mark.parametrize(
     ("call", "message"),
     [
-        (lambda c: c.with_link(0, mass=1.0), "k must be a link number in 1..3, got 0"),
-        (lambda c: c.with_link(4, mass=1.0), "k must be a link number in 1..3, got 4"),
+        (lambda c: c.with_link(0, mass=1.0), "link must be a link number in 1..3, got 0"),
+        (lambda c: c.with_link(4, mass=1.0), "link must be a link number in 1..3, got 4"),
         (lambda c: c.with_link(1, mass=-1.0), "mass must be > 0, got -1.0"),
         (lambda c: c.with_link(1, stiffness=1.0), "stiffness applies only to pivot='tilt'"),
         (lambda c: c.add_links(-1), "count must be an integer >= 0, got -1"),
-        (lambda c: c.add_links(1, "sideways"), "where must be 'below' or 'above', got 'sideways'"),
+        (lambda c: c.add_links(1, "sideways"), "where must be one of ('below', 'above'), got 'sideways'"),
         (lambda c: c.replace(colour="red"), "replace() got unknown field(s) ['colour']"),
         (lambda c: c.replace(pivot="tilt"), "stiffness is required for pivot='tilt'"),
     ],

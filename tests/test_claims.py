@@ -80,7 +80,7 @@ def test_random_chains_are_reproducible_and_in_range():
         assert 2 <= c.n <= 4 and 0.2 <= c.cart_mass <= 5
         assert np.all((c.masses >= 0.2) & (c.masses <= 5)) and np.all((c.lengths >= 0.2) & (c.lengths <= 3))
     assert claims.random_chains("cart", 5)[0] != claims.random_chains("cart", 5, seed=1)[0]
-    with pytest.raises(ValueError, match="pivot must be 'fixed', 'cart' or 'tilt', got 'wall'"):
+    with pytest.raises(ValueError, match=r"pivot must be one of \('fixed', 'cart', 'tilt'\), got 'wall'"):
         claims.random_chains("wall")
     with pytest.raises(ValueError, match=r"n_range must be \(lo, hi\) with 1 <= lo <= hi, got \(3, 2\)"):
         claims.random_chains("tilt", n_range=(3, 2))

@@ -2,6 +2,9 @@
 
 import numpy as np
 import pytest
+from scipy.special import j0, j1, jn_zeros
+
+import pendpaper as pp
 from pendpaper.continuum import (
     convergence,
     hanging_chain_frequencies,
@@ -9,9 +12,6 @@ from pendpaper.continuum import (
     hanging_chain_shape,
     uniform_chain,
 )
-from scipy.special import j0, j1, jn_zeros
-
-import pendpaper as pp
 from pendpaper.model import horizontal_displacements
 
 COUNTS = [100, 200, 400, 800, 1600]
@@ -79,7 +79,7 @@ def test_uniform_chain_has_the_totals():
         (lambda: uniform_chain(3, -1.0, 1.0), "total_length must be > 0, got -1.0"),
         (lambda: uniform_chain(3, 1.0, 1.0, "cart"), "cart_mass is required"),
         (lambda: uniform_chain(3, 1.0, 1.0, cart_mass=1.0), "cart_mass applies only"),
-        (lambda: uniform_chain(3, 1.0, 1.0, "tilt"), "pivot must be 'fixed' or 'cart', got 'tilt'"),
+        (lambda: uniform_chain(3, 1.0, 1.0, "tilt"), r"pivot must be one of \('fixed', 'cart'\), got 'tilt'"),
         (lambda: hanging_chain_frequencies(0, 1.0), "k must be an integer >= 1, got 0"),
         (lambda: hanging_chain_roots(2, 0.0), "cart_ratio must be > 0, got 0.0"),
         (lambda: hanging_chain_shape([-0.1], 1.0), "height must be finite and >= 0"),

@@ -5,7 +5,6 @@ import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
-from pendpaper.sweep import chain_at, grow, vary
 from profiles import examples
 
 import pendpaper as pp
@@ -22,6 +21,7 @@ from pendpaper.modal import (
 )
 from pendpaper.modal._forms import bidiagonal, flexibility, golub_kahan_path, hinged_band, link_gram
 from pendpaper.model import ChainArrays
+from pendpaper.sweep import chain_at, grow, vary
 
 PIVOTS = ("fixed", "cart", "tilt")
 

@@ -2,12 +2,12 @@
 
 import numpy as np
 import pytest
-from pendpaper.continuum import uniform_chain
-from pendpaper.response import Structural, ViscousLinks, cart_force_response, ground_transmissibility, loglog_slope
 from scipy.linalg import eigh
 
 import pendpaper as pp
+from pendpaper.continuum import uniform_chain
 from pendpaper.model import dof_masses, horizontal_displacements, mass_spring_line
+from pendpaper.response import Structural, ViscousLinks, cart_force_response, ground_transmissibility, loglog_slope
 
 CHAINS = [
     pp.Chain.fixed([1.0, 2.0, 0.5], [0.7, 1.0, 1.3]),

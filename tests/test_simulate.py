@@ -230,9 +230,9 @@ def test_backbone_on_a_chosen_link():
 @pytest.mark.parametrize(
     ("call", "match"),
     [
-        (lambda c: sm.simulate(c, [0.1, 0.2], t_end=1.0), r"q0 must be 3 .*\[0\.1, 0\.2\]"),
-        (lambda c: sm.simulate(c, [0, 0.1, np.nan], t_end=1.0), r"q0 must be 3 finite"),
-        (lambda c: sm.simulate(c, [0, 0.1, 0.1], [1, 2], t_end=1.0), r"qdot0 must be 3"),
+        (lambda c: sm.simulate(c, [0.1, 0.2], t_end=1.0), r"q0 must hold 3 numbers .*\[0\.1, 0\.2\]"),
+        (lambda c: sm.simulate(c, [0, 0.1, np.nan], t_end=1.0), r"q0 must be finite, got nan at index 2"),
+        (lambda c: sm.simulate(c, [0, 0.1, 0.1], [1, 2], t_end=1.0), r"qdot0 must hold 3 numbers"),
         (lambda c: sm.simulate(c, [0, 0.1, 0.1], t_end=0.0), r"t_end must be > 0, got 0\.0"),
         (lambda c: sm.simulate(c, [0, 0.1, 0.1], t_end=1.0, samples=1), r"samples must be an integer >= 2, got 1"),
         (lambda c: sm.simulate(c, [0, 0.1, 0.1], t_end=1.0, method="Euler"), r"method must be one of .*'Euler'"),

@@ -14,9 +14,16 @@ floats (and 0-d arrays of them), again not ``bool``.
 from __future__ import annotations
 
 import numbers
+from collections.abc import Hashable, Sequence
+from typing import TYPE_CHECKING, TypeVar
 
 import numpy as np
 from numpy.typing import NDArray
+
+if TYPE_CHECKING:
+    from .model import Chain
+
+T = TypeVar("T")
 
 
 def _scalar(value: object) -> object:
@@ -139,3 +146,57 @@ def positive_array(name: str, value: object, *, allow_zero: bool = False) -> NDA
         raise ValueError(f"{name} must be {'>= 0' if allow_zero else '> 0'}, got {float(arr[i])!r} at index {i} "
                          f"of {value!r}")
     return arr
+
+
+def vector(name: str, value: object, size: int, *, what: str = "one per coordinate") -> NDArray[np.float64]:
+    """:func:`finite_array` of exactly ``size`` entries (``what`` says what they are, for the message)."""
+    arr = finite_array(name, value)
+    if arr.size != size:
+        raise ValueError(f"{name} must hold {size} numbers ({what}), got {arr.size}: {value!r}")
+    return arr
+
+
+def angles(name: str, value: object) -> NDArray[np.float64]:
+    """``value`` as a ``float64`` array (any shape) of angles in ``[0, pi)`` rad, the amplitudes a pendulum can have.
+
+    Anything else -- a string, ``nan``, a negative angle, half a turn or more --
+    raises ``ValueError("{name} must be angles in [0, pi) rad, got ...")``.
+    """
+    try:
+        arr = np.asarray(value, dtype=np.float64)
+    except (TypeError, ValueError):
+        arr = np.array(np.nan)
+    if isinstance(value, (str, bytes)) or not (np.isfinite(arr).all() and (arr >= 0).all() and (arr < np.pi).all()):
+        raise ValueError(f"{name} must be angles in [0, pi) rad, got {value!r}")
+    return arr
+
+
+def one_of(name: str, value: T, choices: Sequence[T]) -> T:
+    """``value`` itself, checked to be one of ``choices`` (strings, usually).
+
+    Raises
+    ------
+    ValueError
+        ``"{name} must be one of {choices}, got {value!r}"``.
+    """
+    if not isinstance(value, Hashable) or value not in choices:
+        raise ValueError(f"{name} must be one of {tuple(choices)}, got {value!r}")
+    return value
+
+
+def chain(name: str, value: object, *, pivots: Sequence[str] | None = None) -> Chain:
+    """``value``, checked to be a :class:`~pendpaper.model.Chain` (with one of ``pivots``, if given).
+
+    Raises
+    ------
+    ValueError
+        ``"{name} must be a pendpaper.Chain, got ..."``, or
+        ``"{name} must have pivot in (...), got pivot='...'"``.
+    """
+    from .model import Chain
+
+    if not isinstance(value, Chain):
+        raise ValueError(f"{name} must be a pendpaper.Chain, got {value!r}")
+    if pivots is not None and value.pivot not in pivots:
+        raise ValueError(f"{name} must have pivot in {tuple(pivots)}, got pivot={value.pivot!r}")
+    return value

@@ -50,7 +50,7 @@ _SCALED_EXPONENT = int(np.log2(np.finfo(np.float64).eps / np.finfo(np.float64).t
 _GROUP_RANGE = (2 * (_SCALED_EXPONENT - 1) - np.finfo(np.float64).minexp) // 2 - (
     np.finfo(np.float64).nmant - np.finfo(np.float64).minexp) // 2
 _CBIAS = 1.5  # dlasq2 reverses the array if its last q exceeds the first by this factor
-_DLASQ6 = _lapack_function("dlasq6", 10)  # one dqd sweep: (i0, n0, z, pp, dmin, dmin1, dmin2, dn, dnm1, dnm2)
+_DLASQ6 = _lapack_function("dlasq6")  # one dqd sweep
 
 
 class _Dqds:
@@ -58,6 +58,9 @@ class _Dqds:
 
     ``z[4k-4], z[4k-3], z[4k-2], z[4k-1]`` hold ``q_k, qq_k, e_k, ee_k`` (Fortran's
     ``Z(4k-3) .. Z(4k)``, ``k`` from 1): ``dlasq5`` maps one pair to the other.
+    ``args`` holds the addresses of ``z``, ``ints`` and ``reals`` for every LAPACK
+    call, so the three arrays are attributes: they live, and stay where they are
+    (never reassigned, only written in place), as long as the object does.
     """
 
     def __init__(self, q: Array, e: Array) -> None:

@@ -1,13 +1,37 @@
-"""LAPACK routines called straight through :mod:`scipy.linalg.cython_lapack`.
+"""LAPACK routines called straight through :mod:`scipy.linalg.cython_lapack`, with ``ctypes``.
 
-Every LAPACK routine SciPy links is exported by :mod:`scipy.linalg.cython_lapack`
-as a C function pointer in a ``PyCapsule`` (its ``__pyx_capi__``); ``ctypes``
-calls it directly, without compiling anything, and releases the GIL meanwhile.
-Used here: ``dlasq1``, the dqds algorithm (Fernando & Parlett 1994), which
-computes every singular value of a bidiagonal matrix to high relative accuracy
-in ``O(N^2)``; ``dlasq3``, one dqds step, for :mod:`pendpaper.dqds`; ``dsterf``,
-the eigenvalues of a symmetric tridiagonal matrix, called here so that it runs
-outside the GIL beside other work; and ``dlarrc``, a Sturm count.
+Which routines
+    ``dlasq1`` -- the dqds algorithm (Fernando & Parlett 1994): every singular
+    value of a bidiagonal matrix to high relative accuracy, ``O(N^2)``;
+    ``dlasq3`` and ``dlasq6`` -- one dqds step with shift and deflation, and one
+    zero-shift dqd sweep, from which :mod:`pendpaper._linalg.dqds` builds dqds
+    stopped as soon as the ``k`` lowest are known; ``dsterf`` -- the eigenvalues of
+    a symmetric tridiagonal matrix; ``dlarrc`` -- a Sturm count; ``dsbevd`` -- the
+    eigenvalues of a symmetric band matrix.
+
+Why ``ctypes`` and not SciPy's wrappers
+    :mod:`scipy.linalg.lapack` wraps none of ``dlasq1``, ``dlasq3``, ``dlasq6`` or
+    ``dlarrc``, and its ``dsterf``/``dsbevd`` wrappers hold the GIL, so they cannot
+    run on one core while dqds runs on the other (the sliced spectrum of
+    :func:`pendpaper.modal.batch_frequencies`).  Every LAPACK routine SciPy links
+    is exported by :mod:`scipy.linalg.cython_lapack` as a C function pointer in a
+    ``PyCapsule`` (its ``__pyx_capi__``), so ``ctypes`` can call SciPy's own
+    LAPACK without compiling anything, and a ``ctypes`` call releases the GIL.
+    (Cython or a compiled extension would do the same at the price of a build step.)
+
+The rules of this layer
+    * Fortran calling convention: every argument by reference, as an address.
+    * **Arrays must outlive their pointers.**  An address is taken with
+      ``array.ctypes.data`` and passed as an integer; nothing keeps the array
+      alive for it.  Every array whose address is passed is therefore bound to a
+      local name for the whole call (never ``np.array(...).ctypes.data`` inline),
+      is C- or Fortran-contiguous as LAPACK expects, and has the dtype of the
+      declared argument (``int`` -> ``np.intc``, ``double`` -> ``np.float64``).
+    * Each routine is declared with its argument types (:data:`SIGNATURES`), and
+      the declaration is checked against the C signature SciPy's capsule carries
+      when the routine is loaded: a SciPy whose LAPACK differs fails at import with
+      the routine's name, not with a crash inside it (:func:`check_signatures`
+      re-checks them all; the tests call it).
 """
 
 from __future__ import annotations
@@ -22,21 +46,74 @@ from scipy.linalg import cython_lapack
 Array = NDArray[np.float64]
 
 
-def _lapack_function(name: str, nargs: int) -> Callable[..., None]:
-    capsule = cython_lapack.__pyx_capi__[name]  # type: ignore[attr-defined]
+SIGNATURES: dict[str, str] = {
+    "dlasq1": "i d d d i",  # (n, d, e, work, info)
+    "dlasq3": "i i d i d d d d i i i i i d d d d d d d",
+    # (i0, n0, z, pp, dmin, sigma, desig, qmax, nfail, iter, ndiv, ieee, ttype, dmin1, dmin2, dn, dn1, dn2, g, tau)
+    "dlasq6": "i i d i d d d d d d",  # (i0, n0, z, pp, dmin, dmin1, dmin2, dn, dnm1, dnm2)
+    "dsterf": "i d d i",  # (n, d, e, info)
+    "dlarrc": "c i d d d d d i i i i",  # (jobt, n, vl, vu, d, e, pivmin, eigcnt, lcnt, rcnt, info)
+    "dsbevd": "c c i i d i d d i d i i i i",
+    # (jobz, uplo, n, kd, ab, ldab, w, z, ldz, work, lwork, iwork, liwork, info)
+}
+"""The routines this layer calls, each argument a pointer: ``i`` to ``int``, ``d`` to ``double``, ``c`` to ``char``."""
+
+_C_TYPES = {"int *": "i", "char *": "c", "__pyx_t_5scipy_6linalg_13cython_lapack_d *": "d"}
+
+
+def _capsule(name: str) -> object:
+    return cython_lapack.__pyx_capi__[name]  # type: ignore[attr-defined]
+
+
+def _capsule_signature(capsule: object) -> str:
     get_name = ctypes.pythonapi.PyCapsule_GetName
     get_name.restype, get_name.argtypes = ctypes.c_char_p, [ctypes.py_object]
+    return get_name(capsule).decode()
+
+
+def scipy_signature(name: str) -> str:
+    """The argument types of LAPACK routine ``name`` as SciPy's capsule declares them, in :data:`SIGNATURES`' code.
+
+    Raises
+    ------
+    ValueError
+        If SciPy does not export ``name``, or declares an argument type this layer does not know.
+    """
+    if name not in cython_lapack.__pyx_capi__:  # type: ignore[attr-defined]
+        raise ValueError(f"name must be a LAPACK routine scipy.linalg.cython_lapack exports, got {name!r}")
+    c_signature = _capsule_signature(_capsule(name))
+    arguments = c_signature[c_signature.index("(") + 1 : c_signature.rindex(")")].split(", ")
+    unknown = [a for a in arguments if a not in _C_TYPES]
+    if unknown or not c_signature.startswith("void "):
+        raise ValueError(f"LAPACK routine {name!r} has a signature this layer cannot call: {c_signature!r}")
+    return " ".join(_C_TYPES[a] for a in arguments)
+
+
+def check_signatures() -> None:
+    """Check every declaration of :data:`SIGNATURES` against SciPy's; raise ``RuntimeError`` naming a mismatch."""
+    for name, declared in SIGNATURES.items():
+        found = scipy_signature(name)
+        if found != declared:
+            raise RuntimeError(f"LAPACK {name}: declared ({declared}) but SciPy's cython_lapack has ({found})")
+
+
+def _lapack_function(name: str) -> Callable[..., None]:
+    """LAPACK routine ``name`` as a ``ctypes`` function of addresses, its signature checked against SciPy's."""
+    declared = SIGNATURES[name]
+    if scipy_signature(name) != declared:
+        raise RuntimeError(f"LAPACK {name}: declared ({declared}) but SciPy's cython_lapack has "
+                           f"({scipy_signature(name)})")
+    capsule = _capsule(name)
     get_pointer = ctypes.pythonapi.PyCapsule_GetPointer
     get_pointer.restype, get_pointer.argtypes = ctypes.c_void_p, [ctypes.py_object, ctypes.c_char_p]
-    address = get_pointer(capsule, get_name(capsule))
-    return ctypes.CFUNCTYPE(None, *[ctypes.c_void_p] * nargs)(address)
+    address = get_pointer(capsule, _capsule_signature(capsule).encode())
+    return ctypes.CFUNCTYPE(None, *[ctypes.c_void_p] * len(declared.split()))(address)
 
 
-_DLASQ1 = _lapack_function("dlasq1", 5)  # (n, d, e, work, info), Fortran calling convention
-DLASQ3 = _lapack_function("dlasq3", 20)
-"""One dqds step with deflation and shift: ``(i0, n0, z, pp, dmin, sigma, desig, qmax, nfail, iter, ndiv,
-ieee, ttype, dmin1, dmin2, dn, dn1, dn2, g, tau)``, all by reference (:mod:`pendpaper.dqds`)."""
-_DSTERF = _lapack_function("dsterf", 4)  # (n, d, e, info)
+_DLASQ1 = _lapack_function("dlasq1")
+DLASQ3 = _lapack_function("dlasq3")
+"""One dqds step with deflation and shift, all arguments by reference (:mod:`pendpaper._linalg.dqds`)."""
+_DSTERF = _lapack_function("dsterf")
 
 
 def bidiagonal_singular_values(diagonal: Array, superdiagonal: Array) -> Array:
@@ -92,7 +169,7 @@ def tridiagonal_eigenvalues(diagonal: Array, offdiagonal: Array) -> Array:
     return d
 
 
-_DLARRC = _lapack_function("dlarrc", 11)  # (jobt, n, vl, vu, d, e, pivmin, eigcnt, lcnt, rcnt, info)
+_DLARRC = _lapack_function("dlarrc")
 
 
 def tridiagonal_count_below(diagonal: Array, offdiagonal: Array, value: float) -> int:
@@ -118,7 +195,7 @@ def tridiagonal_count_below(diagonal: Array, offdiagonal: Array, value: float) -
     return int(ints[2])
 
 
-_DSBEVD = _lapack_function("dsbevd", 14)  # (jobz, uplo, n, kd, ab, ldab, w, z, ldz, work, lwork, iwork, liwork, info)
+_DSBEVD = _lapack_function("dsbevd")
 
 
 def banded_eigenvalues(band: Array) -> Array:

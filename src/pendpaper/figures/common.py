@@ -18,6 +18,7 @@ from matplotlib.figure import Figure
 from matplotlib.ticker import MaxNLocator
 from numpy.typing import ArrayLike
 
+from .._validation import one_of
 from ..modal import natural_frequencies
 from ..model import Chain
 from ..paper.published import Record, records
@@ -45,9 +46,7 @@ PIVOT_NAME = {"fixed": "fixed pivot", "cart": "translating pivot (cart)", "tilt"
 
 def axis_label(parameter: str, link: int | None = None) -> str:
     """The x-axis label of a sweep of ``parameter`` (of link ``link``)."""
-    if parameter not in PARAMETER_AXIS:
-        raise ValueError(f"parameter must be one of {tuple(PARAMETER_AXIS)}, got {parameter!r}")
-    return PARAMETER_AXIS[parameter].format(k=link)
+    return PARAMETER_AXIS[one_of("parameter", parameter, tuple(PARAMETER_AXIS))].format(k=link)
 
 
 def sweep_figure(

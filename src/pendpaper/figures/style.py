@@ -16,6 +16,8 @@ from matplotlib.axes import Axes
 from matplotlib.figure import Figure
 from numpy.typing import ArrayLike
 
+from .._validation import one_of
+
 OMEGA_LABEL = r"angular frequency $\omega$ (rad/s)"
 WIDTH_IN = {"single": 5.0, "wide": 7.2}
 
@@ -55,9 +57,7 @@ def new_figure(width: str = "single", aspect: float = 0.68, ncols: int = 1) -> t
     pyplot: a notebook shows it once (as the cell's value), and nothing leaks when
     many figures are written from the command line.
     """
-    if width not in WIDTH_IN:
-        raise ValueError(f"width must be one of {sorted(WIDTH_IN)}, got {width!r}")
-    w = WIDTH_IN[width]
+    w = WIDTH_IN[one_of("width", width, sorted(WIDTH_IN))]
     with paper_style():
         fig = Figure(figsize=(w, w * aspect * (1 if ncols == 1 else 1.6 / ncols)), layout="constrained")
         axes = fig.subplots(1, ncols, squeeze=False)

@@ -18,6 +18,7 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING, Any
 
+from .._validation import one_of
 from ..model import Chain
 from ._solve import natural_frequencies
 
@@ -190,8 +191,7 @@ def long_chain_reference(
     """
     import mpmath
 
-    if pivot not in ("fixed", "cart"):
-        raise ValueError(f"pivot must be 'fixed' or 'cart' (a hinged chain has no regular limit), got {pivot!r}")
+    one_of("pivot", pivot, ("fixed", "cart"))  # a hinged chain has no regular limit
     first = int(pivot == "cart")
     limit = hanging_chain_limit(k, 1.0 if pivot == "cart" else None, digits=digits)
     with mpmath.workdps(digits + 5):

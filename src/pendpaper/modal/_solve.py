@@ -5,7 +5,8 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import NDArray
 
-from .._validation import integer
+from .._validation import chain as check_chain
+from .._validation import integer, one_of
 from ..model import Chain, ChainArrays
 from ._bidiagonal import _bidiagonal_lowest, _bidiagonal_modes, bidiagonal_frequencies
 from ._dense import _dense
@@ -18,10 +19,8 @@ METHODS = ("auto", "structured", "dense")
 
 
 def _check(chain: Chain, k: int | None, method: str) -> int:
-    if not isinstance(chain, Chain):
-        raise ValueError(f"chain must be a pendpaper.Chain, got {chain!r}")
-    if method not in METHODS:
-        raise ValueError(f"method must be one of {METHODS}, got {method!r}")
+    check_chain("chain", chain)
+    one_of("method", method, METHODS)
     if k is None:
         return chain.ndof
     return integer("k", k, low=1, high=chain.ndof)

@@ -22,7 +22,7 @@ from typing import Literal, NamedTuple
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .._validation import integer, positive, positive_array
+from .._validation import integer, one_of, positive, positive_array
 
 Array = NDArray[np.float64]
 Pivot = Literal["fixed", "cart", "tilt"]
@@ -76,8 +76,7 @@ class Chain:
     g: float = STANDARD_GRAVITY
 
     def __post_init__(self) -> None:
-        if self.pivot not in PIVOTS:
-            raise ValueError(f"pivot must be one of {PIVOTS}, got {self.pivot!r}")
+        one_of("pivot", self.pivot, PIVOTS)
         masses = positive_array("masses", self.masses)
         lengths = positive_array("lengths", self.lengths)
         if masses.size == 0:
@@ -267,8 +266,7 @@ class Chain:
         keep their parameters.  New hinges (tilt pivot) get ``stiffness``.
         """
         count = integer("count", count, low=0)
-        if where not in ("below", "above"):
-            raise ValueError(f"where must be 'below' or 'above', got {where!r}")
+        one_of("where", where, ("below", "above"))
         mass = positive("mass", mass)
         length = positive("length", length)
         new_m, new_l = np.full(count, mass), np.full(count, length)

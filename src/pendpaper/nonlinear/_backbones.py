@@ -11,11 +11,12 @@ import scipy.optimize
 import scipy.special
 from numpy.typing import ArrayLike, NDArray
 
-from .._validation import integer, positive
+from .._validation import angles, integer, positive
+from .._validation import chain as check_chain
 from ..modal import modes as linear_modes
 from ..model import Chain
 from ._integration import _mode_index
-from ._model import _check_chain, bob_positions, equations_of_motion
+from ._model import bob_positions, equations_of_motion
 
 
 def simple_pendulum_ratio(amplitude: ArrayLike) -> NDArray[np.float64]:
@@ -24,9 +25,7 @@ def simple_pendulum_ratio(amplitude: ArrayLike) -> NDArray[np.float64]:
     ``K`` is the complete elliptic integral of the first kind (parameter ``m``);
     for small ``A`` the ratio is ``1 - A^2/16 + ...``.  ``amplitude`` in rad, in [0, pi).
     """
-    a = np.asarray(amplitude, dtype=float)
-    if not (np.isfinite(a).all() and (a >= 0).all() and (a < np.pi).all()):
-        raise ValueError(f"amplitude must be angles in [0, pi) rad, got {amplitude!r}")
+    a = angles("amplitude", amplitude)
     return np.pi / (2.0 * scipy.special.ellipk(np.sin(a / 2.0) ** 2))
 
 
@@ -133,13 +132,13 @@ def backbone(
     >>> (b.frequency / np.sqrt(9.81)).round(4)   # 1 - A^2/16 + ... : the simple pendulum at 90 degrees
     array([0.8472])
     """
-    chain = _check_chain(chain)
+    chain = check_chain("chain", chain)
     column = _mode_index(chain, mode)
     if link is not None:
         link = integer("link", link, low=1, high=chain.n)
-    amps = np.atleast_1d(np.asarray(amplitudes, dtype=float))
-    if amps.ndim != 1 or not (np.isfinite(amps).all() and (amps >= 0).all() and (amps < np.pi).all()):
-        raise ValueError(f"amplitudes must be angles in [0, pi) rad, got {amplitudes!r}")
+    amps = np.atleast_1d(angles("amplitudes", amplitudes))
+    if amps.ndim != 1:
+        raise ValueError(f"amplitudes must be one-dimensional, got shape {amps.shape}: {amplitudes!r}")
     lin = linear_modes(chain)
     cart = int(chain.pivot == "cart")
     omega, phi = lin.frequencies[column], lin.shapes[cart:, column]

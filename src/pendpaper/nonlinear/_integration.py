@@ -8,10 +8,11 @@ import numpy as np
 import scipy.integrate
 from numpy.typing import ArrayLike, NDArray
 
-from .._validation import integer, positive
+from .._validation import chain as check_chain
+from .._validation import integer, one_of, positive, vector
 from ..modal import modes as linear_modes
 from ..model import Chain
-from ._model import Alpha, _check_alpha, _check_chain, _tilt_of, _vector, bob_positions, energy, equations_of_motion
+from ._model import Alpha, _check_alpha, _tilt_of, bob_positions, energy, equations_of_motion
 
 INTEGRATORS = ("RK45", "RK23", "DOP853", "Radau", "BDF", "LSODA")
 """The :func:`scipy.integrate.solve_ivp` methods :func:`simulate` accepts."""
@@ -107,14 +108,13 @@ def simulate(
     >>> tr.q.shape
     (11, 3)
     """
-    chain = _check_chain(chain)
-    q0 = _vector("q0", q0, chain.ndof)
-    qdot0 = np.zeros(chain.ndof) if qdot0 is None else _vector("qdot0", qdot0, chain.ndof)
+    chain = check_chain("chain", chain)
+    q0 = vector("q0", q0, chain.ndof)
+    qdot0 = np.zeros(chain.ndof) if qdot0 is None else vector("qdot0", qdot0, chain.ndof)
     t_end = positive("t_end", t_end)
     samples = integer("samples", samples, low=2)
     rtol, atol = positive("rtol", rtol), positive("atol", atol)
-    if method not in INTEGRATORS:
-        raise ValueError(f"method must be one of {INTEGRATORS}, got {method!r}")
+    one_of("method", method, INTEGRATORS)
     alpha = _check_alpha(chain, alpha)
     t = np.linspace(0.0, t_end, samples)
     sol = scipy.integrate.solve_ivp(
@@ -150,7 +150,7 @@ def excite_modes(chain: Chain, amplitude: float, modes: ArrayLike | None = None)
         Initial angles (and cart position) for :func:`simulate`: released from
         rest there, a small-amplitude response shows every selected mode.
     """
-    chain = _check_chain(chain)
+    chain = check_chain("chain", chain)
     amplitude = positive("amplitude", amplitude)
     chosen = range(1, chain.n + 1) if modes is None else np.atleast_1d(modes).tolist()
     shapes = linear_modes(chain).shapes

@@ -1,32 +1,6 @@
-"""The full nonlinear equations of motion: the model, its energies and its right-hand side.
+"""The nonlinear model: its mass matrix ``M(q)``, its energies and the right-hand side of ``M(q) qddot = f``.
 
-The paper linearizes its Lagrangians (eqs. 26-28, 69-70) and studies only the
-small-oscillation frequencies.  Here the Lagrangians are kept whole.
-
-Coordinates are the paper's: the link angles ``theta_1 ... theta_n`` from the
-downward vertical (absolute angles, top link first), preceded for the cart pivot
-by the cart position ``theta_0`` in metres.  For the tilt pivot the angle of link
-1 is its absolute angle ``theta'_1 = theta_1 + alpha`` (eq. 59), which is the
-paper's ``theta_1`` at zero tilt.  With ``T_j = m_j + ... + m_n``:
-
-* kinetic energy ``T = qdot^T M(q) qdot / 2`` with
-  ``M_ij = l_i l_j T_max(i,j) cos(theta_i - theta_j)`` and, for the cart,
-  ``M_00 = m_0 + sum m`` and ``M_0j = l_j T_j cos(theta_j)`` (eqs. 23, 62);
-* potential energy, zero in the hanging rest state,
-  ``V = g sum_j l_j T_j (1 - cos theta_j)`` (eqs. 24, 66), plus for the tilt
-  pivot the hinge springs
-  ``k_r1 (theta_1 - alpha)^2 / 2 + sum_{i>=2} k_ri (theta_i - theta_{i-1})^2 / 2``
-  (eq. 67), with the platform tilt ``alpha(t)`` a prescribed input (default 0:
-  free vibration).
-
-The Euler-Lagrange equations are ``M(q) qddot = f(q, qdot, t)`` with
-
-* ``f_j = -sum_k l_j l_k T_max(j,k) sin(theta_j - theta_k) thetadot_k^2
-  - g l_j T_j sin(theta_j) - dV_hinge/dtheta_j`` for the angles,
-* ``f_0 = sum_j l_j T_j sin(theta_j) thetadot_j^2`` for the cart.
-
-At ``q = 0`` the matrix ``M(q)`` and the Hessian of ``V`` are the paper's linear
-``M`` and ``K`` (:mod:`pendpaper.model`).
+The coordinates and the Lagrangian are described in :mod:`pendpaper.nonlinear`.
 """
 
 from __future__ import annotations
@@ -37,6 +11,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 from scipy.linalg.lapack import dposv
 
+from .._validation import chain as check_chain
 from .._validation import finite
 from ..model import Chain, hinge_difference
 
@@ -45,22 +20,6 @@ Alpha = float | Callable[[float], float]
 
 
 # ---------------------------------------------------------------------------- validation
-def _check_chain(chain: object) -> Chain:
-    if not isinstance(chain, Chain):
-        raise ValueError(f"chain must be a pendpaper.Chain, got {chain!r}")
-    return chain
-
-
-def _vector(name: str, value: object, size: int) -> NDArray[np.float64]:
-    try:
-        arr = np.asarray(value, dtype=float)
-    except (TypeError, ValueError) as exc:
-        raise ValueError(f"{name} must be {size} real numbers, got {value!r}") from exc
-    if arr.shape != (size,) or not np.isfinite(arr).all():
-        raise ValueError(f"{name} must be {size} finite real numbers (one per coordinate), got {value!r}")
-    return arr
-
-
 def _check_alpha(chain: Chain, alpha: object) -> Alpha:
     if callable(alpha):
         if chain.pivot != "tilt":
@@ -183,7 +142,7 @@ def mass_matrix_at(chain: Chain, q: ArrayLike) -> NDArray[np.float64]:
     ndarray, shape (..., ndof, ndof)
         Symmetric positive definite; equal to ``chain.mass_matrix()`` at ``q = 0``.
     """
-    chain = _check_chain(chain)
+    chain = check_chain("chain", chain)
     q = _configurations(chain, q)
     return _Model(chain).dynamics(q, np.zeros_like(q), 0.0)[0]
 
@@ -205,7 +164,7 @@ def stiffness_matrix_at(chain: Chain, q: ArrayLike) -> NDArray[np.float64]:
     ndarray, shape (..., ndof, ndof)
         Equal to ``chain.stiffness_matrix()`` at ``q = 0``.
     """
-    chain = _check_chain(chain)
+    chain = check_chain("chain", chain)
     q = _configurations(chain, q)
     cart = int(chain.pivot == "cart")
     out = np.zeros((*q.shape[:-1], chain.ndof, chain.ndof))
@@ -227,7 +186,7 @@ def potential_energy(chain: Chain, q: ArrayLike, alpha: ArrayLike = 0.0) -> NDAr
     alpha : float or array_like broadcastable to ``q.shape[:-1]``
         Platform tilt in rad (tilt pivot only).
     """
-    chain = _check_chain(chain)
+    chain = check_chain("chain", chain)
     return _Model(chain).potential(_configurations(chain, q), alpha)
 
 
@@ -249,7 +208,7 @@ def energy(chain: Chain, y: ArrayLike, alpha: ArrayLike = 0.0) -> NDArray[np.flo
         constant.  The kinetic part is computed from the bob velocities,
         independently of :func:`mass_matrix_at`.
     """
-    chain = _check_chain(chain)
+    chain = check_chain("chain", chain)
     y = _states(chain, y)
     model = _Model(chain)
     q, qdot = y[..., : chain.ndof], y[..., chain.ndof :]
@@ -265,7 +224,7 @@ def bob_positions(chain: Chain, q: ArrayLike) -> tuple[NDArray[np.float64], NDAr
         Point 0 is the pivot (the cart's position for the cart pivot), points
         ``1 ... n`` the bobs; ``y`` is negative below the pivot.
     """
-    chain = _check_chain(chain)
+    chain = check_chain("chain", chain)
     q = _configurations(chain, q)
     cart = int(chain.pivot == "cart")
     theta = q[..., cart:]
@@ -290,7 +249,7 @@ def equations_of_motion(chain: Chain, alpha: Alpha = 0.0) -> Callable[[float, ND
     callable
         ``rhs(t, y) -> dy/dt``, ``y`` of shape ``(2 * ndof,)``.
     """
-    chain = _check_chain(chain)
+    chain = check_chain("chain", chain)
     alpha = _check_alpha(chain, alpha)
     model, nd = _Model(chain), chain.ndof
     tilt_of = _tilt_of(alpha)

@@ -7,10 +7,9 @@ from typing import NamedTuple
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .._validation import integer
+from .._validation import integer, vector
 from ..modal import natural_frequencies
 from ._integration import Trajectory
-from ._model import _vector
 
 BOTTOM_X = "bottom-x"
 """The default signal: the bottom bob's horizontal position."""
@@ -38,7 +37,7 @@ def _signal(trajectory: Trajectory, coordinate: int | str | ArrayLike) -> NDArra
         return trajectory.bottom_x()
     if np.ndim(coordinate) == 0:
         return trajectory.q[:, integer("coordinate", coordinate, low=0, high=nd - 1)]
-    return trajectory.q @ _vector("coordinate", coordinate, nd)
+    return trajectory.q @ vector("coordinate", coordinate, nd)
 
 
 def spectrum(trajectory: Trajectory, coordinate: int | str | ArrayLike = BOTTOM_X, *, pad: int = 8) -> Spectrum:

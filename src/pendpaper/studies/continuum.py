@@ -30,7 +30,7 @@ from scipy.optimize import brentq
 from scipy.special import j0, j1, jn_zeros
 
 from .._namespace import publish
-from .._validation import integer, positive
+from .._validation import integer, one_of, positive
 from ..modal import natural_frequencies
 from ..model import STANDARD_GRAVITY, Chain
 
@@ -105,15 +105,13 @@ def uniform_chain(
     n = integer("n", n, low=1)
     length, mass = positive("total_length", total_length), positive("total_mass", total_mass)
     masses, lengths = np.full(n, mass / n), np.full(n, length / n)
-    if pivot == "fixed":
+    if one_of("pivot", pivot, ("fixed", "cart")) == "fixed":
         if cart_mass is not None:
             raise ValueError(f"cart_mass applies only to pivot='cart', got {cart_mass!r}")
         return Chain.fixed(masses, lengths, g=g)
-    if pivot == "cart":
-        if cart_mass is None:
-            raise ValueError("cart_mass is required for pivot='cart', got None")
-        return Chain.cart(masses, lengths, cart_mass, g=g)
-    raise ValueError(f"pivot must be 'fixed' or 'cart', got {pivot!r}")
+    if cart_mass is None:
+        raise ValueError("cart_mass is required for pivot='cart', got None")
+    return Chain.cart(masses, lengths, cart_mass, g=g)
 
 
 class Convergence(NamedTuple):

@@ -36,6 +36,7 @@ from numpy.typing import ArrayLike, NDArray
 from scipy.linalg import solve_banded
 
 from .._namespace import publish
+from .._validation import chain as check_chain
 from .._validation import integer, positive
 from ..modal import Units, reduced_chain
 from ..model import Chain, MassSpringLine, mass_spring_line
@@ -94,8 +95,7 @@ def _frequencies(omega: ArrayLike, *, positive: bool) -> NDArray[np.float64]:
 
 
 def _check(chain: Chain, damping: object) -> None:
-    if not isinstance(chain, Chain):
-        raise ValueError(f"chain must be a pendpaper.Chain, got {chain!r}")
+    check_chain("chain", chain)
     if not isinstance(damping, DAMPING_MODELS):
         raise ValueError(f"damping must be a ViscousLinks or Structural model, got {damping!r}")
 

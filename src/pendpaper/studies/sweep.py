@@ -21,7 +21,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from .._namespace import publish
-from .._validation import integer, positive
+from .._validation import integer, one_of, positive
 from ..modal import METHODS, batch_frequencies, natural_frequencies
 from ..model import Chain, ChainArrays
 
@@ -32,8 +32,7 @@ _FIELDS = {"mass": "masses", "length": "lengths", "stiffness": "stiffness"}  # t
 
 def chain_at(chain: Chain, parameter: str, value: float, link: int | None = None) -> Chain:
     """The chain with ``parameter`` (of link ``link``, 1-based) set to ``value``."""
-    if parameter not in PARAMETERS:
-        raise ValueError(f"parameter must be one of {PARAMETERS}, got {parameter!r}")
+    one_of("parameter", parameter, PARAMETERS)
     if parameter in _PER_LINK:
         if link is None:
             raise ValueError(f"link is required for parameter={parameter!r}, got None")
@@ -99,8 +98,7 @@ def vary(
     array([[0.   , 3.527, 6.813],
            [0.   , 2.496, 5.83 ]])
     """
-    if method not in METHODS:
-        raise ValueError(f"method must be one of {METHODS}, got {method!r}")
+    one_of("method", method, METHODS)
     vals = np.asarray(values, dtype=float)
     if vals.ndim != 1:
         raise ValueError(f"values must be one-dimensional, got shape {vals.shape}")

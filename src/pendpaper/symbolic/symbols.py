@@ -17,7 +17,7 @@ from typing import TYPE_CHECKING
 
 import sympy as sp
 
-from .._validation import integer
+from .._validation import integer, one_of
 from ..model import PIVOTS
 
 if TYPE_CHECKING:
@@ -112,9 +112,7 @@ class ChainSymbols:
 
 def check_arguments(pivot: object, n: object) -> tuple[str, int]:
     """Validate ``pivot`` and ``n``; return them normalized or raise :class:`ValueError`."""
-    if not isinstance(pivot, str) or pivot not in PIVOTS:
-        raise ValueError(f"pivot must be one of {PIVOTS}, got {pivot!r}")
-    return pivot, integer("n", n, low=1)
+    return one_of("pivot", pivot, PIVOTS), integer("n", n, low=1)  # type: ignore[arg-type]
 
 
 class PrimedAngle(sp.Symbol):

@@ -37,6 +37,7 @@ from importlib.resources import files
 from typing import Any
 
 from ..._namespace import publish
+from ..._validation import one_of
 from ...model import Chain
 from ._checks import CART_MASSES, CART_TOP_FACTOR, CHECKS, FACTORS, LENGTHS, POSITION_STIFFNESS, tilt_middle_mass_rule
 from ._framework import (
@@ -124,9 +125,7 @@ CLAIMS: dict[str, Claim] = _catalogue()
 @cache
 def evaluate(claim_id: str) -> ClaimResult:
     """Test one claim over all its families (cached: the systems are fixed)."""
-    if claim_id not in CLAIMS:
-        raise ValueError(f"claim_id must be one of {sorted(CLAIMS)}, got {claim_id!r}")
-    claim = CLAIMS[claim_id]
+    claim = CLAIMS[one_of("claim_id", claim_id, sorted(CLAIMS))]
     families, first = [], None
     for name, systems in claim.families:
         chains = systems()

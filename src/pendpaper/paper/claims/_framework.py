@@ -11,8 +11,9 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
+from ..._validation import one_of
 from ...modal import natural_frequencies
-from ...model import Chain
+from ...model import PIVOTS, Chain
 from ...studies.sweep import vary
 
 VERDICTS = ("holds", "holds only partly", "does not hold")
@@ -181,8 +182,7 @@ def random_chains(pivot: str, count: int = RANDOM_COUNT, n_range: tuple[int, int
     0.1-10 N m/rad, ``n`` uniform in ``n_range`` (inclusive).  The same seed
     gives the same chains on every platform (numpy's PCG64 generator).
     """
-    if pivot not in ("fixed", "cart", "tilt"):
-        raise ValueError(f"pivot must be 'fixed', 'cart' or 'tilt', got {pivot!r}")
+    one_of("pivot", pivot, PIVOTS)
     lo, hi = n_range
     if not 1 <= lo <= hi:
         raise ValueError(f"n_range must be (lo, hi) with 1 <= lo <= hi, got {n_range!r}")

@@ -1,0 +1,52 @@
+"""The ctypes LAPACK layer (pendpaper._linalg.lapack): every declared signature is SciPy's."""
+
+import numpy as np
+import pytest
+
+from pendpaper._linalg import lapack
+
+
+def test_every_declared_signature_is_scipys():
+    lapack.check_signatures()
+    for name, declared in lapack.SIGNATURES.items():
+        assert lapack.scipy_signature(name) == declared, name
+
+
+def test_the_layer_declares_each_routine_it_loads():
+    assert set(lapack.SIGNATURES) == {"dlasq1", "dlasq3", "dlasq6", "dsterf", "dlarrc", "dsbevd"}
+
+
+def test_scipy_signature_reads_the_capsule():
+    assert lapack.scipy_signature("dsterf") == "i d d i"
+    assert lapack.scipy_signature("dlarrc").split()[0] == "c"  # jobt: a character
+
+
+def test_a_wrong_declaration_is_refused_when_loaded(monkeypatch):
+    monkeypatch.setitem(lapack.SIGNATURES, "dsterf", "i d d")  # one argument short
+    with pytest.raises(RuntimeError, match=r"dsterf: declared \(i d d\) but SciPy's cython_lapack has \(i d d i\)"):
+        lapack._lapack_function("dsterf")
+    with pytest.raises(RuntimeError, match="dsterf"):
+        lapack.check_signatures()
+
+
+def test_unknown_or_uncallable_routines_are_refused():
+    with pytest.raises(ValueError, match="name must be a LAPACK routine"):
+        lapack.scipy_signature("dnotaroutine")
+    with pytest.raises(ValueError, match="cannot call"):
+        lapack.scipy_signature("dlamch")  # returns a double: not a void routine
+
+
+def test_each_routine_on_a_matrix_with_known_spectrum():
+    """The 1-2-1 tridiagonal of size n has eigenvalues 2 - 2 cos(k pi / (n + 1)): each wrapper recovers them."""
+    n = 40
+    exact = 2 - 2 * np.cos(np.arange(1, n + 1) * np.pi / (n + 1))
+    d, e = np.full(n, 2.0), np.full(n - 1, -1.0)
+    np.testing.assert_allclose(lapack.tridiagonal_eigenvalues(d, e), exact, rtol=1e-13)
+    band = np.vstack((d, np.append(e, 0.0)))
+    np.testing.assert_allclose(lapack.banded_eigenvalues(band), exact, rtol=1e-13)
+    assert lapack.tridiagonal_count_below(d, e, float(exact[9] + exact[10]) / 2) == 10
+    # the bidiagonal with unit diagonal and -1 superdiagonal: B^T B is that tridiagonal but for its corner entry
+    b_d, b_e = np.ones((1, n)), -np.ones((1, n - 1))
+    dense = np.diag(b_d[0]) + np.diag(b_e[0], 1)
+    np.testing.assert_allclose(lapack.bidiagonal_singular_values(b_d, b_e)[0],
+                               np.sort(np.linalg.svd(dense, compute_uv=False)), rtol=1e-12)
