@@ -16,6 +16,7 @@ parts:
           - file: book/06-1-translating-pivot
           - file: book/06-2-tilting-pivot
       - file: book/07-conclusions
+      - file: book/gallery
   - caption: Beyond the paper
     chapters:
       - file: book/nonlinear

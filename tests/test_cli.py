@@ -35,6 +35,31 @@ def test_figures_only_writes_the_named_files_in_the_format(tmp_path, capsys, fmt
     assert lines[2].startswith("wrote 2 figure(s)")
 
 
+def test_figures_data_writes_a_csv_beside_each_data_figure(tmp_path, capsys):
+    import numpy as np
+
+    from pendpaper.figures import figure_data
+
+    code, out, _ = run(capsys, "figures", "--out", str(tmp_path), "--only", "fig03,fig12,fig35", "--data",
+                       "--jobs", "1", "--dpi", "30")
+    assert code == 0
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["fig03.png", "fig12.csv", "fig12.png", "fig35.csv",
+                                                          "fig35.png"]  # a schematic has no data
+    assert out.splitlines()[-1].startswith("wrote 3 figure(s) and 2 data file(s)")
+    text = (tmp_path / "fig12.csv").read_text()
+    assert text.startswith("# pendpaper: the data of Fig. 12")
+    body = [line for line in text.splitlines() if not line.startswith("#")]
+    assert body[0] == "m_0,omega_1,omega_2"
+    table = np.loadtxt(body, delimiter=",", skiprows=1)
+    np.testing.assert_array_equal(table[:, 1:], figure_data(12).curves)
+    assert table[0].round(3).tolist() == [1.0, 3.527, 6.813]
+
+
+def test_figures_without_data_writes_no_csv(tmp_path, capsys):
+    run(capsys, "figures", "--out", str(tmp_path), "--only", "fig12", "--jobs", "1", "--dpi", "30")
+    assert [p.name for p in tmp_path.iterdir()] == ["fig12.png"]
+
+
 def test_figures_in_a_pool_of_two_report_in_paper_order(tmp_path, capsys):
     code, out, _ = run(capsys, "figures", "--out", str(tmp_path / "new"), "--only", "fig06,fig2,fig05",
                        "--dpi", "30", "--jobs", "2")
@@ -188,7 +213,7 @@ def test_figures_to_an_unwritable_out_exits_2_in_one_line(tmp_path, capsys, wher
 
 
 def test_a_figure_that_cannot_be_written_exits_1_in_one_line(tmp_path, capsys, monkeypatch):
-    def refuse(key, out, fmt, dpi):
+    def refuse(key, out, fmt, dpi, data=False):
         raise PermissionError(13, "Permission denied", str(out / f"{key}.{fmt}"))
 
     monkeypatch.setattr(cli, "write_figure", refuse)

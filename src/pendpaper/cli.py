@@ -2,7 +2,7 @@
 
 ::
 
-    pendpaper figures --out DIR [--only fig12,fig13] [--format png|pdf|svg] [--dpi N] [--jobs N]
+    pendpaper figures --out DIR [--only fig12,fig13] [--format png|pdf|svg] [--dpi N] [--jobs N] [--data]
     pendpaper check [--section 6.1] [--figure 12]
     pendpaper freq --pivot cart --masses 1,1 --lengths 1,1 [--cart-mass 1] [--stiffness 1] [--g 9.81] [--modes]
 
@@ -54,9 +54,14 @@ def figure_ids(only: str | None) -> list[str]:
     return sorted(set(keys))
 
 
-def write_figure(key: str, out: Path, fmt: str, dpi: float | None) -> tuple[str, float, Path]:
-    """Draw figure ``key`` and save it as ``out/key.fmt``; return ``(key, seconds, path)``."""
-    from .figures import FIGURES
+def write_figure(key: str, out: Path, fmt: str, dpi: float | None, data: bool = False) -> tuple[str, float, Path]:
+    """Draw figure ``key`` and save it as ``out/key.fmt``; return ``(key, seconds, path)``.
+
+    With ``data``, a data figure (fig08-fig50) also gets ``out/key.csv``, the numbers it plots
+    (:func:`pendpaper.figures.write_figure_data`).
+    """
+    from .figures import FIGURES, write_figure_data
+    from .figures.studies import STUDIES
     from .figures.style import paper_style
 
     start = time.perf_counter()
@@ -64,10 +69,12 @@ def write_figure(key: str, out: Path, fmt: str, dpi: float | None) -> tuple[str,
     path = out / f"{key}.{fmt}"
     with paper_style():
         fig.savefig(path, format=fmt, **({} if dpi is None else {"dpi": dpi}))
+    if data and key in STUDIES:
+        write_figure_data(key, out / f"{key}.csv")
     return key, time.perf_counter() - start, path
 
 
-def _write_task(task: tuple[str, Path, str, float | None]) -> tuple[str, float, Path]:
+def _write_task(task: tuple[str, Path, str, float | None, bool]) -> tuple[str, float, Path]:
     return write_figure(*task)
 
 
@@ -85,7 +92,7 @@ def run_figures(args: argparse.Namespace) -> int:
         out.mkdir(parents=True, exist_ok=True)
     except OSError as exc:
         raise ValueError(f"--out {args.out!r} is not a directory that can be created: {exc.strerror}") from None
-    tasks = [(key, out, args.format, args.dpi) for key in keys]
+    tasks = [(key, out, args.format, args.dpi, args.data) for key in keys]
     start = time.perf_counter()
     width = len(str(len(tasks)))
     if args.jobs > 1 and len(tasks) > 1:
@@ -96,7 +103,8 @@ def run_figures(args: argparse.Namespace) -> int:
             _report(results, len(tasks), width)
     else:
         _report(map(_write_task, tasks), len(tasks), width)
-    print(f"wrote {len(tasks)} figure(s) to {out} in {time.perf_counter() - start:.1f} s", flush=True)
+    tables = f" and {sum((out / f'{key}.csv').is_file() for key in keys)} data file(s)" if args.data else ""
+    print(f"wrote {len(tasks)} figure(s){tables} to {out} in {time.perf_counter() - start:.1f} s", flush=True)
     return 0
 
 
@@ -220,6 +228,8 @@ def build_parser() -> argparse.ArgumentParser:
     fig.add_argument("--format", choices=FORMATS, default="png", help="file format (default: png)")
     fig.add_argument("--dpi", type=_positive_float, help="resolution of raster output (default: the style's 200)")
     fig.add_argument("--jobs", type=_positive_int, default=2, help="worker processes (default: 2)")
+    fig.add_argument("--data", action="store_true", help="also write figNN.csv, the numbers each data figure "
+                     "(fig08-fig50) plots: the swept parameter, then one column per curve (rad/s)")
     fig.set_defaults(run=run_figures)
 
     chk = sub.add_parser("check", help="compare every number the paper prints with the computed one",

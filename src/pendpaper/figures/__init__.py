@@ -5,6 +5,16 @@ maps ``"figNN"`` to a :class:`FigureSpec` (number, title, the paper's caption,
 the function).  Figures 1-7 (schematics) live in :mod:`.schematics`, 8-34
 (translating and fixed pivots) in :mod:`.translation`, 35-50 (tilting pivot) in
 :mod:`.tilt`.
+
+The data figures, 8-50, take the chain and the swept values as arguments
+(defaults: the paper's; see :mod:`.studies`), and :func:`figure_data` gives the
+numbers each plots, :func:`write_figure_data` writes them as CSV::
+
+    from pendpaper import Chain
+    from pendpaper.figures import fig28, figure_data
+    fig28()                                           # the paper's Fig. 28: l_3 of the cart 8-pendulum
+    fig28(Chain.uniform(6, "cart"), [0.5, 1.0, 2.0], link=5)  # l_5 of a 6-pendulum, three lengths
+    figure_data(28).curves                            # the paper's curves, rad/s, one column per mode
 """
 
 from __future__ import annotations
@@ -16,8 +26,10 @@ from importlib import import_module
 
 from matplotlib.figure import Figure
 
+from .._namespace import publish
 from .._validation import integer
 from .captions import CAPTIONS
+from .studies import FigureData, Study, figure_data, write_figure_data
 
 MODULES = ("schematics", "translation", "tilt")
 
@@ -29,7 +41,7 @@ class FigureSpec:
     number: int
     title: str
     caption: str
-    function: Callable[[], Figure]
+    function: Callable[..., Figure]
 
     @property
     def id(self) -> str:
@@ -63,12 +75,14 @@ FIGURES: dict[str, FigureSpec] = _collect()
 globals().update({key: spec.function for key, spec in FIGURES.items()})
 
 
-def figure(ref: int | str) -> Figure:
-    """Draw a paper figure by number (``12``) or id (``"fig12"``)."""
+def figure(ref: int | str, *args: object, **kwargs: object) -> Figure:
+    """Draw a paper figure by number (``12``) or id (``"fig12"``); further arguments go to its ``figNN``."""
     key = ref if isinstance(ref, str) else f"fig{integer('figure', ref):02d}"
     if key not in FIGURES:
         raise ValueError(f"figure must be a paper figure number 1-50 or id 'fig01'..'fig50', got {ref!r}")
-    return FIGURES[key].function()
+    return FIGURES[key].function(*args, **kwargs)
 
 
-__all__ = ["CAPTIONS", "FIGURES", "FigureSpec", "figure", *FIGURES]
+__all__ = ["CAPTIONS", "FIGURES", "FigureData", "FigureSpec", "Study", "figure", "figure_data",
+           "write_figure_data", *FIGURES]
+publish(__name__, ["FigureData", "Study", "figure_data", "write_figure_data"], globals())

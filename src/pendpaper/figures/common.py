@@ -67,9 +67,20 @@ def sweep_figure(
     that figure on this sweep are marked (see :func:`mark_published`).
     """
     x = np.asarray(values, dtype=float)
-    omega = vary(chain, parameter, x, link=link)
-    if chain.pivot == "cart":
-        omega = omega[:, 1:]
+    return plot_sweep(chain, parameter, x, nonzero_modes(chain, parameter, x, link), link=link, title=title,
+                      highlight=highlight, legend=legend, published=published)
+
+
+def nonzero_modes(chain: Chain, parameter: str, values: np.ndarray, link: int | None) -> np.ndarray:
+    """:func:`pendpaper.sweep.vary` without the cart's rigid-body zero: shape ``(len(values), chain.n)``, rad/s."""
+    omega = vary(chain, parameter, values, link=link)
+    return omega[:, 1:] if chain.pivot == "cart" else omega
+
+
+def plot_sweep(chain: Chain, parameter: str, x: np.ndarray, omega: np.ndarray, *, link: int | None = None,
+               title: str = "", highlight: Sequence[int] = (), legend: bool | None = None,
+               published: int | None = None) -> Figure:
+    """The figure of :func:`sweep_figure`, drawn from frequencies ``omega`` (rad/s, one column per mode) at ``x``."""
     fig, (ax,) = new_figure()
     plot_modes(ax, x, omega, xlabel=axis_label(parameter, link), highlight=highlight, legend=legend,
                title=title or f"{chain.n}-pendulum, {PIVOT_NAME[chain.pivot]}")
@@ -96,10 +107,23 @@ def growth_figure(
     and the tracked values.
     """
     counts = np.asarray(added, dtype=int)
-    spectra = grow(chain, counts, where)
+    tracked = tracked_mode(chain, counts, where, mode)
+    return plot_growth(chain, counts, where, tracked, title=title, published=published), tracked
+
+
+def tracked_mode(chain: Chain, counts: np.ndarray, where: str, mode: int) -> np.ndarray:
+    """The frequency (rad/s) of mode ``mode`` of ``chain`` as ``counts`` links are added ``where`` (see
+    :func:`growth_figure`): mode ``mode + a`` of the grown chain above, ``mode`` below."""
+    spectra = grow(chain, counts, where)  # type: ignore[arg-type]
     offset = int(chain.pivot == "cart")
     shift = counts if where == "above" else np.zeros_like(counts)
-    tracked = np.array([w[offset + mode - 1 + a] for w, a in zip(spectra, shift, strict=True)])
+    return np.array([w[offset + mode - 1 + a] for w, a in zip(spectra, shift, strict=True)])
+
+
+def plot_growth(
+    chain: Chain, counts: np.ndarray, where: str, tracked: np.ndarray, *, title: str = "", published: int | None = None
+) -> Figure:
+    """The figure of :func:`growth_figure`, drawn from the ``tracked`` frequencies (rad/s) at ``counts`` added."""
     fig, (ax,) = new_figure()
     ax.plot(chain.n + counts, tracked, marker="o", markersize=3.5)
     ax.xaxis.set_major_locator(MaxNLocator(integer=True))
@@ -108,7 +132,7 @@ def growth_figure(
     ax.set_title(title or f"selected pendulum, {PIVOT_NAME[chain.pivot]}")
     if published is not None:
         mark_published(ax, published_points(published, chain, f"links_{where}"))
-    return fig, tracked
+    return fig
 
 
 def _same_system(a: Chain, b: Chain) -> bool:

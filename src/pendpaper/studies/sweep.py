@@ -74,9 +74,31 @@ def vary(
     """Natural frequencies along a one-parameter sweep.
 
     The structured solver (``method="auto"`` or ``"structured"``) builds the
-    factors of every point at once (:class:`pendpaper.positions.ChainArrays`) and
+    factors of every point at once (:class:`pendpaper.model.ChainArrays`) and
     returns what :func:`pendpaper.natural_frequencies` gives point by point;
     ``method="dense"`` solves the paper's matrices point by point.
+
+    Parameters
+    ----------
+    chain : Chain
+        The chain whose parameter is swept; every other parameter stays as it is.
+    parameter : {"mass", "length", "stiffness", "cart_mass", "mass_scale", "g"}
+        What is swept (the names in ``PARAMETERS``):
+
+        * ``"mass"``: the bob mass ``m_k`` of link ``link``, kg, each value > 0;
+        * ``"length"``: the link length ``l_k`` of link ``link``, m, > 0;
+        * ``"stiffness"``: the hinge stiffness ``k_rk`` of hinge ``link`` (``k_r1`` joins the
+          top link to the platform), N m/rad, >= 0; tilting pivot only;
+        * ``"cart_mass"``: the cart mass ``m_0``, kg, > 0; translating pivot (cart) only;
+        * ``"mass_scale"``: a factor, > 0, multiplying every mass (bobs and cart) of ``chain``;
+        * ``"g"``: the gravitational acceleration, m/s^2, > 0.
+    values : array_like
+        The values of ``parameter``, one-dimensional (one sweep point each), in the units above.
+    link : int, optional
+        For ``"mass"``, ``"length"`` and ``"stiffness"`` (and only for them, where it is
+        required): the link swept, 1-based from the top as in the paper, ``1 <= link <= chain.n``.
+    method : {"auto", "structured", "dense"}
+        The solver (see above); all three give the same frequencies to rounding.
 
     Returns
     -------
