@@ -64,7 +64,8 @@ def build(src: Path, figures: list[str], *options: str) -> tuple[Path, subproces
     nb.cells = [nbformat.v4.new_markdown_cell("# Chapter"),
                 figure_cell("paper-fig-12", "The cart mass study.", image),
                 figure_cell("paper-fig-35", "Links added below.", image),
-                figure_cell("book-fig-own", "Not a paper figure.", image)]
+                figure_cell("book-fig-own", "Not a paper figure.", image),
+                nbformat.v4.new_markdown_cell("(erratum-claim-cart-20kg-fixed)=\nThe evidence, a paragraph.")]
     nb.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3", "language": "python"}
     nbformat.write(nb, src / "chapter.ipynb")
     (src / "gallery.md").write_text("# Gallery\n\n```{paper-gallery}\n```\n", encoding="utf-8")
@@ -107,6 +108,10 @@ def test_gallery_links_each_thumbnail_to_its_figure_with_its_status(site):
         assert (site / src).is_file()  # the chapter's own image, copied once
     assert "reproduced" in items[1]
     assert "number-6.1.2-fig12-20kg-top" in items[0]  # Fig. 12's printed 20 kg values are errata
+    # an erratum links to its target in the book, here one before a paragraph (no such label: plain text)
+    assert '<a class="reference internal" href="chapter.html#erratum-claim-cart-20kg-fixed">claim-cart-20kg-fixed' \
+        in items[0]
+    assert "published-check-6-1" not in items[0]
     assert len(list((site / "_images").iterdir())) == 1  # one image: the thumbnails are the chapter's
 
 

@@ -112,10 +112,11 @@ def _thumbnail(app: Sphinx, docname: str, label: str, cache: dict[str, nodes.doc
 
 def _link(app: Sphinx, fromdoc: str, label: str, text: str) -> nodes.Node:
     """A reference to the std label ``label`` reading ``text``, or the bare text if the book has no such label."""
-    found = app.env.get_domain("std").labels.get(label)
+    std = app.env.get_domain("std")
+    found = std.labels.get(label) or std.anonlabels.get(label)  # a target before a paragraph is anonymous
     if found is None:
         return nodes.Text(text)
-    docname, node_id, _ = found
+    docname, node_id = found[:2]
     return nodes.reference("", text, internal=True,
                            refuri=app.builder.get_relative_uri(fromdoc, docname) + "#" + node_id)
 

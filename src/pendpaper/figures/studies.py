@@ -33,8 +33,9 @@ from importlib.resources import files
 from pathlib import Path
 
 import numpy as np
+import numpy.typing as npt
 from matplotlib.figure import Figure
-from numpy.typing import ArrayLike, NDArray
+from numpy.typing import NDArray
 
 from .._validation import chain as check_chain
 from .._validation import finite_array, integer
@@ -326,14 +327,14 @@ def _sweep_values(values: object) -> NDArray[np.float64]:
     return x
 
 
-def figure_data(ref: int | str, chain: Chain | None = None, values: ArrayLike | None = None, *,
+def figure_data(ref: int | str, chain: Chain | None = None, values: npt.ArrayLike | None = None, *,
                 link: int | None = None) -> FigureData:
     """The numbers a data figure plots: the swept values and one curve per mode, rad/s.
 
     Parameters
     ----------
     ref : int or str
-        The figure: number 8-50 or id ``"fig08"``..``"fig50"``.
+        The figure: its number, 8-50, or its id, ``"fig08"`` to ``"fig50"``.
     chain, values, link
         As for the figure's function (``figNN``): ``None`` gives the paper's chain,
         sweep and link.
@@ -374,10 +375,22 @@ def figure_data(ref: int | str, chain: Chain | None = None, values: ArrayLike | 
 
 
 def write_figure_data(ref: int | str, path: str | Path, chain: Chain | None = None,
-                      values: ArrayLike | None = None, *, link: int | None = None) -> Path:
-    """Write :func:`figure_data` as CSV (:meth:`~pendpaper.figures.FigureData.to_csv`) to ``path``.
+                      values: npt.ArrayLike | None = None, *, link: int | None = None) -> Path:
+    """Write :func:`figure_data` as CSV (:meth:`~pendpaper.figures.FigureData.to_csv`).
 
-    If ``path`` is a directory the file is ``path/figNN.csv``.  Returns the file written.
+    Parameters
+    ----------
+    ref : int or str
+        The figure, as for :func:`figure_data`.
+    path : str or pathlib.Path
+        The file to write, or a directory: then the file is ``path/figNN.csv``.
+    chain, values, link
+        As for :func:`figure_data` (default: the paper's).
+
+    Returns
+    -------
+    pathlib.Path
+        The file written.
     """
     data = figure_data(ref, chain, values, link=link)
     target = Path(path)
@@ -477,14 +490,14 @@ def docstring(s: Study) -> str:
 def _function(s: Study) -> Callable[..., Figure]:
     """The function ``figNN`` of study ``s``: its signature has ``link`` and ``highlight`` where they apply."""
     if s.growth:
-        def figure(chain: Chain | None = None, values: ArrayLike | None = None) -> Figure:
+        def figure(chain: Chain | None = None, values: npt.ArrayLike | None = None) -> Figure:
             return draw(figure_data(s.key, chain, values))
     elif s.link is None:
-        def figure(chain: Chain | None = None, values: ArrayLike | None = None, *,  # type: ignore[misc]
+        def figure(chain: Chain | None = None, values: npt.ArrayLike | None = None, *,  # type: ignore[misc]
                    highlight: Sequence[int] | None = None) -> Figure:
             return draw(figure_data(s.key, chain, values), highlight)
     else:
-        def figure(chain: Chain | None = None, values: ArrayLike | None = None, *,  # type: ignore[misc]
+        def figure(chain: Chain | None = None, values: npt.ArrayLike | None = None, *,  # type: ignore[misc]
                    link: int = s.link, highlight: Sequence[int] | None = None) -> Figure:
             return draw(figure_data(s.key, chain, values, link=link), highlight)
     figure.__name__ = figure.__qualname__ = s.key
