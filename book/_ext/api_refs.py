@@ -1,16 +1,25 @@
-"""Sphinx extension for the API chapter: numpy-style docstrings, strictly cross-referenced.
+"""Sphinx extension for the API chapter: the two things numpydoc does not do for it.
 
-* A bare name in a docstring type (``chain : Chain``, ``list of Reproduction``) is
-  written relative to the docstring's own module; when the class lives in another
-  module of the package, it resolves to the one ``pendpaper`` object of that name.
-* A name the package re-exports (``pendpaper.Chain``, ``pendpaper.symbolic.chain_symbols``)
-  resolves to where it is defined (``pendpaper.chain.Chain``), found by importing it.
-  Ambiguous or unknown names stay unresolved, so ``-n`` still reports them.
-* The ``Alias for field number N`` members that ``typing.NamedTuple`` generates are
-  skipped: the class docstring's *Attributes* section documents the fields.
-* The docstring of a constant, attribute or property is prose: napoleon would read a
-  first line ``Bob masses swept, kg: 1-10 kg`` as Google style's ``type: description``
-  (numpydoc has no such form), so napoleon is not applied to them.
+numpydoc (``_config.yml``) turns docstring types into cross-references
+(``numpydoc_xref_param_type``), with ``numpydoc_xref_aliases`` for short names and
+``numpydoc_xref_ignore`` for the words of the numpy docstring vocabulary.  This adds,
+through public Sphinx API only:
+
+* **The package's classes as aliases.**  A docstring names a class bare
+  (``chain : Chain``, ``list of Reproduction``), wherever it is written; Sphinx would
+  look the bare name up in the docstring's own module only.  At ``config-inited``,
+  before numpydoc completes its alias table there (so at a lower priority than its
+  handler's default 500), every class that a public namespace exports in its
+  ``__all__`` is added to ``numpydoc_xref_aliases`` under its bare name, pointing at
+  its public home (its ``__module__``, which ``pendpaper._namespace.publish`` sets:
+  ``Chain`` -> ``pendpaper.model.Chain``).  Generated, not listed in ``_config.yml``,
+  so a new class links without a config change.  A bare name two namespaces export is
+  left out (it would be a guess), and an alias ``_config.yml`` sets wins.
+* **No "Alias for field number N" entries.**  ``typing.NamedTuple`` gives each field
+  an accessor with that docstring; autodoc would document each as a property of that
+  text.  The class docstring's *Attributes* section documents the fields (numpydoc
+  renders it as a parameter list), so the accessors are skipped
+  (``autodoc-skip-member``).
 """
 
 from __future__ import annotations
@@ -19,65 +28,47 @@ import importlib
 import re
 from typing import Any
 
-from docutils import nodes
-from sphinx.addnodes import pending_xref
 from sphinx.application import Sphinx
-from sphinx.environment import BuildEnvironment
-from sphinx.ext import napoleon
-from sphinx.util.nodes import make_refnode
+from sphinx.config import Config
+from sphinx.util import logging
 
-PACKAGE = "pendpaper."
+logger = logging.getLogger(__name__)
+
+PACKAGE = "pendpaper"
 NAMEDTUPLE_FIELD = re.compile(r"Alias for field number \d+")
-IDENTIFIER = re.compile(r"[A-Za-z_]\w*")
 
 
-def defined_name(target: str) -> str | None:
-    """``pendpaper.Chain`` -> ``pendpaper.chain.Chain``: where a re-exported object is defined."""
-    parts = target.split(".")
-    for cut in range(len(parts) - 1, 0, -1):
-        try:
-            module = importlib.import_module(".".join(parts[:cut]))
-        except ImportError:
-            continue
-        obj = getattr(module, parts[cut], None)
-        home, qualname = getattr(obj, "__module__", None), getattr(obj, "__qualname__", None)
-        if home is None or qualname is None:
-            return None
-        return ".".join([home, qualname, *parts[cut + 1 :]])
-    return None
+def public_namespaces() -> list[Any]:
+    """The package's public namespaces: the modules ``pendpaper.__all__`` names, and the package itself."""
+    package = importlib.import_module(PACKAGE)
+    modules = [package]
+    for name in package.__all__:
+        obj = getattr(package, name)  # imports the lazy ones (figures, symbolic, prose)
+        if type(obj) is type(package):
+            modules.append(obj)
+    return modules
 
 
-def resolve_package_name(
-    app: Sphinx, env: BuildEnvironment, node: pending_xref, contnode: nodes.TextElement
-) -> nodes.reference | None:
-    """Resolve a bare ``Name`` or a re-exported ``pendpaper...name`` to its one documented object."""
-    target = node.get("reftarget", "")
-    if node.get("refdomain") != "py":
-        return None
-    objects = env.get_domain("py").objects
-    if IDENTIFIER.fullmatch(target):
-        found = [name for name in objects if name.startswith(PACKAGE) and name.rsplit(".", 1)[-1] == target]
-    elif target.startswith(PACKAGE):
-        found = [name for name in [defined_name(target)] if name in objects]
-    else:
-        return None
-    if len(found) != 1:
-        return None
-    entry = objects[found[0]]
-    return make_refnode(app.builder, node["refdoc"], entry.docname, entry.node_id, contnode, found[0])
+def package_aliases() -> dict[str, str]:
+    """``{"Chain": "pendpaper.model.Chain", ...}``: each exported class of the package, by its bare name."""
+    homes: dict[str, set[str]] = {}
+    for module in public_namespaces():
+        for name in getattr(module, "__all__", ()):
+            obj = getattr(module, name)
+            home = getattr(obj, "__module__", "") or ""
+            if isinstance(obj, type) and (home == PACKAGE or home.startswith(PACKAGE + ".")):
+                homes.setdefault(name, set()).add(f"{home}.{obj.__qualname__}")
+    aliases = {}
+    for name, targets in sorted(homes.items()):
+        if len(targets) == 1:
+            aliases[name] = targets.pop()
+        else:
+            logger.info("api_refs: %s is exported as %s; not aliased", name, ", ".join(sorted(targets)))
+    return aliases
 
 
-def numpy_docstring(app: Sphinx, what: str, name: str, obj: Any, options: Any, lines: list[str]) -> None:
-    """Napoleon, except on the prose docstrings of constants, attributes and properties."""
-    if what not in ("data", "attribute", "property"):
-        napoleon._process_docstring(app, what, name, obj, options, lines)
-
-
-def replace_napoleon(app: Sphinx) -> None:
-    listeners = app.events.listeners["autodoc-process-docstring"]
-    for listener in [item for item in listeners if item.handler is napoleon._process_docstring]:
-        app.disconnect(listener.id)
-        app.connect("autodoc-process-docstring", numpy_docstring, priority=listener.priority)
+def add_package_aliases(app: Sphinx, config: Config) -> None:
+    config.numpydoc_xref_aliases = {**package_aliases(), **config.numpydoc_xref_aliases}
 
 
 def skip_namedtuple_fields(app: Sphinx, what: str, name: str, obj: Any, skip: bool, options: Any) -> bool | None:
@@ -88,8 +79,7 @@ def skip_namedtuple_fields(app: Sphinx, what: str, name: str, obj: Any, skip: bo
 
 
 def setup(app: Sphinx) -> dict[str, Any]:
-    app.setup_extension("sphinx.ext.napoleon")
-    app.connect("builder-inited", replace_napoleon)
-    app.connect("missing-reference", resolve_package_name)
+    app.setup_extension("numpydoc")
+    app.connect("config-inited", add_package_aliases, priority=400)  # numpydoc's update_config runs at 500
     app.connect("autodoc-skip-member", skip_namedtuple_fields)
-    return {"version": "1.0", "parallel_read_safe": True, "parallel_write_safe": True}
+    return {"version": "2.0", "parallel_read_safe": True, "parallel_write_safe": True}
