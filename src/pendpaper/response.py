@@ -224,3 +224,88 @@ def loglog_slope(omega: ArrayLike, response: ArrayLike) -> float:
     if h.shape != w.shape or w.size < 2 or np.any(h == 0):
         raise ValueError(f"response must be non-zero with one value per omega ({w.size}), got shape {h.shape}")
     return float(np.polyfit(np.log(w), np.log(h), 1)[0])
+
+
+def inertial_sensor_response(
+    chain: Chain, omega: ArrayLike, damping: Damping, *, bob: int | None = None
+) -> NDArray[np.complex128]:
+    """The inertial sensor's reading per unit ground acceleration, ``(x_0 - x_b) / a_0`` in s^2 (m per m/s^2).
+
+    The frame (the pivot, a tilting platform held level) moves as ``x_0 e^{i omega t}``
+    with acceleration ``a_0 = -omega^2 x_0``; a sensor on the frame reads the frame's
+    displacement relative to bob ``b``, ``x_0 - x_b = (1 - H) x_0`` with ``H`` from
+    :func:`ground_transmissibility`.  It is formed without that subtraction: with
+    ``x = x_0 + w`` the bobs obey ``Z w = omega^2 M 1 x_0`` (``K`` annihilates a rigid
+    translation), so the result ``[Z^-1 M 1]_b`` keeps its digits down to and at
+    ``omega = 0``.
+
+    Parameters
+    ----------
+    chain, omega, damping, bob
+        As for :func:`ground_transmissibility`.
+
+    Returns
+    -------
+    ndarray of complex, shape (len(omega),)
+        :func:`acceleration_sensitivity` at ``omega = 0`` (divided by ``1 + i eta``
+        with structural damping); ``-1 / omega^2`` far above the resonances, where
+        the sensor reads displacement, ``x_0 - x_b = x_0``.
+    """
+    _check(chain, damping)
+    if chain.pivot == "cart":
+        raise ValueError("chain must have a 'fixed' or 'tilt' pivot for an inertial sensor, got pivot='cart'")
+    b = chain.n if bob is None else integer("bob", bob, low=1, high=chain.n, what="a bob number")
+    w = _angular_frequencies(omega, positive=False)
+    pm, w_reduced, units = _reduced(chain, w)
+    with np.errstate(over="ignore", under="ignore", invalid="ignore"):
+        u = _solve(pm.stiffness[1:, 1:], pm.masses[1:], damping.factor(w), w_reduced, pm.masses[1:].astype(complex))
+        scale = -2 * int(units.time[0])  # Z^-1 M is a time squared: 2**-2time times the reduced one
+        u = np.ldexp(u[:, b - 1].real, scale) + 1j * np.ldexp(u[:, b - 1].imag, scale)
+    return _finite(u, w)
+
+
+def acceleration_sensitivity(chain: Chain, *, bob: int | None = None) -> float:
+    """The inertial sensor's exact low-frequency limit: ``x_0 - x_b -> c_b a_0``, ``1 - H = -c_b omega^2 + O(omega^4)``.
+
+    Far below the resonances the chain hangs in the frame as in a steady gravity
+    field tipped by the frame's acceleration: every link carries the load
+    ``-T_j a_0`` across the tension ``g T_j``.  With a fixed pivot each link then
+    leans by ``-a_0 / g`` whatever the masses, so
+
+        c_b = (l_1 + ... + l_b) / g,   c_n = L / g (L the chain's total length),
+
+    exactly, for any chain: the sensor reads ``omega^2 L / g`` times the ground
+    displacement.  A tilting platform's hinge springs resist the lean: ``c_b = sum_{j<=b}
+    l_j phi_j / g`` with ``K phi = g (l T)`` (``K`` the paper's stiffness in the
+    angles, eq. 77; ``0 < phi_j <= 1``), below ``Lambda_b / g``.
+
+    Parameters
+    ----------
+    chain : Chain
+        A chain with a ``"fixed"`` or ``"tilt"`` pivot.
+    bob : int, optional
+        Which bob, 1-based; default the bottom one.
+
+    Returns
+    -------
+    float
+        ``c_b`` in s^2: the undamped (and viscous-link) limit of
+        :func:`inertial_sensor_response`.
+
+    Examples
+    --------
+    >>> import pendpaper as pp
+    >>> c = pp.Chain.fixed([3.0, 0.2, 1.0], [0.5, 1.5, 0.25])
+    >>> f"{acceleration_sensitivity(c) * c.g:.12f}"  # = L
+    '2.250000000000'
+    """
+    return float(inertial_sensor_response(chain, 0.0, Structural(0.0), bob=bob)[0].real)
+
+
+def _angular_frequencies(omega: ArrayLike, *, positive: bool) -> NDArray[np.float64]:
+    """:func:`_frequencies`, with a value that is not a number at all refused in the same words."""
+    try:
+        np.asarray(omega, dtype=float)
+    except (TypeError, ValueError) as exc:
+        raise ValueError(f"omega must be finite angular frequencies in rad/s (scalar or 1-D), got {omega!r}") from exc
+    return _frequencies(omega, positive=positive)

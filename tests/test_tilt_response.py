@@ -1,0 +1,228 @@
+"""The tilting pivot as an input: tilt transmissibility, the platform-frame sensor, exact low-frequency limits."""
+
+import numpy as np
+import pytest
+
+import pendpaper as pp
+from pendpaper.response import (
+    Structural,
+    ViscousLinks,
+    acceleration_sensitivity,
+    ground_transmissibility,
+    inertial_sensor_response,
+    loglog_slope,
+)
+from pendpaper.tilt_response import (
+    simulated_tilt_response,
+    tilt_apparent_acceleration,
+    tilt_sensor_reading,
+    tilt_transmissibility,
+)
+
+TILT = pp.Chain.tilt([1.0, 2.0, 0.5], [0.7, 1.0, 1.3], stiffness=[3.0, 0.5, 2.0])
+DAMPING = (Structural(0.0), Structural(1e-2), ViscousLinks(0.0), ViscousLinks(0.02))
+TILT_FUNCTIONS = (tilt_transmissibility, tilt_sensor_reading, tilt_apparent_acceleration)
+
+
+def random_chain(rng: np.random.Generator, pivot: str) -> pp.Chain:
+    n = int(rng.integers(1, 9))
+    masses, lengths = rng.uniform(0.1, 5.0, n), rng.uniform(0.1, 3.0, n)
+    g = float(rng.uniform(1.0, 20.0))
+    if pivot == "tilt":
+        return pp.Chain.tilt(masses, lengths, stiffness=rng.uniform(0.0, 50.0, n), g=g)
+    return pp.Chain.fixed(masses, lengths, g=g)
+
+
+def angle_space_tilt(chain: pp.Chain, omega: float, damping) -> np.ndarray:
+    """``x_i / alpha`` of every bob, solved in the paper's angles: ``(s K - omega^2 M) theta = s k_r1 alpha e_1``."""
+    s = damping.factor(np.array([omega]))[0]
+    rhs = np.zeros(chain.n, dtype=complex)
+    rhs[0] = s * chain.stiffness[0]
+    theta = np.linalg.solve(s * chain.stiffness_matrix() - omega**2 * chain.mass_matrix(), rhs)
+    return np.cumsum(chain.lengths * theta)
+
+
+def ladder_static_tilt(chain: pp.Chain) -> np.ndarray:
+    """``x_i / alpha`` at omega = 0 from the continued fraction ``theta_j = alpha rho_1 ... rho_j``."""
+    k, weight = chain.stiffness, chain.g * chain.lengths * chain.hanging_mass
+    rho = np.empty(chain.n)
+    below = 0.0  # k_r(j+1) (1 - rho_(j+1)), zero under the bottom link
+    for j in range(chain.n - 1, -1, -1):
+        rho[j] = k[j] / (k[j] + weight[j] + below)
+        below = k[j] * (1 - rho[j])
+    return np.cumsum(chain.lengths * np.cumprod(rho))
+
+
+# ---------------------------------------------------------------------------- arguments
+@pytest.mark.parametrize("function", TILT_FUNCTIONS, ids=lambda f: f.__name__)
+@pytest.mark.parametrize("pivot", ["fixed", "cart"])
+def test_only_a_tilt_chain_has_a_tilt_input(function, pivot):
+    with pytest.raises(ValueError, match=f"chain must have pivot='tilt'.*got pivot='{pivot}'"):
+        function(pp.Chain.uniform(2, pivot), [1.0], Structural(0.01))
+    with pytest.raises(ValueError, match="pivot='tilt'"):
+        simulated_tilt_response(pp.Chain.uniform(2, pivot), [1.0])
+
+
+@pytest.mark.parametrize("function", TILT_FUNCTIONS, ids=lambda f: f.__name__)
+@pytest.mark.parametrize("bob", [0, 4, -1, 1.0, True, "1"])
+def test_bob_is_one_based(function, bob):
+    with pytest.raises(ValueError, match=r"bob must be a bob number in 1\.\.3, got"):
+        function(TILT, [1.0], Structural(0.01), bob=bob)
+
+
+def test_bob_selects_the_bob():
+    w = np.array([0.0, 1.0, 3.0])
+    every = np.column_stack([tilt_transmissibility(TILT, w, Structural(0.01), bob=b) for b in (1, 2, 3)])
+    assert np.array_equal(every[:, 2], tilt_transmissibility(TILT, w, Structural(0.01)))
+    depth = np.cumsum(TILT.lengths)
+    for b in (1, 2, 3):
+        assert np.allclose(tilt_sensor_reading(TILT, w, Structural(0.01), bob=b), every[:, b - 1] - depth[b - 1],
+                           rtol=1e-15, atol=0)
+
+
+@pytest.mark.parametrize("omega", [-1.0, np.nan, np.inf, [[1.0]], "x"])
+def test_bad_omega_is_refused(omega):
+    with pytest.raises(ValueError, match="omega must be"):
+        tilt_transmissibility(TILT, omega, Structural(0.01))
+
+
+def test_bad_damping_is_refused():
+    with pytest.raises(ValueError, match="damping must be"):
+        tilt_transmissibility(TILT, [1.0], 0.01)
+
+
+def test_inertial_sensor_needs_a_ground():
+    with pytest.raises(ValueError, match="'fixed' or 'tilt' pivot"):
+        acceleration_sensitivity(pp.Chain.uniform(2, "cart"))
+    with pytest.raises(ValueError, match=r"bob must be a bob number in 1\.\.2"):
+        acceleration_sensitivity(pp.Chain.uniform(2, "fixed"), bob=3)
+
+
+# ---------------------------------------------------------------------------- the linear model
+@pytest.mark.parametrize("damping", DAMPING, ids=repr)
+def test_agrees_with_the_angle_space_solve(damping):
+    rng = np.random.default_rng(7)
+    for _ in range(20):
+        chain = random_chain(rng, "tilt")
+        for w in (0.0, *rng.uniform(0.1, 3.0, 3) * pp.natural_frequencies(chain)[-1]):
+            expected = angle_space_tilt(chain, w, damping)
+            got = [tilt_transmissibility(chain, w, damping, bob=b)[0] for b in range(1, chain.n + 1)]
+            assert np.allclose(got, expected, rtol=1e-9, atol=1e-12 * chain.total_length), (chain, w)
+
+
+def test_scales_exactly_and_survives_extreme_units():
+    w = np.array([0.0, 0.7, 2.5, 40.0])
+    base = tilt_transmissibility(TILT, w, ViscousLinks(0.01))
+    # masses and hinge stiffnesses x 1e300 leave x / alpha unchanged; lengths and g x 2^-300 (the same
+    # frequencies) with hinges x 2^-600 (like m g l) scale it by 2^-300
+    heavy = pp.Chain.tilt(TILT.masses * 1e300, TILT.lengths, stiffness=TILT.stiffness * 1e300)
+    assert np.allclose(tilt_transmissibility(heavy, w, ViscousLinks(0.01)), base, rtol=1e-12, atol=0)
+    tiny = pp.Chain.tilt(TILT.masses, np.ldexp(TILT.lengths, -300), stiffness=np.ldexp(TILT.stiffness, -600),
+                         g=np.ldexp(TILT.g, -300))
+    got = tilt_transmissibility(tiny, w, ViscousLinks(0.01))
+    assert np.all(np.isfinite(got)) and np.allclose(got * 2.0**300, base, rtol=1e-12, atol=0)
+
+
+def test_a_chain_without_a_first_hinge_feels_no_tilt():
+    loose = TILT.with_link(1, stiffness=0.0)
+    w = np.array([0.0, 1.0, 10.0])
+    assert np.array_equal(tilt_transmissibility(loose, w, Structural(0.1)), np.zeros(3))
+    assert np.allclose(tilt_sensor_reading(loose, w, Structural(0.1)), -loose.total_length, rtol=1e-15)
+
+
+# ---------------------------------------------------------------------------- exact static limits
+@pytest.mark.parametrize("damping", DAMPING, ids=repr)
+def test_static_tilt_is_the_ladder_continued_fraction(damping):
+    rng = np.random.default_rng(11)
+    for _ in range(30):
+        chain = random_chain(rng, "tilt")
+        expected = ladder_static_tilt(chain)
+        for b in range(1, chain.n + 1):
+            assert np.isclose(tilt_transmissibility(chain, 0.0, damping, bob=b)[0], expected[b - 1],
+                              rtol=1e-12, atol=1e-15), (chain, b)
+
+
+def test_stiff_hinges_tilt_the_chain_with_the_platform():
+    stiff = TILT.replace(stiffness=np.full(3, 1e9))
+    assert np.isclose(tilt_transmissibility(stiff, 0.0, Structural(0.0))[0].real, stiff.total_length, rtol=1e-7)
+    assert abs(tilt_sensor_reading(stiff, 0.0, Structural(0.0))[0]) < 1e-6  # -g c, c ~ g l T / k
+
+
+def test_inertial_sensor_limit_is_exactly_length_over_g_for_any_fixed_chain():
+    rng = np.random.default_rng(3)
+    for _ in range(50):
+        chain = random_chain(rng, "fixed")
+        depth = np.cumsum(chain.lengths)
+        for b in range(1, chain.n + 1):
+            assert np.isclose(acceleration_sensitivity(chain, bob=b), depth[b - 1] / chain.g, rtol=1e-13, atol=0)
+        # and it is the limit of the ground transmissibility: 1 - H = -c omega^2 (1 + O(omega^2 / omega_1^2))
+        w = 3e-4 * pp.natural_frequencies(chain)[0]  # the O(omega^2) correction ~1e-7, 1 - H still holds 9 digits
+        one_minus_h = 1 - ground_transmissibility(chain, w, Structural(0.0))[0]
+        assert np.isclose(-one_minus_h.real / w**2, chain.total_length / chain.g, rtol=1e-6), chain
+        s = inertial_sensor_response(chain, w, Structural(0.0))[0]
+        assert np.isclose(s.real, chain.total_length / chain.g, rtol=1e-6), chain
+        assert np.isclose(inertial_sensor_response(chain, 0.0, Structural(0.0))[0], chain.total_length / chain.g,
+                          rtol=1e-13, atol=0)
+
+
+def test_inertial_sensor_limit_with_hinges():
+    rng = np.random.default_rng(5)
+    for _ in range(30):
+        chain = random_chain(rng, "tilt")
+        c = acceleration_sensitivity(chain)
+        # phi solves K phi = g (l T) in the paper's angles: an independent route
+        phi = np.linalg.solve(chain.stiffness_matrix(), chain.g * chain.lengths * chain.hanging_mass)
+        assert np.isclose(c, chain.lengths @ phi / chain.g, rtol=1e-12), chain
+        assert 0 < c <= chain.total_length / chain.g * (1 + 1e-15)
+        for damping in (Structural(0.0), ViscousLinks(0.05)):
+            assert np.isclose(inertial_sensor_response(chain, 0.0, damping)[0], c, rtol=1e-13)
+        eta = 0.01  # structural loss does not vanish at zero frequency
+        assert np.isclose(inertial_sensor_response(chain, 0.0, Structural(eta))[0], c / (1 + 1j * eta), rtol=1e-13)
+
+
+@pytest.mark.parametrize("damping", DAMPING, ids=repr)
+def test_a_slow_tilt_reads_as_the_acceleration_g_alpha(damping):
+    rng = np.random.default_rng(13)
+    for _ in range(30):
+        chain = random_chain(rng, "tilt")
+        for b in (1, chain.n):
+            c = acceleration_sensitivity(chain, bob=b)
+            assert np.isclose(tilt_sensor_reading(chain, 0.0, damping, bob=b)[0], -chain.g * c, rtol=1e-11), chain
+            a = tilt_apparent_acceleration(chain, 0.0, damping, bob=b)[0]
+            assert np.isclose(a, chain.g * damping.factor(np.zeros(1))[0], rtol=1e-11), (chain, b)
+    # the fixed-like chain (no hinges below a weak first one): the frame tilts beneath a plumb chain
+    assert np.isclose(tilt_sensor_reading(TILT.replace(stiffness=[0.0, 0.0, 0.0]), 0.0, damping)[0],
+                      -TILT.total_length, rtol=1e-15)
+
+
+# ---------------------------------------------------------------------------- high frequencies
+@pytest.mark.parametrize("n", [1, 2, 3, 4, 5])
+def test_rolloff_skips_stages_through_the_hinges(n):
+    chain = pp.Chain.uniform(n, "tilt", stiffness=5.0)
+    top = pp.natural_frequencies(chain)[-1]
+    band = np.geomspace(30 * top, 300 * top, 40)
+    slope = loglog_slope(band, tilt_transmissibility(chain, band, Structural(1e-3)))
+    assert abs(slope + 2 * (1 + n // 2)) < 0.05, slope  # 1 + ceil((n - 1) / 2) stages
+    far = np.array([1e3 * top])
+    assert np.isclose(tilt_sensor_reading(chain, far, Structural(1e-3))[0], -chain.total_length, rtol=1e-5)
+    assert np.isclose(tilt_apparent_acceleration(chain, far, Structural(1e-3))[0], -chain.total_length * far[0] ** 2,
+                      rtol=1e-5)
+
+
+# ---------------------------------------------------------------------------- the nonlinear simulation
+ALPHA0 = 1e-4  # rad: the equations are odd in angles and tilt, so the linear result holds to O(ALPHA0^2)
+
+
+def test_agrees_with_the_nonlinear_simulation():
+    wn = pp.natural_frequencies(TILT)
+    drives = np.array([0.5 * wn[0], np.sqrt(wn[0] * wn[1]), np.sqrt(wn[1] * wn[2]), 2.0 * wn[2]])
+    x_sim, r_sim = simulated_tilt_response(TILT, drives, amplitude=ALPHA0, periods=10)
+    for sim, linear in ((x_sim, tilt_transmissibility(TILT, drives, Structural(0.0))),
+                        (r_sim, tilt_sensor_reading(TILT, drives, Structural(0.0)))):
+        ratio = sim / linear
+        assert np.all(np.abs(np.abs(ratio) - 1) < ALPHA0**2), ratio  # measured: <= 1.6e-9 (the sensor's geometry)
+        assert np.all(np.abs(np.angle(ratio)) < ALPHA0**2), ratio  # measured: <= 2e-11 rad
+    # the nonlinear departure really is quadratic in the amplitude: ten times the tilt, a hundred times the error
+    _, r_big = simulated_tilt_response(TILT, drives[:1], amplitude=10 * ALPHA0, periods=4)
+    linear = tilt_sensor_reading(TILT, drives[:1], Structural(0.0))
+    assert 50 < abs(r_big[0] / linear[0] - 1) / abs(r_sim[0] / linear[0] - 1) < 200
