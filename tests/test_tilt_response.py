@@ -203,6 +203,9 @@ def test_rolloff_skips_stages_through_the_hinges(n):
     band = np.geomspace(30 * top, 300 * top, 40)
     slope = loglog_slope(band, tilt_transmissibility(chain, band, Structural(1e-3)))
     assert abs(slope + 2 * (1 + n // 2)) < 0.05, slope  # 1 + ceil((n - 1) / 2) stages
+    ground = loglog_slope(band, ground_transmissibility(chain, band, Structural(1e-3)))
+    # the ground enters through hinges 1 and 2, on bobs 1 and 2: omega^(-2 ceil(n / 2)), not omega^(-2n)
+    assert abs(ground + 2 * ((n + 1) // 2)) < 0.05, ground
     far = np.array([1e3 * top])
     assert np.isclose(tilt_sensor_reading(chain, far, Structural(1e-3))[0], -chain.total_length, rtol=1e-5)
     assert np.isclose(tilt_apparent_acceleration(chain, far, Structural(1e-3))[0], -chain.total_length * far[0] ** 2,

@@ -60,9 +60,10 @@ that no passive pendulum escapes at low frequency.  For a fixed-like chain
 High frequencies
 ----------------
 The bobs stay put in inertial space: ``x_b / alpha`` falls as ``omega^(-2 p)``,
-``p = 1 + ceil((b - 1) / 2)`` when every hinge is stiff (a hinge couples a bob to
-the bob two stages up, so the tilt skips stages), and the sensor reads the frame
-turning beneath the bob, ``r_b / alpha -> -Lambda_b``.
+``p = 1 + ceil((b - 1) / 2)`` when no hinge is slack (a hinge couples a bob to
+the bob two stages up, so the tilt skips stages; a ground translation, which enters
+on bobs 1 and 2, falls as ``omega^(-2 ceil(b / 2))`` for the same reason), and the
+sensor reads the frame turning beneath the bob, ``r_b / alpha -> -Lambda_b``.
 """
 
 from __future__ import annotations
