@@ -11,8 +11,6 @@ from pendpaper.response import (
     ground_transmissibility,
     inertial_sensor_response,
     loglog_slope,
-)
-from pendpaper.tilt_response import (
     simulated_tilt_response,
     tilt_apparent_acceleration,
     tilt_sensor_reading,

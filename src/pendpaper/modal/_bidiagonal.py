@@ -35,7 +35,7 @@ def spectrum_cut(diagonal: Array, offdiagonal: Array) -> float:
     """The ``omega^2`` at which :func:`spectrum` cuts a long fixed or cart chain's spectrum.
 
     ``SLICE`` times the Gershgorin bound of the tridiagonal ``C C^T``
-    (:func:`pendpaper.positions.link_gram`), given by its diagonal and off-diagonal.
+    (:func:`pendpaper.modal._forms.link_gram`), given by its diagonal and off-diagonal.
     """
     radius = np.abs(np.concatenate(([0.0], offdiagonal))) + np.abs(np.concatenate((offdiagonal, [0.0])))
     return SLICE * float(np.max(diagonal + radius))

@@ -98,7 +98,7 @@ def _lanczos(chain: Chain, count: int, vectors: bool) -> Modes:
     """The ``count`` lowest modes of a tilt chain as the largest eigenvalues ``1 / omega^2`` of its flexibility.
 
     See :func:`pendpaper.modal._forms.flexibility`.  ARPACK (restarted Lanczos) takes
-    over in the rare case the unrestarted Lanczos of :mod:`pendpaper.lanczos` has
+    over in the rare case the unrestarted Lanczos of :mod:`pendpaper._linalg.lanczos` has
     not converged in its step budget.
     """
     operator = flexibility(chain)

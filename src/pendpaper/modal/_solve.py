@@ -36,7 +36,7 @@ def batch_frequencies(arrays: ChainArrays) -> Array:
     once on two threads: above the cut by LAPACK's ``dsterf`` on ``C C^T``, whose
     error is of order ``eps G`` and so at most ``eps / SLICE`` (``2e-13``) relative
     to each ``omega^2`` there; below it, the ``omega`` by dqds stopped at the cut
-    (:mod:`pendpaper.dqds`).  The cut is low, so that the dqds side ends well
+    (:mod:`pendpaper._linalg.dqds`).  The cut is low, so that the dqds side ends well
     before ``dsterf`` even when the second core is shared (OpenBLAS keeps its
     threads spinning for a while after a multithreaded call); the whole then takes
     about as long as ``dsterf`` alone, against 1.2 times that for dqds on every
@@ -50,7 +50,7 @@ def batch_frequencies(arrays: ChainArrays) -> Array:
     two (below ``omega^2 = omega_1 omega_max``): at 3000 links the lowest mode's
     error falls from about ``2e-10`` to rounding.
 
-    Each chain is solved in the reduced units of :func:`pendpaper.positions.reduced`
+    Each chain is solved in the reduced units of :func:`pendpaper.modal.reduced`
     (powers of two: exact), so that masses, lengths or ``g`` near the ends of the
     double range neither overflow nor underflow on the way.
 
@@ -68,8 +68,8 @@ def batch_frequencies(arrays: ChainArrays) -> Array:
     ------
     ValueError
         Naming the parameters, for a chain whose frequencies cannot be computed
-        within the double range (see :func:`pendpaper.positions.reduced` and
-        :func:`pendpaper.positions.restored_frequencies`).
+        within the double range (see :func:`pendpaper.modal.reduced` and
+        :func:`pendpaper.modal.restored_frequencies`).
     """
     unit, units = reduced(arrays)
     return restored_frequencies(arrays, units, _spectrum(unit))
@@ -93,7 +93,7 @@ def _structured(chain: Chain, count: int, vectors: bool) -> Modes:
 
 
 def _solve(chain: Chain, count: int, method: str, vectors: bool) -> Modes:
-    """The ``count`` lowest modes, solved in reduced units (:func:`pendpaper.positions.reduced`) and scaled back.
+    """The ``count`` lowest modes, solved in reduced units (:func:`pendpaper.modal.reduced`) and scaled back.
 
     Angles scale with ``1 / sqrt(m l^2)`` and the cart's travel with ``1 / sqrt(m)`` (M-normalization).
     """
@@ -141,7 +141,7 @@ def natural_frequencies(chain: Chain, k: int | None = None, method: str = "auto"
     ------
     ValueError
         For a bad ``k`` or ``method``, or a chain beyond the double range (see
-        :func:`pendpaper.positions.reduced`): a bob lighter than about ``1e-307``
+        :func:`pendpaper.modal.reduced`): a bob lighter than about ``1e-307``
         of the heaviest (a subnormal ratio: a ``1e-320`` kg bob beside a 1 kg one),
         a link shorter than about ``1e-307`` of the longest, a cart mass or a hinge
         stiffness (relative to ``m g l``) beyond ``1e+-307``, squared frequencies

@@ -74,7 +74,7 @@ def vary(
     """Natural frequencies along a one-parameter sweep.
 
     The structured solver (``method="auto"`` or ``"structured"``) builds the
-    factors of every point at once (:class:`pendpaper.positions.ChainArrays`) and
+    factors of every point at once (:class:`pendpaper.model.ChainArrays`) and
     returns what :func:`pendpaper.natural_frequencies` gives point by point;
     ``method="dense"`` solves the paper's matrices point by point.
 

@@ -9,7 +9,7 @@ crossing -- the two modes exchange their shapes; :func:`veering_points` finds th
 closest approach and gives the MAC evidence of the exchange.
 
 For the pendulum chains of the paper the sorted branches can never actually cross:
-in horizontal positions (:mod:`pendpaper.massspring`) the problem is a symmetric
+in horizontal positions (:mod:`pendpaper.model`) the problem is a symmetric
 tridiagonal (Jacobi) matrix with non-zero off-diagonal, whose eigenvalues are
 always simple.  Every near-crossing of a chain is a veering.
 """
@@ -160,7 +160,7 @@ class ModeSweep:
         """The non-zero modes of ``chain`` as ``parameter`` (of link ``link``) takes ``values``.
 
         Shapes are horizontal displacements of the degrees of freedom (cart, then
-        bobs; :func:`pendpaper.massspring.positions`), weighted by their masses.  The
+        bobs; :func:`pendpaper.model.horizontal_displacements`), weighted by their masses.  The
         cart's rigid-body mode is left out, so column 0 is mode 1.
         """
         return cls.compute(lambda v: chain_modes(chain_at(chain, parameter, v, link)), values)
