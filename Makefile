@@ -10,7 +10,7 @@ export PATH := $(CURDIR)/$(BIN):$(PATH)
 export MPLBACKEND := Agg
 export PYDEVD_DISABLE_FILE_VALIDATION := 1
 
-.PHONY: setup book test fuzz lint notebooks figures benchmark clean
+.PHONY: setup book test fuzz lint notebooks lab figures benchmark clean
 
 setup: $(STAMP)
 
@@ -46,6 +46,16 @@ lint: setup
 NOTEBOOKS ?= $(wildcard book/*.ipynb)
 notebooks: setup
 	$(BIN)/jupyter nbconvert --config tools/nbconvert_config.py --to notebook --execute --inplace $(NOTEBOOKS)
+
+# JupyterLab on this machine only (127.0.0.1), at the repository root with the file browser in book/; the kernels are
+# the project's interpreter ("Python 3 (ipykernel)", which the notebooks name, and "Python (pendpaper)").  It prints
+# the URL with its token; it opens a browser only where there is a display.  LAB_PORT taken: the next free port.
+# MPLBACKEND is unset so that pyplot figures show inline (the book's own figures show either way).
+LAB_PORT ?= 8888
+lab: setup
+	env -u MPLBACKEND $(BIN)/jupyter lab --ServerApp.ip=127.0.0.1 --ServerApp.port=$(LAB_PORT) \
+		--ServerApp.root_dir="$(CURDIR)" --LabApp.default_url=/lab/tree/book \
+		$$([ -n "$${DISPLAY}$${WAYLAND_DISPLAY}" ] || echo --no-browser) $$([ "$$(id -u)" = 0 ] && echo --allow-root)
 
 figures: setup
 	$(BIN)/python -m pendpaper figures --out figures-out

@@ -28,4 +28,5 @@ parts:
   - caption: Reference
     chapters:
       - file: book/api
+      - file: book/cite
       - file: book/bibliography
