@@ -107,3 +107,15 @@ def test_every_number_the_page_shows_is_guarded_at_its_displayed_precision(path)
             continue
         assert line == shown(use, glued[use.key]), (use.label, line, glued[use.key])
 
+
+
+@pytest.mark.parametrize("path", NOTEBOOKS, ids=lambda p: p.name)
+def test_each_notebook_opens_with_a_note_for_jupyterlab(path):
+    """JupyterLab shows glue roles as markup: the first cell, left out of the book, says where the numbers are."""
+    first = cells(path)[0]
+    assert first["cell_type"] == "markdown" and "remove-cell" in first["metadata"].get("tags", [])
+    note = source(first)
+    assert "JupyterLab" in note and "last cell" in note and not page_uses(note)
+    example = re.search(r"`([^`]+)`", note)
+    assert example is not None and example.group(1) in {use.label for use in markdown_uses(path)}
+    assert example.group(1) in guard_lines(path)  # the last cell prints it, as the note says
