@@ -84,11 +84,14 @@ def test_printed_values_sit_on_the_curves(number):
     results = pp.published.reproduce(figure=number)
     assert len(marks) == len(results)
     for r in results:
-        x = float(r.system["n"]) if number == 35 else None
+        x = float(r.system["n"]) if number == 35 else r.computed if r.quantity == "parameter" else None
         if x is None:
             _, parameter, link, _ = SWEEPS[number]
             x = r.system[{"mass": "masses", "length": "lengths", "stiffness": "stiffness"}[parameter]][link - 1]
         assert (x, r.value) in [(pytest.approx(a), pytest.approx(b)) for a, b in marks]
+        if r.quantity == "parameter":  # at the k_r1 that gives the printed value, which may lie beyond the sweep
+            assert r.status == r.expected
+            continue
         if number != 35:
             cx, cy, _ = mode_lines(fig)[r.mode]
             assert np.interp(x, cx, cy) == pytest.approx(r.computed, rel=1e-12)
@@ -116,10 +119,10 @@ def test_fig40_end_values_are_those_of_m3_10kg():
     assert ends == ["1.8473", "10.6767", "18.3069"]
 
 
-def test_fig46_end_values_at_kr1_10_differ_from_the_printed_ones():
+def test_fig46_ends_near_the_printed_top_and_bottom_values_but_not_the_middle_one():
     lines = mode_lines(drawn(46))
     ends = [round(lines[k][1][-1], 4) for k in (1, 2, 3)]
-    assert ends == [2.1139, 5.1996, 8.8196]  # paper: 2.1134, 5.1196, 8.8198
+    assert ends == [2.1139, 5.1996, 8.8196]  # paper: 2.1134, 5.1196, 8.8198 at an unstated end of the sweep
     assert lines[2][1][-1] - 5.1196 > 0.07  # the middle value is off by far more than a digit of rounding
 
 

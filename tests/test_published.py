@@ -12,9 +12,7 @@ KNOWN_DISCREPANCIES = {
     "6.1.2-fig11-bottom",
     "6.1.2-fig12-20kg-top",
     "6.1.2-fig12-20kg-bottom",
-    "6.2.4-fig46-top-k10",
     "6.2.4-fig46-middle-k10",
-    "6.2.4-fig46-bottom-k10",
 }
 
 
@@ -38,7 +36,9 @@ def test_every_record_is_reproduced_or_explained(results):
     for r in results:
         assert r.status in ("reproduced", "discrepancy")
         assert r.status == r.expected, r.id
-        if r.status == "reproduced":
+        if r.quantity == "parameter":  # judged by its group (test_an_unstated_sweep_end_...)
+            assert r.status == "reproduced" or len(r.note) > 40, r.id
+        elif r.status == "reproduced":
             assert abs(r.computed - r.value) <= r.tolerance * (1 + 1e-9), r.id
         else:
             assert abs(r.computed - r.value) > r.tolerance and len(r.note) > 40, r.id
@@ -139,4 +139,27 @@ def test_discrepancy_notes_quote_the_value_the_model_gives_now(results):
     # model that alters a discrepancy cannot leave a stale explanation behind
     for r in results:
         if r.status == "discrepancy":
-            assert any(f"{r.computed:.{d}f}" in r.note for d in (3, 4, 5)), (r.id, r.computed, r.note)
+            digits = (2,) if r.quantity == "parameter" else (3, 4, 5)  # a parameter is quoted as k_r1 = 6.52
+            assert any(f"{r.computed:.{d}f}" in r.note for d in digits), (r.id, r.computed, r.note)
+
+
+def test_an_unstated_sweep_end_is_solved_for_and_the_group_judged_together():
+    """Fig. 46: the paper prints three end values of a k_r1 sweep whose end it does not state."""
+    top, middle, bottom = pub.reproduce(ids=[f"6.2.4-fig46-{m}-k10" for m in ("top", "middle", "bottom")])
+    assert (round(top.computed, 2), round(middle.computed, 2), round(bottom.computed, 2)) == (9.93, 6.52, 10.01)
+    for r in (top, middle, bottom):  # each computed k_r1 gives the printed value, to rounding
+        chain = r.chain().with_link(1, stiffness=r.computed)
+        assert pp.natural_frequencies(chain)[r.mode - 1] == pytest.approx(r.value, abs=1e-9)
+    assert (top.status, middle.status, bottom.status) == ("reproduced", "discrepancy", "reproduced")
+    assert top.computed_at_printed_digits == "k_r1 = 9.93"
+    # judged as a group: selecting one record alone gives it the same status
+    assert pub.reproduce(ids=["6.2.4-fig46-middle-k10"])[0].status == "discrepancy"
+
+
+def test_a_parameter_record_needs_a_group_and_a_sweep():
+    raw = {"id": "x", "section": "6.2.4", "quote": "1.0", "printed": "1.0", "system": {"pivot": "tilt", "n": 1},
+           "mode": 1, "quantity": "parameter"}
+    with pytest.raises(ValueError, match="'sweep' goes with"):
+        pub._record(raw)
+    with pytest.raises(ValueError, match="'group' goes with"):
+        pub._record({**raw, "sweep": {"parameter": "stiffness", "link": 1, "start": 1.0, "stop": 2.0}})

@@ -7,9 +7,9 @@ system under a translating and tilting pivot", Arch. Appl. Mech. 93, 3699-3740
 
 The package is layered; each layer uses only the ones above it in this list:
 
-* :mod:`pendpaper.model` -- :class:`Chain` and its matrices, in the paper's link
+* :mod:`pendpaper.model` -- :class:`~pendpaper.model.Chain` and its matrices, in the paper's link
   angles and in horizontal bob positions;
-* :mod:`pendpaper.modal` -- :func:`natural_frequencies` and :func:`modes`, by
+* :mod:`pendpaper.modal` -- :func:`~pendpaper.modal.natural_frequencies` and :func:`~pendpaper.modal.modes`, by
   structured solvers built on private numerical kernels (``pendpaper._linalg``);
 * the studies -- :mod:`pendpaper.sweep`, :mod:`pendpaper.veering`,
   :mod:`pendpaper.continuum`, :mod:`pendpaper.response` -- and the nonlinear

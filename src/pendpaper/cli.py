@@ -131,7 +131,7 @@ def parse_numbers(name: str, text: str) -> list[float]:
 
 
 def chain_from_args(args: argparse.Namespace) -> Chain:
-    """The :class:`Chain` described by the ``freq`` options (cart mass and stiffness default to 1)."""
+    """The :class:`~pendpaper.model.Chain` described by the ``freq`` options (cart mass and stiffness default to 1)."""
     masses = parse_numbers("masses", args.masses)
     lengths = parse_numbers("lengths", args.lengths)
     cart_mass = 1.0 if args.pivot == "cart" and args.cart_mass is None else args.cart_mass

@@ -161,16 +161,21 @@ def published_points(
     -------
     list of (x, y, Record)
         A printed frequency is at ``(x, printed value)``; a printed minimiser
-        (``quantity="argmin"``) at ``(printed value, model frequency there)``.
-        Records of the figure whose system is not on this sweep are left out.
+        (``quantity="argmin"``) at ``(printed value, model frequency there)``; a
+        printed frequency at an unstated parameter (``quantity="parameter"``) at
+        ``(the parameter that gives it, printed value)``.  Records of the figure
+        whose system is not on this sweep are left out.
     """
     out = []
     for rec in records():
         if rec.figure != number:
             continue
-        if rec.quantity == "argmin":
+        if rec.quantity != "frequency":
             sw = rec.sweep or {}
             if sw.get("parameter") != parameter or sw.get("link") != link or not _same_system(rec.chain(), chain):
+                continue
+            if rec.quantity == "parameter":
+                out.append((rec.compute(), rec.value, rec))
                 continue
             at = chain_at(chain, parameter, rec.value, link)
             y = float(natural_frequencies(at)[rec.mode - (chain.pivot != "cart")])

@@ -1,4 +1,4 @@
-"""Drawing a :class:`~pendpaper.Chain` as a textbook schematic: pivot, links, bobs, angles and labels.
+"""Drawing a :class:`~pendpaper.model.Chain` as a textbook schematic: pivot, links, bobs, angles and labels.
 
 Geometry follows the paper (eq. 21): with the pivot at ``(x_0, 0)``, bob ``i`` sits at
 ``x_i = x_0 + sum_{j<=i} l_j sin(theta_j)``, ``y_i = -sum_{j<=i} l_j cos(theta_j)``; angles are
@@ -48,7 +48,7 @@ def joint_positions(chain: Chain, angles: ArrayLike) -> NDArray[np.float64]:
     angles : array_like, shape (chain.ndof,)
         The paper's coordinates: link angles ``theta_1 ... theta_n`` in rad from the downward vertical,
         preceded for the cart by its displacement ``theta_0`` (m), which is the pivot's ``x``.  A mode
-        shape (a column of :func:`pendpaper.modes` ``.shapes``) times a small amplitude is a valid input.
+        shape (a column of :func:`pendpaper.modal.modes` ``.shapes``) times a small amplitude is a valid input.
         For the tilt pivot give the angles after tilt, ``theta'_k``, measured from the true vertical.
     """
     q = np.asarray(angles, dtype=float)

@@ -1,4 +1,4 @@
-"""Figures 1-7: schematics of the systems, each drawn from a :class:`~pendpaper.Chain`.
+"""Figures 1-7: schematics of the systems, each drawn from a :class:`~pendpaper.model.Chain`.
 
 Every figure draws a chain of the paper's baseline (1 kg bobs, 1 m links, 1 kg cart) in a configuration
 given below in the paper's coordinates (``theta_0`` in m first for the cart, then the link angles,
@@ -117,7 +117,7 @@ def fig07() -> Figure:
 def mode_sketch(chain: Chain, amplitude: float = 0.35) -> Figure:
     """Every normal mode of ``chain`` drawn as a displaced configuration, one panel per mode.
 
-    Each mode shape (paper coordinates, see :func:`pendpaper.modes`) is scaled so that its largest
+    Each mode shape (paper coordinates, see :func:`pendpaper.modal.modes`) is scaled so that its largest
     angle, or the cart's displacement over the mean link length, is ``amplitude``; the thin grey line is
     the equilibrium.  Panels are titled with the mode number (0 for a cart's rigid-body translation)
     and its angular frequency.

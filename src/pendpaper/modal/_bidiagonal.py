@@ -32,7 +32,7 @@ SLICED_MAX_SHARE = 0.2
 
 
 def spectrum_cut(diagonal: Array, offdiagonal: Array) -> float:
-    """The ``omega^2`` at which :func:`spectrum` cuts a long fixed or cart chain's spectrum.
+    """The ``omega^2`` at which :func:`batch_frequencies` cuts a long fixed or cart chain's spectrum.
 
     ``SLICE`` times the Gershgorin bound of the tridiagonal ``C C^T``
     (:func:`pendpaper.modal._forms.link_gram`), given by its diagonal and off-diagonal.

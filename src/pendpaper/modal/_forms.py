@@ -17,7 +17,7 @@ natural frequencies of a fixed or cart chain are the singular values of the
 bidiagonal ``C = diag(d)^{1/2} B M^{-1/2}``; with hinges ``M^{-1/2} K M^{-1/2}``
 is pentadiagonal.
 
-Every function here works on :class:`ChainArrays`, whose parameter arrays carry
+Every function here works on :class:`~pendpaper.model.ChainArrays`, whose parameter arrays carry
 a leading batch axis (one row per parameter point), so a parameter sweep builds
 all its factors at once.
 """
@@ -66,7 +66,8 @@ def golub_kahan_path(arrays: ChainArrays) -> Array:
 
     Returns
     -------
-    ndarray, shape (p, 2n) for the cart, (p, 2n - 1) otherwise
+    ndarray, shape (p, 2n) or (p, 2n - 1)
+        ``(p, 2n)`` for the cart, ``(p, 2n - 1)`` otherwise.
     """
     edges = _link_edges(arrays)
     return edges if arrays.cart_mass is not None else edges[:, 1:]

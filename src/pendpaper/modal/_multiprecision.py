@@ -129,7 +129,7 @@ def reference_frequencies(chain: Chain, indices: Sequence[int], digits: int = 30
     chain : Chain
         The system (its parameters are taken as exact binary numbers).
     indices : sequence of int
-        Which frequencies, as positions in :func:`pendpaper.natural_frequencies`
+        Which frequencies, as positions in :func:`~pendpaper.modal.natural_frequencies`
         (for the cart, 0 is the rigid-body mode, whose frequency is exactly 0).
     digits : int
         Working precision in decimal digits; the result is good to about that many.

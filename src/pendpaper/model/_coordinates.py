@@ -90,7 +90,7 @@ def horizontal_displacements(chain: Chain, shapes: ArrayLike) -> NDArray[np.floa
         The system.
     shapes : array_like, shape (ndof,) or (ndof, k)
         Columns in the paper's coordinates (``theta_0`` first for the cart), e.g.
-        :attr:`pendpaper.modal.Modes.shapes`.
+        the ``shapes`` of :class:`pendpaper.modal.Modes`.
 
     Returns
     -------

@@ -129,7 +129,7 @@ def simulate(
 
 
 def _mode_index(chain: Chain, mode: int) -> int:
-    """Column of mode ``mode`` (1-based, non-zero modes) in :func:`pendpaper.modes`."""
+    """Column of mode ``mode`` (1-based, non-zero modes) in :func:`pendpaper.modal.modes`."""
     return integer("mode", mode, low=1, high=chain.n) - (chain.pivot != "cart")
 
 

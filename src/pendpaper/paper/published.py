@@ -6,6 +6,13 @@ model now and calls it ``"reproduced"`` when it agrees within one unit of the
 last printed digit (the paper truncates as often as it rounds), otherwise
 ``"discrepancy"``; each expected discrepancy carries a note explaining it.
 
+Where the paper prints a frequency but not the parameter value it belongs to
+(the end of a sweep it does not state), the record's quantity is
+``"parameter"``: the value of that parameter which reproduces the printed
+frequency, found by root finding.  The records read at the same unstated value
+form a ``group``; one is reproduced when its parameter agrees with the group's
+median within :data:`READING_RTOL`, the precision of a value read off a plot.
+
 >>> import pendpaper as pp
 >>> r = pp.published.reproduce(ids=["3.1-eq41-omega1"])[0]
 >>> r.printed, f"{r.computed:.3f}", r.status
@@ -23,15 +30,20 @@ from importlib.resources import files
 from typing import Any
 
 import numpy as np
+import scipy.optimize
 
 from .._namespace import publish
 from .._validation import integer
 from ..modal import natural_frequencies
 from ..model import STANDARD_GRAVITY, Chain
-from ..studies.sweep import extremum
+from ..studies.sweep import chain_at, extremum
+
+_SYMBOL = {"mass": "m_{}", "length": "l_{}", "stiffness": "k_r{}", "cart_mass": "m_0", "g": "g"}
 
 STATUSES = ("reproduced", "discrepancy")
-QUANTITIES = ("frequency", "argmin")
+QUANTITIES = ("frequency", "argmin", "parameter")
+READING_RTOL = 0.02
+"""Records of one ``group`` agree when their parameters lie within 2 % of the group's median (a plot's reading)."""
 _BASELINE = {"masses": 1.0, "lengths": 1.0, "cart_mass": 1.0, "stiffness": 1.0, "g": STANDARD_GRAVITY}
 
 
@@ -96,9 +108,12 @@ class Record:
     mode : int
         ``k >= 1``: the k-th lowest non-zero natural frequency; ``0``: the cart's rigid-body mode.
     quantity : str
-        ``"frequency"``, or ``"argmin"`` (where along ``sweep`` the mode's frequency is least).
+        ``"frequency"``; ``"argmin"`` (where along ``sweep`` the mode's frequency is least); or
+        ``"parameter"`` (the value of the unstated ``sweep`` parameter at which the mode has the printed frequency).
     sweep : dict or None
-        For ``"argmin"``: ``parameter``, ``link``, ``start``, ``stop``.
+        For ``"argmin"`` and ``"parameter"``: ``parameter``, ``link``, ``start``, ``stop`` (the search range).
+    group : str
+        For ``"parameter"``: the records read at one unstated parameter value (see :func:`reproduce`).
     expected : str
         ``"reproduced"`` or ``"discrepancy"``: what the model gives (held by the tests).
     note : str
@@ -116,6 +131,7 @@ class Record:
     mode: int
     quantity: str = "frequency"
     sweep: dict[str, Any] | None = None
+    group: str = ""
     expected: str = "reproduced"
     note: str = ""
 
@@ -156,6 +172,14 @@ class Record:
             return float(natural_frequencies(c)[index])
         assert self.sweep is not None
         sw = self.sweep
+        if self.quantity == "parameter":
+            def miss(x: float) -> float:
+                return float(natural_frequencies(chain_at(c, sw["parameter"], x, sw.get("link")))[index]) - self.value
+
+            lo, hi = miss(sw["start"]), miss(sw["stop"])
+            if lo * hi > 0:  # no value in the range gives the printed frequency
+                return float("nan")
+            return float(scipy.optimize.brentq(miss, sw["start"], sw["stop"], xtol=1e-12, rtol=1e-12))
         grid = np.linspace(sw["start"], sw["stop"], 91)
         return extremum(c, sw["parameter"], grid, index, link=sw.get("link")).at
 
@@ -174,7 +198,14 @@ class Reproduction(Record):
 
     @property
     def computed_at_printed_digits(self) -> str:
-        """The computed value formatted with as many decimals as the paper printed."""
+        """The computed value formatted with as many decimals as the paper printed.
+
+        For a ``"parameter"`` record: the parameter that reproduces the printed
+        value, as ``k_r1 = 9.93`` (two decimals, enough against :data:`READING_RTOL`).
+        """
+        if self.quantity == "parameter":
+            assert self.sweep is not None
+            return f"{_SYMBOL[self.sweep['parameter']].format(self.sweep.get('link'))} = {self.computed:.2f}"
         return f"{self.computed:.{self.decimals}f}"
 
     def as_dict(self) -> dict[str, Any]:
@@ -196,8 +227,10 @@ def _record(raw: dict[str, Any]) -> Record:
         raise ValueError(f"published record {rid!r}: expected must be one of {STATUSES}, got {expected!r}")
     if expected == "discrepancy" and not raw.get("note"):
         raise ValueError(f"published record {rid!r}: a discrepancy needs a note explaining it")
-    if (quantity == "argmin") != ("sweep" in raw):
-        raise ValueError(f"published record {rid!r}: 'sweep' goes with quantity='argmin' and only with it")
+    if (quantity != "frequency") != ("sweep" in raw):
+        raise ValueError(f"published record {rid!r}: 'sweep' goes with quantity='argmin' or 'parameter' only")
+    if (quantity == "parameter") != bool(raw.get("group")):
+        raise ValueError(f"published record {rid!r}: 'group' goes with quantity='parameter' and only with it")
     float(raw["printed"])  # a printed value must be a number
     return Record(
         id=rid,
@@ -211,6 +244,7 @@ def _record(raw: dict[str, Any]) -> Record:
         mode=raw["mode"],
         quantity=quantity,
         sweep=raw.get("sweep"),
+        group=raw.get("group", ""),
         expected=expected,
         note=raw.get("note", "").strip(),
     )
@@ -259,13 +293,24 @@ def reproduce(
     Returns
     -------
     list of Reproduction
-        Each with ``printed``, ``computed``, ``status`` (``"reproduced"`` within one
-        unit of the last printed digit, else ``"discrepancy"``) and ``note``.
+        Each with ``printed``, ``computed``, ``status`` and ``note``.  A frequency
+        or an argmin is ``"reproduced"`` within one unit of the last printed digit;
+        a ``"parameter"`` record when its parameter lies within
+        :data:`READING_RTOL` of the median of its group (every record of the group
+        is computed, selected or not); otherwise ``"discrepancy"``.
     """
+    selected = _select(section, figure, ids)
+    groups = {r.group for r in selected if r.group}
+    members = {r.id: r.compute() for r in _records() if r.group in groups}
+    median = {g: float(np.nanmedian([members[r.id] for r in _records() if r.group == g])) for g in groups}
     out = []
-    for rec in _select(section, figure, ids):
-        computed = rec.compute()
-        ok = abs(computed - rec.value) <= rec.tolerance * (1 + 1e-9)
+    for rec in selected:
+        if rec.group:
+            computed = members[rec.id]
+            ok = bool(abs(computed - median[rec.group]) <= READING_RTOL * median[rec.group])
+        else:
+            computed = rec.compute()
+            ok = abs(computed - rec.value) <= rec.tolerance * (1 + 1e-9)
         out.append(Reproduction(**asdict(rec), computed=computed, status=STATUSES[0] if ok else STATUSES[1]))
     return out
 
@@ -293,7 +338,7 @@ def check(
     """
     results = reproduce(section, figure, ids)
     width = max(len(r.id) for r in results)
-    print(f"{'id':<{width}}  {'printed':>12}  {'computed (rad/s)':>16}  status")
+    print(f"{'id':<{width}}  {'printed':>12}  {'computed':>16}  status")
     for r in results:
         printed = f"{r.printed} {r.unit}".strip()
         flag = "" if r.status == r.expected else "   <-- expected " + r.expected
@@ -308,6 +353,7 @@ def check(
 
 __all__ = [
     "QUANTITIES",
+    "READING_RTOL",
     "STATUSES",
     "Record",
     "Reproduction",

@@ -75,7 +75,7 @@ def vary(
 
     The structured solver (``method="auto"`` or ``"structured"``) builds the
     factors of every point at once (:class:`pendpaper.model.ChainArrays`) and
-    returns what :func:`pendpaper.natural_frequencies` gives point by point;
+    returns what :func:`~pendpaper.modal.natural_frequencies` gives point by point;
     ``method="dense"`` solves the paper's matrices point by point.
 
     Returns
@@ -87,7 +87,7 @@ def vary(
     ------
     ValueError
         For a bad parameter, link or value, or a point whose chain is beyond the
-        double range (:func:`pendpaper.natural_frequencies`; the message gives the
+        double range (:func:`~pendpaper.modal.natural_frequencies`; the message gives the
         point's row as ``chain i of p``).
 
     Examples
