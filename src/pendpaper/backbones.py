@@ -1,0 +1,400 @@
+"""Backbone curves with their stability: Floquet multipliers, branch points and branching families.
+
+A mode's family has the chain's symmetry ``q(t + T/2) = -q(t)``; with time reversal every angle is zero
+at ``T/4``.  :func:`backbone` shoots over that quarter period, so it stays on the family by construction:
+where a multiplier pair passes +1 (an internal resonance) the families that branch off break the
+symmetry.  Steps whose shape, period or MAC jump are also rejected, and steps shorten as a multiplier
+nears +1 or -1, so that no unstable band is stepped over.  The monodromy matrix comes from the
+variational equations (analytic Jacobian).  The trivial multipliers at 1 (time shift, energy; for the
+cart also translation, momentum) are removed exactly: the matrix acts on the states of unchanged energy
+(and momentum) modulo the orbit's tangent (and the translation).  ``2 (n - 1)`` multipliers are left.
+"""
+
+from __future__ import annotations
+
+from typing import NamedTuple
+
+import numpy as np
+import scipy.integrate
+import scipy.linalg
+import scipy.optimize
+from numpy.typing import ArrayLike, NDArray
+from scipy.linalg.lapack import dposv, dpotrs
+
+from ._validation import integer, positive
+from .chain import Chain
+from .matrices import hinge_difference
+from .modal import modes as linear_modes
+from .simulate import _check_chain, _mode_index, _Model, _vector, bob_positions
+
+STABILITY_TOL, RESIDUAL_TOL = 1e-6, 1e-10
+"""Stable: every nontrivial multiplier has ``|lambda| <= 1 + STABILITY_TOL``; shooting residual tolerance."""
+MAX_STEP, MIN_STEP = 0.1, 1e-3
+"""Largest amplitude step (rad); smallest step the approach of a multiplier to +1 or -1 asks for."""
+SHAPE_JUMP, TAU_JUMP, MAC_MIN = 0.05, 0.02, 0.999
+"""Step rejected: shape (angles / amplitude) or ``T / T_linear`` this far off the prediction, or MAC below."""
+FAMILIES = ("brake", "odd", "period-doubling")
+"""Branching at +1: "brake" (at rest at ``t = 0, T/2``) or "odd" (``q(0) = q(T/2) = 0``, ``q(-t) = -q(t)``)."""
+
+
+class BranchPoint(NamedTuple):
+    """A multiplier pair passing +1 (``kind = 1``) or -1 (``kind = -1``); ``family`` in :data:`FAMILIES`."""
+
+    mode: int
+    amplitude: float
+    frequency: float
+    q0: NDArray[np.float64]
+    kind: int
+    family: str
+
+
+class Backbone(NamedTuple):
+    """Frequency and stability of a nonlinear normal mode against amplitude, from :func:`backbone`."""
+
+    amplitude: NDArray[np.float64]
+    """Amplitude in rad: the largest link angle, or the chosen link's angle."""
+    frequency: NDArray[np.float64]
+    q0: NDArray[np.float64]
+    """Shape (points, ndof): turning points (centre of mass at ``x = 0``); at ``T/2`` exactly ``-q0``."""
+    multipliers: NDArray[np.complex128]
+    """Shape (points, 2 (n - 1)): the nontrivial Floquet multipliers, largest modulus first."""
+    stable: NDArray[np.bool_]
+    branch_points: tuple[BranchPoint, ...]
+    """The multiplier crossings of +1 and -1 between 0 and the largest requested amplitude."""
+
+
+class Branch(NamedTuple):
+    """A family of periodic motions branching off a backbone (amplitude: over the whole motion), from
+    :func:`branching_family`."""
+
+    amplitude: NDArray[np.float64]
+    frequency: NDArray[np.float64]
+    y0: NDArray[np.float64]
+    """Shape (points, 2 ndof): the state at ``t = 0``, at rest (brake) or in the hanging configuration (odd)."""
+    multipliers: NDArray[np.complex128]
+    stable: NDArray[np.bool_]
+    asymmetry: NDArray[np.float64]
+    """Largest link angle of ``(q(t) + q(t + T/2)) / 2``, rad: zero on the backbone."""
+
+
+class _Orbits:
+    """The flow with its variational equations, and shooting for reversible periodic motions."""
+
+    def __init__(self, chain: Chain, omega: float, rtol: float, atol: float) -> None:
+        self.chain, self.omega, self.rtol, self.atol = chain, omega, rtol, atol
+        self.model, self.nd, self.cart = _Model(chain), chain.ndof, int(chain.pivot == "cart")
+        d, k = hinge_difference(chain.n), chain.stiffness
+        self.hinge = None if k is None else d.T @ (k[:, None] * d)
+        self.reverse = {"brake": np.repeat([1.0, -1.0], self.nd), "odd": np.repeat([-1.0, 1.0], self.nd)}
+
+    def jacobian(self, y: NDArray[np.float64]) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+        """``dy/dt`` and ``d(dy/dt)/dy`` at zero tilt: ``qddot = M^-1 f``, ``d qddot = M^-1 (df - dM qddot)``."""
+        nd, c, mdl, mu = self.nd, self.cart, self.model, self.model.moment
+        (m, f), th, w = mdl.dynamics(y[:nd], y[nd:], 0.0), y[c:nd], y[nd + c :]
+        s, co = mdl.inertia * np.sin(th[:, None] - th), mdl.inertia * np.cos(th[:, None] - th)
+        chol, a, info = dposv(m, f)
+        if info:
+            raise RuntimeError(f"mass matrix not positive definite at q = {y[:nd]!r}")
+        at, diag = a[c:], np.diag_indices(th.size)
+        (dfq, dfv, dma), block = np.zeros((3, nd, nd)), co * w**2
+        block[diag] -= co @ w**2 + mdl.weight * np.cos(th)
+        dfq[c:, c:] = block if self.hinge is None else block - self.hinge
+        dfv[c:, c:] = -2.0 * s * w
+        g = s * at  # (dM/dq_m qddot)_i
+        g[diag] -= s @ at
+        if c:
+            dfq[0, 1:], dfv[0, 1:] = mu * np.cos(th) * w**2, 2.0 * mu * np.sin(th) * w
+            dma[0, 1:] = -mu * np.sin(th) * at
+            g[diag] -= mu * np.sin(th) * a[0]
+        dma[c:, c:] = g
+        jac = np.block([[np.zeros((nd, nd)), np.eye(nd)], [dpotrs(chol, np.hstack((dfq - dma, dfv)))[0]]])
+        return np.concatenate((y[nd:], a)), jac
+
+    def flow(self, y0: NDArray[np.float64], t_end: float, dense: bool = False) -> tuple:
+        """``y(t_end)``, the transition matrix ``dy(t_end)/dy0`` and (``dense``) the solution."""
+        size = y0.size
+
+        def rhs(t: float, z: NDArray[np.float64]) -> NDArray[np.float64]:
+            ydot, jac = self.jacobian(z[:size])
+            return np.concatenate((ydot, (jac @ z[size:].reshape(size, size)).ravel()))
+
+        sol = scipy.integrate.solve_ivp(rhs, (0.0, t_end), np.concatenate((y0, np.eye(size).ravel())),
+                                        method="DOP853", rtol=self.rtol, atol=self.atol, dense_output=dense)
+        if sol.status != 0:
+            raise RuntimeError(f"integration failed: {sol.message}")
+        return sol.y[:size, -1], sol.y[size:, -1].reshape(size, size), sol.sol
+
+    def start(self, family: str, x: NDArray[np.float64]) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+        """State at ``t = 0`` from ``x[:-1]`` (brake: the angles; odd: angle rates / omega), and its derivative."""
+        nd, c, eye = self.nd, self.cart, np.eye(self.chain.n)
+        lift = np.zeros((2 * nd, self.chain.n))
+        if family == "brake":
+            lift[c:nd] = eye
+        else:
+            lift[nd + c :] = self.omega * eye
+            if c:  # zero momentum fixes the cart's rate
+                lift[nd] = -self.omega * self.model.moment / self.model.total
+        return lift @ x[:-1], lift
+
+    def half(self, family: str, x: NDArray[np.float64], dense: bool = False) -> tuple:
+        """Residual and Jacobian of ``y(T/2)`` reaching the reversal's fixed set; ``y0``, ``y(T/2)``, Phi, solution."""
+        (nd, c, w), (y0, lift) = (self.nd, self.cart, self.omega), self.start(family, x)
+        y, phi, sol = self.flow(y0, x[-1] * np.pi / w, dense)
+        rows, scale = (slice(nd + c, None), 1 / w) if family == "brake" else (slice(c, nd), 1.0)
+        jac = np.column_stack((phi[rows] @ lift, self.jacobian(y)[0][rows] * np.pi / w)) * scale
+        return y[rows] * scale, jac, y0, y, phi, sol
+
+    def symmetric(self, a: float, pin: int, u: NDArray[np.float64], tau: float) -> tuple | None:
+        """Newton for ``angles(T/4) = 0``, ``angles[pin]`` fixed: ``u, tau, y(T/4), Phi(T/2) = R A^-1 R A``."""
+        c, nd, u = self.cart, self.nd, u * (1.0 / abs(u[pin]))
+        free = np.delete(np.arange(u.size), pin)
+        for _ in range(12):
+            y, big_a, _ = self.flow(self.start("brake", np.r_[a * u, 0.0])[0], tau * np.pi / (2 * self.omega))
+            r = y[c:nd] / a
+            if np.abs(r).max() < RESIDUAL_TOL:
+                rev = self.reverse["brake"][:, None]
+                return u, tau, y, rev * np.linalg.solve(big_a, rev * big_a)
+            jac = np.column_stack((big_a[c:nd, c + free], y[nd + c :] * np.pi / (2.0 * self.omega) / a))
+            dz = np.linalg.lstsq(jac, -r)[0]
+            u, tau = u + np.insert(dz[:-1], pin, 0.0), tau + dz[-1]
+            if not (np.isfinite(u).all() and 0.2 < tau < 5.0):
+                return None
+        return None
+
+    def multipliers(self, y0: NDArray[np.float64], monodromy: NDArray[np.float64]) -> NDArray[np.complex128]:
+        """Nontrivial multipliers of the orbit through ``y0`` (at rest, or in the hanging configuration)."""
+        nd, c, (q, v) = self.nd, self.cart, (y0[: self.nd], y0[self.nd :])
+        (m, f), f_rest = self.model.dynamics(q, v, 0.0), self.model.dynamics(q, 0 * v, 0.0)[1]
+        rows = [np.r_[-f_rest, m @ v], np.r_[v, np.linalg.solve(m, f)]]  # grad E; the orbit's tangent
+        if c:
+            rows += [np.r_[np.zeros(nd), m[0]], np.eye(2 * nd)[0]]  # grad momentum; the cart's translation
+        basis = scipy.linalg.null_space(np.array([r / np.linalg.norm(r) for r in rows]))
+        lam = np.linalg.eigvals(basis.T @ monodromy @ basis)
+        return lam[np.lexsort((-lam.imag, -np.round(np.abs(lam), 12)))]
+
+
+def _crossing(lam: NDArray[np.complex128], kind: int) -> float:
+    """``prod(1 - kind lambda)``: changes sign exactly when a multiplier pair passes through ``kind``."""
+    return float(np.prod(1.0 - kind * lam).real)
+
+
+def _place_cart(chain: Chain, angles: NDArray[np.float64]) -> NDArray[np.float64]:
+    """The configuration with the cart placed so that the centre of mass is at ``x = 0``."""
+    cart, q = int(chain.pivot == "cart"), np.zeros(chain.ndof)
+    q[cart:] = angles
+    if cart:
+        q[0] = -chain.masses @ bob_positions(chain, q)[0][1:] / (chain.cart_mass + chain.total_mass)
+    return q
+
+
+def backbone(
+    chain: Chain, mode: int, amplitudes: ArrayLike, *, link: int | None = None, rtol: float = 1e-11,
+    atol: float = 1e-13,
+) -> Backbone:
+    """Backbone curve of mode ``mode``: frequency, Floquet multipliers and stability against amplitude.
+
+    Supersedes :func:`pendpaper.simulate.backbone` (same signature and first three fields).  The family
+    is followed from ``A = 0`` at zero tilt (module text) in steps of at most :data:`MAX_STEP` rad, at most
+    a quarter of the way to where a multiplier would reach +1 or -1; each crossing is located to about
+    1e-10 rad and its branching family classified.
+
+    Parameters
+    ----------
+    chain : Chain
+    mode : int
+        Mode number, 1 ... n (the non-zero modes, ascending).
+    amplitudes : array_like
+        Amplitudes in rad, each in [0, pi), any order; 0 gives the linear mode.
+    link : int, optional
+        Link whose angle at the turning point is the amplitude (1-based); default the largest.
+    rtol, atol : float
+        Integrator tolerances (> 0).
+
+    Returns
+    -------
+    Backbone
+        In the order of ``amplitudes``; a ``RuntimeError`` if the family ends or folds back in amplitude.
+    """
+    chain = _check_chain(chain)
+    column, link = _mode_index(chain, mode), None if link is None else integer("link", link, low=1, high=chain.n)
+    amps = np.atleast_1d(np.asarray(amplitudes, dtype=float))
+    if amps.ndim != 1 or not (np.isfinite(amps).all() and (amps >= 0).all() and (amps < np.pi).all()):
+        raise ValueError(f"amplitudes must be angles in [0, pi) rad, got {amplitudes!r}")
+    rtol, atol, lin = positive("rtol", rtol), positive("atol", atol), linear_modes(chain)
+    cart = int(chain.pivot == "cart")
+    omega, phi = lin.frequencies[column], lin.shapes[cart:, column]
+    if link is not None and abs(phi[link - 1]) < 1e-9 * np.abs(phi).max():
+        raise ValueError(f"link {link} does not move in mode {mode}; measure the amplitude on another link")
+    orbits = _Orbits(chain, omega, rtol, atol)
+    ratios = 2j * np.pi * np.delete(lin.frequencies[cart:], column - cart) / omega  # linear: exp(+-2 pi i w_j / w)
+
+    def solve(a: float, u: NDArray[np.float64], tau: float) -> tuple | None:
+        """The orbit of amplitude ``a`` near ``(u, tau)``: ``(a, u, tau, multipliers, y(T/4))``."""
+        found = orbits.symmetric(a, int(np.argmax(np.abs(u))) if link is None else link - 1, u, tau)
+        if found is not None and link is None and np.abs(found[0]).max() > 1 + 1e-9:  # another link outgrew it
+            found = orbits.symmetric(a, int(np.argmax(np.abs(found[0]))), found[0], found[1])
+        return None if found is None else (a, found[0], found[1], orbits.multipliers(
+            orbits.start("brake", np.r_[a * found[0], 0])[0], found[3] @ found[3]), found[2])
+
+    points: list[tuple] = [(0.0, phi / np.abs(phi if link is None else phi[link - 1]).max(), 1.0,
+                            np.sort_complex(np.exp(np.r_[ratios, -ratios]))[::-1], None)]
+    crossings: list[BranchPoint] = []
+
+    def locate(p0: tuple, p1: tuple, kind: int) -> None:
+        def at(a: float) -> tuple:
+            s = (a - p0[0]) / (p1[0] - p0[0])
+            found = solve(a, (1 - s) * p0[1] + s * p1[1], (1 - s) * p0[2] + s * p1[2])
+            if found is None:
+                raise RuntimeError(f"backbone of mode {mode}: cannot locate the multiplier crossing near {a:.6g} rad")
+            return found
+
+        root = scipy.optimize.brentq(lambda a: _crossing(at(a)[3], kind), p0[0], p1[0], xtol=1e-10, rtol=1e-12)
+        (a, u, tau, _, quarter), family = at(root), "period-doubling"
+        if kind == 1:  # the reversible shooting problem that is singular there: that family branches off
+            starts = {"brake": np.r_[a * u, tau], "odd": np.r_[quarter[orbits.nd + cart :] / omega, tau]}
+            sv = {f: np.linalg.svd(orbits.half(f, x)[1], compute_uv=False) for f, x in starts.items()}
+            family = min(sv, key=lambda f: sv[f][-1] / sv[f][0])
+        crossings.append(BranchPoint(int(mode), a, omega / tau, _place_cart(chain, a * u), kind, family))
+
+    step, result = MAX_STEP, {}
+    for target in np.unique(amps[amps > 0]):
+        while points[-1][0] < target:
+            p1, p0 = points[-1], points[max(len(points) - 2, 0)]
+            a = min(target, p1[0] + step)
+            slope = 0.0 if p1[0] == p0[0] else (a - p1[0]) / (p1[0] - p0[0])
+            u_pred, tau_pred = p1[1] + slope * (p1[1] - p0[1]), p1[2] + slope * (p1[2] - p0[2])
+            new = solve(a, u_pred, tau_pred)
+            u = p1[1] if new is None else new[1]  # on the family: near the prediction, MAC with the last shape
+            mac = (u @ p1[1]) ** 2 / ((u @ u) * (p1[1] @ p1[1]))
+            if (new is None or np.abs(u - u_pred).max() > SHAPE_JUMP or abs(new[2] - tau_pred) > TAU_JUMP
+                    or mac < MAC_MIN):
+                step /= 2
+                if step < 1e-6:
+                    raise RuntimeError(f"backbone of mode {mode} cannot be continued beyond amplitude "
+                                       f"{p1[0]:.6g} rad (asked for {target:.6g} rad)")
+                continue
+            for kind in (1, -1):
+                if np.sign(_crossing(p1[3], kind)) != np.sign(_crossing(new[3], kind)):
+                    locate(p1, new, kind)
+            points.append(new)
+            d1, d2 = (np.abs(np.abs(p[3].real) + 1j * p[3].imag - 1).min(initial=9) for p in (p1, new))  # to +-1
+            step = min(MAX_STEP, 2 * (a - p1[0]), max(MIN_STEP, 0.25 * d2 * (a - p1[0]) / max(d1 - d2, 1e-300)))
+        result[float(target)] = points[-1]
+    rows = [result[float(a)] if a > 0 else points[0] for a in amps]
+    lam = np.array([r[3] for r in rows])
+    return Backbone(amps, np.array([omega / r[2] for r in rows]),
+                    np.array([_place_cart(chain, a * r[1]) for a, r in zip(amps, rows, strict=True)]), lam,
+                    np.abs(lam).max(axis=1, initial=0.0) <= 1 + STABILITY_TOL, tuple(crossings))
+
+
+def floquet_multipliers(
+    chain: Chain, q0: ArrayLike, frequency: float, *, rtol: float = 1e-11, atol: float = 1e-13
+) -> NDArray[np.complex128]:
+    """Nontrivial Floquet multipliers of the periodic motion released from rest at ``q0`` (no symmetry used).
+
+    Parameters
+    ----------
+    chain : Chain
+    q0 : array_like, shape (ndof,)
+        Turning-point configuration (the cart position does not matter).
+    frequency : float
+        Angular frequency of the motion, rad/s (> 0).
+    rtol, atol : float
+        As for :func:`backbone`.
+
+    Returns
+    -------
+    ndarray, shape (2 (n - 1),)
+        Largest modulus first; a ``ValueError`` if the motion misses ``q0`` at ``2 pi / frequency`` by 1e-6.
+    """
+    chain = _check_chain(chain)
+    q, frequency = _vector("q0", q0, chain.ndof), positive("frequency", frequency)
+    orbits = _Orbits(chain, frequency, positive("rtol", rtol), positive("atol", atol))
+    y0 = orbits.start("brake", np.r_[q[orbits.cart :], 0.0])[0]
+    y, mono, _ = orbits.flow(y0, 2.0 * np.pi / frequency)
+    if (miss := np.abs(y - y0)[orbits.cart :].max()) > 1e-6:
+        raise ValueError(f"q0 and frequency must give a periodic motion, got q0 = {q0!r}, frequency = "
+                         f"{frequency!r}: the state is off by {miss:.3g} after a period")
+    return orbits.multipliers(y0, mono)
+
+
+def branching_family(
+    chain: Chain, point: BranchPoint, *, max_amplitude: float = 1.0, step: float = 0.02, max_points: int = 200,
+    rtol: float = 1e-11, atol: float = 1e-13,
+) -> Branch:
+    """The family of periodic motions that branches off a backbone where a multiplier pair passes +1.
+
+    Its motions are reversible but lack the symmetry ``q(t + T/2) = -q(t)`` (:data:`FAMILIES`).  It is
+    followed by pseudo-arclength continuation of the half-period shooting problem, from the null
+    direction of its Jacobian orthogonal to the backbone, until it meets a symmetric motion again,
+    passes ``max_amplitude`` or has ``max_points`` points.  (The mirror-image half of the family is
+    ``-q(t + T/2)``.)
+
+    Parameters
+    ----------
+    chain : Chain
+    point : BranchPoint
+        From ``backbone(chain, ...).branch_points``, with ``kind = 1``.
+    max_amplitude : float
+        Stop past this largest link angle, rad (> 0).
+    step : float
+        Largest arclength step (> 0), in rad of the angles (or of angle rates / omega).
+    max_points : int
+        Most points computed (>= 2).
+    rtol, atol : float
+        As for :func:`backbone`.
+
+    Returns
+    -------
+    Branch
+        Starting at the branch point; a ``RuntimeError`` if it cannot be followed.
+    """
+    chain = _check_chain(chain)
+    if not isinstance(point, BranchPoint) or np.shape(point.q0) != (chain.ndof,):
+        raise ValueError(f"point must be a BranchPoint of this chain (from backbone().branch_points), got {point!r}")
+    if point.kind != 1 or point.family not in FAMILIES[:2]:
+        raise ValueError(f"point must be a crossing of +1 (kind = 1), got kind = {point.kind!r}")
+    ds = largest = positive("step", step)
+    top, most = positive("max_amplitude", max_amplitude), integer("max_points", max_points, low=2)
+    cart, nd, family = int(chain.pivot == "cart"), chain.ndof, point.family
+    omega = linear_modes(chain).frequencies[_mode_index(chain, point.mode)]
+    orbits = _Orbits(chain, omega, positive("rtol", rtol), positive("atol", atol))
+    (angles, pin), ends = (point.q0[cart:], int(np.argmax(np.abs(point.q0[cart:])))), []  # ends: the backbone
+    for a in point.amplitude * (1 + np.array([-1e-5, 1e-5])):
+        u, tau, quarter, _ = orbits.symmetric(a, pin, angles / point.amplitude, omega / point.frequency)  # either side
+        ends.append(np.r_[a * u, tau] if family == "brake" else np.r_[quarter[nd + cart :] / omega, tau])
+    x = 0.5 * (ends[0] + ends[1])
+    kernel = np.linalg.svd(orbits.half(family, x)[1])[2][-2:]  # null space (2-dimensional at the branch point)
+    along = kernel @ (ends[1] - ends[0])
+    t, rows = kernel.T @ np.array([-along[1], along[0]]), []
+    t /= np.linalg.norm(t)
+
+    def record(x: NDArray, y0: NDArray, y: NDArray, phi: NDArray, sol: object) -> None:
+        q = sol(np.linspace(0.0, sol.t_max, 257))[cart:nd]  # type: ignore[attr-defined]
+        even = 0.5 * (q + (q[:, ::-1] if family == "brake" else -q[:, ::-1]))  # (q(t) + q(t + T/2)) / 2
+        rev = orbits.reverse[family][:, None]  # reversible about t = 0: M = R Phi^-1 R Phi
+        rows.append((np.abs(q).max(), omega / x[-1], y0, orbits.multipliers(y0, rev * np.linalg.solve(phi, rev * phi)),
+                     np.abs(even).max()))
+
+    record(x, *orbits.half(family, x, dense=True)[2:])
+    while len(rows) < most:
+        x_pred, z, found = x + ds * t, x + ds * t, None
+        for _ in range(10):
+            r, jac, *rest = orbits.half(family, z, dense=True)
+            if np.abs(r).max() < RESIDUAL_TOL:
+                found = z
+                break
+            z = z + np.linalg.solve(np.vstack((jac, t)), -np.r_[r, t @ (z - x_pred)])
+        if found is None or np.abs(found - x_pred).max() > 0.5 * ds:
+            ds /= 2
+            if ds < 1e-6:
+                raise RuntimeError(f"the branching family cannot be continued beyond {rows[-1][0]:.6g} rad")
+            continue
+        t, x = np.linalg.solve(np.vstack((jac, t)), np.eye(chain.n + 1)[-1]), found
+        t /= np.linalg.norm(t)
+        record(x, *rest)
+        if rows[-1][0] > top or (len(rows) > 2 and rows[-1][4] < 1e-3 * max(r[4] for r in rows)):
+            break  # far enough, or a symmetric motion again
+        ds = min(2 * ds, largest)
+    amp, freq, y0, lam, gap = (np.array(v) for v in zip(*rows, strict=True))
+    return Branch(amp, freq, y0, lam, np.abs(lam).max(axis=1, initial=0.0) <= 1 + STABILITY_TOL, gap)

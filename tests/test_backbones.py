@@ -1,0 +1,229 @@
+"""Backbone stability: Floquet multipliers, the 2:1 internal resonance of the cart double pendulum, branching.
+
+The reference numbers (cart double pendulum, unit masses and lengths, cart 1 kg, g = 9.81; amplitude =
+largest link angle): the mode-1 backbone is unstable between 32.550 and 34.263 degrees, multipliers
+1.01469 and 0.98552 at 33 degrees.
+"""
+
+import numpy as np
+import pytest
+import scipy.integrate
+
+import pendpaper as pp
+from pendpaper import backbones as bb
+from pendpaper import simulate as sm
+
+CART2 = pp.Chain.uniform(2, "cart")
+EDGES_DEG = (32.5502, 34.2631)
+
+
+@pytest.fixture(scope="module")
+def mode1():
+    """The mode-1 backbone of the cart double pendulum through the unstable band."""
+    return bb.backbone(CART2, 1, np.radians([10.0, 30.0, 33.0, 34.28, 36.0]))
+
+
+def orbit(chain, y0, t_end, rtol=1e-12):
+    """Independent integration: scipy's DOP853 on simulate.equations_of_motion."""
+    sol = scipy.integrate.solve_ivp(sm.equations_of_motion(chain), (0.0, t_end), y0, method="DOP853", rtol=rtol,
+                                    atol=1e-14)
+    return sol.y[:, -1]
+
+
+def finite_difference_multipliers(chain, q0, frequency, h=1e-6):
+    """Monodromy matrix by central differences of whole-period integrations; the 2 (n - 1) eigenvalues farthest
+    from 1 (every other one is trivial)."""
+    y0 = np.r_[q0, np.zeros(chain.ndof)]
+    period = 2 * np.pi / frequency
+    mono = np.column_stack([(orbit(chain, y0 + h * e, period) - orbit(chain, y0 - h * e, period)) / (2 * h)
+                            for e in np.eye(y0.size)])
+    lam = np.linalg.eigvals(mono)
+    return lam[np.argsort(-np.abs(lam - 1))][: 2 * (chain.n - 1)]
+
+
+def half_period_defect(chain, q0, frequency):
+    """max |q(T/2) + q(0)| over the angles: zero on the symmetric backbone."""
+    y = orbit(chain, np.r_[q0, np.zeros(chain.ndof)], np.pi / frequency, rtol=1e-11)
+    cart = int(chain.pivot == "cart")
+    return np.abs(y[cart : chain.ndof] + q0[cart:]).max()
+
+
+# ---------------------------------------------------------------- the variational equations
+@pytest.mark.parametrize("chain", [CART2, pp.Chain.tilt([1.0, 2.0, 0.5], [1.0, 0.7, 1.3], [0.5, 2.0, 1.0]),
+                                   pp.Chain.cart([2.0, 1.0, 0.5], [0.5, 1.0, 1.5], cart_mass=0.7)])
+def test_analytic_jacobian_matches_finite_differences_of_the_equations_of_motion(chain):
+    rhs = sm.equations_of_motion(chain)
+    orbits = bb._Orbits(chain, 1.0, 1e-11, 1e-13)
+    for seed in range(3):
+        y = np.random.default_rng(seed).normal(scale=1.0, size=2 * chain.ndof)
+        ydot, jac = orbits.jacobian(y)
+        fd = np.column_stack([(rhs(0, y + 1e-6 * e) - rhs(0, y - 1e-6 * e)) / 2e-6 for e in np.eye(y.size)])
+        np.testing.assert_allclose(ydot, rhs(0, y), rtol=1e-13, atol=1e-13)
+        np.testing.assert_allclose(jac, fd, atol=1e-7 * np.abs(fd).max())
+
+
+# ---------------------------------------------------------------- the reviewer's numbers
+def test_unstable_band_of_the_cart_double_pendulum(mode1):
+    crossings = [(p.kind, p.family) for p in mode1.branch_points]
+    assert crossings == [(1, "odd"), (1, "brake")]  # only these two between 0 and 36 degrees
+    edges = [np.degrees(p.amplitude) for p in mode1.branch_points]
+    np.testing.assert_allclose(edges, EDGES_DEG, atol=2e-4)
+    assert list(mode1.stable) == [True, True, False, True, True]
+    at33 = mode1.multipliers[2]
+    np.testing.assert_allclose(at33.imag, 0.0, atol=1e-12)  # a real pair: exponential growth ...
+    np.testing.assert_allclose(at33.real, [1.014692, 0.985520], atol=2e-6)
+    assert at33.real.prod() == pytest.approx(1.0, abs=1e-9)  # ... reciprocal, as a Hamiltonian system's must be
+    np.testing.assert_allclose(np.abs(mode1.multipliers[[0, 1, 3, 4]]), 1.0, atol=1e-9)  # elsewhere on the circle
+
+
+def test_multipliers_at_the_band_edges_are_at_plus_one(mode1):
+    for p in mode1.branch_points:
+        q0 = p.q0
+        lam = bb.floquet_multipliers(CART2, q0, p.frequency)
+        np.testing.assert_allclose(lam, 1.0, atol=1e-4)  # a double multiplier: computed to sqrt(error)
+
+
+def test_small_amplitude_multipliers_are_the_linear_frequency_ratio():
+    """Near rest the perturbation is the other linear mode: multipliers exp(+-2 pi i omega_2 / omega_1)."""
+    w = pp.natural_frequencies(CART2)[1:]
+    b = bb.backbone(CART2, 1, [0.0, 1e-3])
+    want = np.exp(2j * np.pi * w[1] / w[0] * np.array([1, -1]))
+    np.testing.assert_allclose(np.sort_complex(b.multipliers[0]), np.sort_complex(want), atol=1e-12)
+    np.testing.assert_allclose(np.sort_complex(b.multipliers[1]), np.sort_complex(want), atol=1e-5)
+
+
+# ---------------------------------------------------------------- an independent computation
+@pytest.mark.parametrize("index", [1, 2])  # 30 degrees (stable) and 33 degrees (unstable)
+def test_multipliers_agree_with_a_finite_difference_monodromy(mode1, index):
+    fd = finite_difference_multipliers(CART2, mode1.q0[index], mode1.frequency[index])
+    got = mode1.multipliers[index]
+    np.testing.assert_allclose(np.sort_complex(got), np.sort_complex(fd), atol=1e-6)
+    # the whole-period variational integration (no symmetry used) agrees too
+    full = bb.floquet_multipliers(CART2, mode1.q0[index], mode1.frequency[index])
+    np.testing.assert_allclose(np.sort_complex(full), np.sort_complex(got), atol=1e-8)
+
+
+def test_unstable_orbit_grows_at_the_rate_of_its_multiplier(mode1):
+    """At 33 degrees a perturbation along the unstable eigenvector grows by 1.0147 per period."""
+    q0, w = mode1.q0[2], mode1.frequency[2]
+    y0, period, h = np.r_[q0, np.zeros(3)], 2 * np.pi / w, 1e-7
+    mono = np.column_stack([(orbit(CART2, y0 + h * e, period) - orbit(CART2, y0 - h * e, period)) / (2 * h)
+                            for e in np.eye(6)])
+    lam, vec = np.linalg.eig(mono)
+    k = int(np.argmax(np.abs(lam)))
+    v = vec[:, k].real / np.linalg.norm(vec[:, k].real)
+    y = y0 + 1e-6 * v
+    for _ in range(3):
+        y = orbit(CART2, y, period)
+    growth = np.linalg.norm(y - y0) / 1e-6
+    assert growth == pytest.approx(mode1.multipliers[2][0].real ** 3, rel=2e-3)
+
+
+# ---------------------------------------------------------------- branch jumping
+def test_naive_continuation_jumps_but_the_robust_one_stays_on_the_backbone(mode1):
+    amp = np.radians(34.28)  # just past the band's upper edge, where the brake family has branched off
+    naive = sm.backbone(CART2, 1, [amp])
+    assert half_period_defect(CART2, naive.q0[0], naive.frequency[0]) > 5e-4  # not the symmetric mode
+    assert half_period_defect(CART2, mode1.q0[3], mode1.frequency[3]) < 1e-8
+    assert abs(naive.q0[0, 1] - mode1.q0[3, 1]) > np.radians(0.005)
+    assert mode1.stable[3]
+    lam = bb.floquet_multipliers(CART2, naive.q0[0], naive.frequency[0])
+    assert np.abs(lam).max() > 1 + 1e-4  # the naive point is an unstable motion of another family
+
+
+def test_robust_backbone_agrees_with_the_naive_one_away_from_the_band(mode1):
+    naive = sm.backbone(CART2, 1, np.radians([10.0, 30.0, 36.0]))
+    np.testing.assert_allclose(mode1.frequency[[0, 1, 4]], naive.frequency, rtol=1e-10)
+    np.testing.assert_allclose(mode1.q0[[0, 1, 4]], naive.q0, atol=1e-9)
+
+
+def test_continuation_does_not_step_over_a_narrow_band():
+    """Asked only for 60 degrees, the continuation still finds (and locates) both edges."""
+    b = bb.backbone(CART2, 1, [np.radians(40.0)])
+    np.testing.assert_allclose([np.degrees(p.amplitude) for p in b.branch_points], EDGES_DEG, atol=2e-4)
+    assert b.stable[0]
+
+
+# ---------------------------------------------------------------- the branching families
+@pytest.mark.parametrize(("which", "stable"), [(0, True), (1, False)])
+def test_branching_families_are_periodic_asymmetric_motions(mode1, which, stable):
+    point = mode1.branch_points[which]
+    fam = bb.branching_family(CART2, point, step=0.02, max_points=3)
+    assert fam.amplitude[0] == pytest.approx(point.amplitude, abs=1e-6)
+    assert fam.asymmetry[0] < 1e-6 < 1e-3 < fam.asymmetry[-1]  # leaves the symmetric motion
+    assert np.all(np.diff(fam.amplitude) > 0)  # both families exist above their branch point
+    assert fam.stable[-1] == stable  # the odd family is stable, the brake family unstable
+    # independently: integrated over a whole period, the last motion returns to its start ...
+    y0, period = fam.y0[-1], 2 * np.pi / fam.frequency[-1]
+    np.testing.assert_allclose(orbit(CART2, y0, period)[1:], y0[1:], atol=1e-8)
+    # ... but half a period later it is not the mirror image (the backbone's symmetry is broken)
+    half = orbit(CART2, y0, period / 2)
+    assert np.abs(half[1:] + y0[1:]).max() > 1e-3
+
+
+def test_naive_jump_lands_on_the_brake_family(mode1):
+    fam = bb.branching_family(CART2, mode1.branch_points[1], step=0.003, max_points=5)
+    naive = sm.backbone(CART2, 1, [np.radians(34.28)])
+    # the family is smooth in its asymmetry s (theta_2 grows like s^2 from the branch point): find the s of
+    # the naive point's theta_2, then compare theta_1 and the frequency there
+    fit = {k: np.polynomial.Polynomial.fit(fam.asymmetry, v, 4) for k, v in
+           (("theta1", fam.y0[:, 1]), ("theta2", fam.y0[:, 2]), ("frequency", fam.frequency))}
+    roots = (fit["theta2"] - naive.q0[0, 2]).roots()
+    s = [r.real for r in roots if abs(r.imag) < 1e-12 and 0 < r.real < fam.asymmetry.max()]
+    assert len(s) == 1
+    assert fit["theta1"](s[0]) == pytest.approx(naive.q0[0, 1], abs=1e-8)
+    assert fit["frequency"](s[0]) == pytest.approx(naive.frequency[0], rel=1e-9)
+
+
+# ---------------------------------------------------------------- the other backbones of the chapter
+def test_single_pendulum_has_no_nontrivial_multipliers():
+    b = bb.backbone(pp.Chain.fixed([1.0], [1.0]), 1, np.radians([30.0, 60.0]))
+    assert b.multipliers.shape == (2, 0)
+    assert b.stable.all() and b.branch_points == ()
+    np.testing.assert_allclose(b.frequency / np.sqrt(9.81), sm.simple_pendulum_ratio(np.radians([30.0, 60.0])),
+                               rtol=1e-9)
+
+
+@pytest.mark.parametrize("mode", [1, 2])
+def test_fixed_pivot_double_pendulum_backbones_are_stable_to_60_degrees(mode):
+    b = bb.backbone(pp.Chain.uniform(2, "fixed"), mode, np.radians([30.0, 60.0]))
+    assert b.branch_points == ()
+    assert b.stable.all()
+    np.testing.assert_allclose(np.abs(b.multipliers), 1.0, atol=1e-9)
+
+
+def test_cart_double_pendulum_mode_2_loses_stability_at_42_degrees():
+    b = bb.backbone(CART2, 2, np.radians([40.0, 45.0, 60.0]))
+    assert [(p.kind, p.family) for p in b.branch_points] == [(1, "brake")]
+    assert np.degrees(b.branch_points[0].amplitude) == pytest.approx(42.358, abs=1e-3)
+    assert list(b.stable) == [True, False, False]
+    np.testing.assert_allclose(b.multipliers[1:, 0].real, [2.511, 11.18], rtol=1e-3)
+    np.testing.assert_allclose(b.multipliers[1:].prod(axis=1).real, 1.0, atol=1e-8)
+
+
+# ---------------------------------------------------------------- bad input
+@pytest.mark.parametrize(
+    ("call", "match"),
+    [
+        (lambda: bb.backbone(CART2, 0, [0.1]), r"mode must be an integer in 1\.\.2, got 0"),
+        (lambda: bb.backbone(CART2, 1, [0.1, 3.2]), r"amplitudes must be angles in \[0, pi\) rad, got \[0\.1, 3\.2\]"),
+        (lambda: bb.backbone(CART2, 1, [0.1], link=3), r"link must be an integer in 1\.\.2, got 3"),
+        (lambda: bb.backbone(CART2, 1, [0.1], rtol=0.0), r"rtol must be > 0, got 0\.0"),
+        (lambda: bb.backbone("chain", 1, [0.1]), r"chain must be a pendpaper\.Chain, got 'chain'"),
+        (lambda: bb.floquet_multipliers(CART2, [0.1, 0.2], 3.0), r"q0 must be 3 finite real numbers .*\[0\.1, 0\.2\]"),
+        (lambda: bb.floquet_multipliers(CART2, [0.0, 0.1, 0.1], -3.0), r"frequency must be > 0, got -3\.0"),
+        (lambda: bb.floquet_multipliers(CART2, [0.0, 0.1, 0.1], 3.0), r"q0 and frequency must give a periodic"),
+        (lambda: bb.branching_family(CART2, "point"), r"point must be a BranchPoint .* got 'point'"),
+        (lambda: bb.branching_family(CART2, bb.BranchPoint(1, 0.6, 3.3, np.zeros(3), -1, "period-doubling")),
+         r"point must be a crossing of \+1 \(kind = 1\), got kind = -1"),
+        (lambda: bb.branching_family(CART2, bb.BranchPoint(1, 0.6, 3.3, np.zeros(3), 1, "odd"), step=-1),
+         r"step must be > 0, got -1"),
+        (lambda: bb.branching_family(CART2, bb.BranchPoint(1, 0.6, 3.3, np.zeros(3), 1, "odd"), max_amplitude=0),
+         r"max_amplitude must be > 0, got 0"),
+        (lambda: bb.branching_family(CART2, bb.BranchPoint(1, 0.6, 3.3, np.zeros(3), 1, "odd"), max_points=1),
+         r"max_points must be an integer >= 2, got 1"),
+    ],
+)
+def test_bad_input_raises_naming_parameter_and_value(call, match):
+    with pytest.raises(ValueError, match=match):
+        call()
