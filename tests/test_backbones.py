@@ -5,13 +5,17 @@ largest link angle): the mode-1 backbone is unstable between 32.550 and 34.263 d
 1.01469 and 0.98552 at 33 degrees.
 """
 
+from types import SimpleNamespace
+
 import numpy as np
 import pytest
 import scipy.integrate
+import scipy.optimize
 
 import pendpaper as pp
-from pendpaper import backbones as bb
-from pendpaper import simulate as sm
+from pendpaper import nonlinear as bb
+from pendpaper import nonlinear as sm
+from pendpaper.nonlinear._floquet import _Orbits
 
 CART2 = pp.Chain.uniform(2, "cart")
 EDGES_DEG = (32.5502, 34.2631)
@@ -53,7 +57,7 @@ def half_period_defect(chain, q0, frequency):
                                    pp.Chain.cart([2.0, 1.0, 0.5], [0.5, 1.0, 1.5], cart_mass=0.7)])
 def test_analytic_jacobian_matches_finite_differences_of_the_equations_of_motion(chain):
     rhs = sm.equations_of_motion(chain)
-    orbits = bb._Orbits(chain, 1.0, 1e-11, 1e-13)
+    orbits = _Orbits(chain, 1.0, 1e-11, 1e-13)
     for seed in range(3):
         y = np.random.default_rng(seed).normal(scale=1.0, size=2 * chain.ndof)
         ydot, jac = orbits.jacobian(y)
@@ -120,9 +124,37 @@ def test_unstable_orbit_grows_at_the_rate_of_its_multiplier(mode1):
 
 
 # ---------------------------------------------------------------- branch jumping
+def naive_backbone_point(chain, amplitude):
+    """The continuation this module replaced: from rest at the linear mode scaled to ``amplitude`` (largest
+    angle pinned), shoot for a half period at which every velocity vanishes; no symmetry imposed."""
+    lin = pp.modes(chain)
+    omega, phi = lin.frequencies[1], lin.shapes[1:, 1]
+    phi = phi / np.abs(phi).max()
+    pin, free, nd = int(np.argmax(np.abs(phi))), np.delete(np.arange(chain.n), int(np.argmax(np.abs(phi)))), chain.ndof
+    rhs = sm.equations_of_motion(chain)
+
+    def angles(z):
+        out = np.empty(chain.n)
+        out[pin], out[free] = np.sign(phi[pin]) * amplitude, amplitude * z[:-1]
+        return out
+
+    def residual(z):
+        y0 = np.zeros(2 * nd)
+        y0[1:nd] = angles(z)
+        end = scipy.integrate.solve_ivp(rhs, (0.0, z[-1] * np.pi / omega), y0, method="DOP853", rtol=1e-11,
+                                        atol=1e-13).y[:, -1]
+        return end[nd + 1 :] / (amplitude * omega)
+
+    found = scipy.optimize.root(residual, np.append(phi[free], 1.0), method="hybr", options={"xtol": 1e-10})
+    assert np.abs(found.fun).max() < 1e-8
+    q0 = np.zeros(nd)
+    q0[1:] = angles(found.x)
+    return SimpleNamespace(q0=q0[None], frequency=np.array([omega / found.x[-1]]))
+
+
 def test_naive_continuation_jumps_but_the_robust_one_stays_on_the_backbone(mode1):
     amp = np.radians(34.28)  # just past the band's upper edge, where the brake family has branched off
-    naive = sm.backbone(CART2, 1, [amp])
+    naive = naive_backbone_point(CART2, amp)
     assert half_period_defect(CART2, naive.q0[0], naive.frequency[0]) > 5e-4  # not the symmetric mode
     assert half_period_defect(CART2, mode1.q0[3], mode1.frequency[3]) < 1e-8
     assert abs(naive.q0[0, 1] - mode1.q0[3, 1]) > np.radians(0.005)
@@ -132,9 +164,10 @@ def test_naive_continuation_jumps_but_the_robust_one_stays_on_the_backbone(mode1
 
 
 def test_robust_backbone_agrees_with_the_naive_one_away_from_the_band(mode1):
-    naive = sm.backbone(CART2, 1, np.radians([10.0, 30.0, 36.0]))
-    np.testing.assert_allclose(mode1.frequency[[0, 1, 4]], naive.frequency, rtol=1e-10)
-    np.testing.assert_allclose(mode1.q0[[0, 1, 4]], naive.q0, atol=1e-9)
+    for i, deg in zip((0, 1, 4), (10.0, 30.0, 36.0), strict=True):
+        naive = naive_backbone_point(CART2, np.radians(deg))
+        assert mode1.frequency[i] == pytest.approx(naive.frequency[0], rel=1e-10)
+        np.testing.assert_allclose(mode1.q0[i, 1:], naive.q0[0, 1:], atol=1e-9)
 
 
 def test_continuation_does_not_step_over_a_narrow_band():
@@ -163,7 +196,7 @@ def test_branching_families_are_periodic_asymmetric_motions(mode1, which, stable
 
 def test_naive_jump_lands_on_the_brake_family(mode1):
     fam = bb.branching_family(CART2, mode1.branch_points[1], step=0.003, max_points=5)
-    naive = sm.backbone(CART2, 1, [np.radians(34.28)])
+    naive = naive_backbone_point(CART2, np.radians(34.28))
     # the family is smooth in its asymmetry s (theta_2 grows like s^2 from the branch point): find the s of
     # the naive point's theta_2, then compare theta_1 and the frequency there
     fit = {k: np.polynomial.Polynomial.fit(fam.asymmetry, v, 4) for k, v in
@@ -210,7 +243,7 @@ def test_cart_double_pendulum_mode_2_loses_stability_at_42_degrees():
         (lambda: bb.backbone(CART2, 1, [0.1], link=3), r"link must be an integer in 1\.\.2, got 3"),
         (lambda: bb.backbone(CART2, 1, [0.1], rtol=0.0), r"rtol must be > 0, got 0\.0"),
         (lambda: bb.backbone("chain", 1, [0.1]), r"chain must be a pendpaper\.Chain, got 'chain'"),
-        (lambda: bb.floquet_multipliers(CART2, [0.1, 0.2], 3.0), r"q0 must be 3 finite real numbers .*\[0\.1, 0\.2\]"),
+        (lambda: bb.floquet_multipliers(CART2, [0.1, 0.2], 3.0), r"q0 must hold 3 numbers .*\[0\.1, 0\.2\]"),
         (lambda: bb.floquet_multipliers(CART2, [0.0, 0.1, 0.1], -3.0), r"frequency must be > 0, got -3\.0"),
         (lambda: bb.floquet_multipliers(CART2, [0.0, 0.1, 0.1], 3.0), r"q0 and frequency must give a periodic"),
         (lambda: bb.branching_family(CART2, "point"), r"point must be a BranchPoint .* got 'point'"),

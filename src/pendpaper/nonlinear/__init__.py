@@ -30,11 +30,14 @@ At ``q = 0`` the matrix ``M(q)`` and the Hessian of ``V`` are the paper's linear
 
 The modules behind it: ``_model`` (the equations of motion and energies),
 ``_integration`` (:func:`simulate`, :func:`excite_modes`), ``_spectra``
-(:func:`spectrum`, :func:`peak_frequencies`) and ``_backbones`` (:func:`backbone`).
+(:func:`spectrum`, :func:`peak_frequencies`), ``_backbones`` (:func:`backbone`: frequency and stability
+against amplitude) and ``_floquet`` (:func:`floquet_multipliers`, the branch points where a multiplier pair
+passes +1, :func:`branching_family`).
 """
 
 from .._namespace import publish
-from ._backbones import MAX_STEP, Backbone, backbone, simple_pendulum_ratio
+from ._backbones import Backbone, backbone, simple_pendulum_ratio
+from ._floquet import FAMILIES, MAX_STEP, STABILITY_TOL, Branch, BranchPoint, branching_family, floquet_multipliers
 from ._integration import INTEGRATORS, Trajectory, excite_modes, simulate
 from ._model import (
     Alpha,
@@ -49,19 +52,25 @@ from ._spectra import BOTTOM_X, KAISER_BETA, MAIN_LOBE, Spectrum, peak_frequenci
 
 __all__ = [
     "BOTTOM_X",
+    "FAMILIES",
     "INTEGRATORS",
     "KAISER_BETA",
     "MAIN_LOBE",
     "MAX_STEP",
+    "STABILITY_TOL",
     "Alpha",
     "Backbone",
+    "Branch",
+    "BranchPoint",
     "Spectrum",
     "Trajectory",
     "backbone",
     "bob_positions",
+    "branching_family",
     "energy",
     "equations_of_motion",
     "excite_modes",
+    "floquet_multipliers",
     "mass_matrix_at",
     "peak_frequencies",
     "potential_energy",

@@ -1,12 +1,14 @@
-"""Backbone curves: the frequency of a nonlinear normal mode against its amplitude, by shooting."""
+"""Backbone curves: the frequency and the stability of a nonlinear normal mode against its amplitude.
+
+See :mod:`pendpaper.nonlinear._floquet` for the multipliers, the symmetry that keeps the
+continuation on its family, and the families that branch off.
+"""
 
 from __future__ import annotations
 
-from dataclasses import dataclass
 from typing import NamedTuple
 
 import numpy as np
-import scipy.integrate
 import scipy.optimize
 import scipy.special
 from numpy.typing import ArrayLike, NDArray
@@ -15,8 +17,19 @@ from .._validation import angles, integer, positive
 from .._validation import chain as check_chain
 from ..modal import modes as linear_modes
 from ..model import Chain
+from ._floquet import (
+    MAC_MIN,
+    MAX_STEP,
+    MIN_STEP,
+    SHAPE_JUMP,
+    STABILITY_TOL,
+    TAU_JUMP,
+    BranchPoint,
+    _crossing,
+    _Orbits,
+    _place_cart,
+)
 from ._integration import _mode_index
-from ._model import bob_positions, equations_of_motion
 
 
 def simple_pendulum_ratio(amplitude: ArrayLike) -> NDArray[np.float64]:
@@ -30,75 +43,30 @@ def simple_pendulum_ratio(amplitude: ArrayLike) -> NDArray[np.float64]:
 
 
 class Backbone(NamedTuple):
-    """Frequency of a nonlinear normal mode against amplitude, from :func:`backbone`."""
+    """Frequency and stability of a nonlinear normal mode against amplitude, from :func:`backbone`."""
 
     amplitude: NDArray[np.float64]
     """Amplitude in rad: the largest link angle, or the chosen link's angle."""
     frequency: NDArray[np.float64]
-    """Angular frequency of the periodic motion, rad/s."""
     q0: NDArray[np.float64]
-    """Shape (len(amplitude), ndof): the turning-point configuration of each periodic motion.
-
-    For the cart pivot the cart is placed so that the centre of mass is at ``x = 0``;
-    half a period later the configuration is then exactly ``-q0``."""
-
-
-MAX_STEP = 0.1
-"""Largest amplitude step (rad) of the backbone continuation."""
-
-
-@dataclass(frozen=True)
-class _Shooting:
-    """Periodic motions from rest: the angles at the turning point and the half period ``tau pi / omega``."""
-
-    chain: Chain
-    omega: float
-    rtol: float
-    atol: float
-
-    def orbit(self, a: float, pin: int, guess: NDArray[np.float64], tau: float) -> tuple[NDArray, float] | None:
-        """Solve for the periodic motion with ``|angle[pin]| = a`` near ``guess``; ``None`` if not found."""
-        chain, cart = self.chain, int(self.chain.pivot == "cart")
-        rhs, nd = equations_of_motion(chain), chain.ndof
-        free, sign = np.delete(np.arange(chain.n), pin), np.sign(guess[pin])
-
-        def angles(z: NDArray[np.float64]) -> NDArray[np.float64]:
-            out = np.empty(chain.n)
-            out[pin], out[free] = sign * a, a * z[:-1]
-            return out
-
-        def residual(z: NDArray[np.float64]) -> NDArray[np.float64]:
-            y0 = np.zeros(2 * nd)
-            y0[cart:nd] = angles(z)
-            sol = scipy.integrate.solve_ivp(rhs, (0.0, z[-1] * np.pi / self.omega), y0, method="DOP853",
-                                            rtol=self.rtol, atol=self.atol)
-            return sol.y[nd + cart :, -1] / (a * self.omega)
-
-        sol = scipy.optimize.root(residual, np.append(guess[free] / a, tau), method="hybr", options={"xtol": 1e-10})
-        if np.abs(sol.fun).max() > 1e-8 or sol.x[-1] <= 0:
-            return None
-        return angles(sol.x), float(sol.x[-1])
+    """Shape (points, ndof): turning points (centre of mass at ``x = 0``); at ``T/2`` exactly ``-q0``."""
+    multipliers: NDArray[np.complex128]
+    """Shape (points, 2 (n - 1)): the nontrivial Floquet multipliers, largest modulus first."""
+    stable: NDArray[np.bool_]
+    branch_points: tuple[BranchPoint, ...]
+    """The multiplier crossings of +1 and -1 between 0 and the largest requested amplitude."""
 
 
 def backbone(
-    chain: Chain,
-    mode: int,
-    amplitudes: ArrayLike,
-    *,
-    link: int | None = None,
-    rtol: float = 1e-11,
+    chain: Chain, mode: int, amplitudes: ArrayLike, *, link: int | None = None, rtol: float = 1e-11,
     atol: float = 1e-13,
 ) -> Backbone:
-    """Backbone curve: the frequency of mode ``mode`` against its amplitude.
+    """Backbone curve of mode ``mode``: frequency, Floquet multipliers and stability against amplitude.
 
-    For each amplitude ``A`` the periodic motion (nonlinear normal mode) that
-    continues the linear mode is found by shooting: released from rest in a
-    configuration of amplitude ``A`` (first guess: the linear mode shape scaled
-    to ``A``), the angles and the half period ``T/2`` are adjusted until every
-    velocity vanishes again at ``T/2``.  By time reversibility the motion is
-    then periodic with period ``T``; the frequency is ``2 pi / T``.  The branch
-    is followed from ``A = 0`` in steps of at most :data:`MAX_STEP` rad, each
-    predicted from the previous two.
+    Supersedes :func:`pendpaper.simulate.backbone` (same signature and first three fields).  The family
+    is followed from ``A = 0`` at zero tilt (module text) in steps of at most :data:`MAX_STEP` rad, at most
+    a quarter of the way to where a multiplier would reach +1 or -1; each crossing is located to about
+    1e-10 rad and its branching family classified.
 
     Parameters
     ----------
@@ -106,77 +74,84 @@ def backbone(
     mode : int
         Mode number, 1 ... n (the non-zero modes, ascending).
     amplitudes : array_like
-        Amplitudes in rad, each in [0, pi); 0 gives the linear frequency.
+        Amplitudes in rad, each in [0, pi), any order; 0 gives the linear mode.
     link : int, optional
-        Link whose angle at the turning point is the amplitude (1-based).  Default:
-        the largest link angle (a link's own amplitude can reach a maximum along
-        the branch, where the largest angle keeps growing).
+        Link whose angle at the turning point is the amplitude (1-based); default the largest.
     rtol, atol : float
-        Integrator tolerances.
+        Integrator tolerances (> 0).
 
     Returns
     -------
     Backbone
-        In the order of ``amplitudes``.
-
-    Raises
-    ------
-    RuntimeError
-        If the continuation cannot follow the branch (it may end or fold back).
-
-    Examples
-    --------
-    >>> import numpy as np, pendpaper as pp
-    >>> from pendpaper.nonlinear import backbone
-    >>> b = backbone(pp.Chain.fixed([1], [1]), 1, [np.pi / 2])
-    >>> (b.frequency / np.sqrt(9.81)).round(4)   # 1 - A^2/16 + ... : the simple pendulum at 90 degrees
-    array([0.8472])
+        In the order of ``amplitudes``; a ``RuntimeError`` if the family ends or folds back in amplitude.
     """
     chain = check_chain("chain", chain)
-    column = _mode_index(chain, mode)
-    if link is not None:
-        link = integer("link", link, low=1, high=chain.n)
-    amps = np.atleast_1d(angles("amplitudes", amplitudes))
-    if amps.ndim != 1:
-        raise ValueError(f"amplitudes must be one-dimensional, got shape {amps.shape}: {amplitudes!r}")
-    lin = linear_modes(chain)
+    column, link = _mode_index(chain, mode), None if link is None else integer("link", link, low=1, high=chain.n)
+    amps = np.atleast_1d(np.asarray(amplitudes, dtype=float))
+    if amps.ndim != 1 or not (np.isfinite(amps).all() and (amps >= 0).all() and (amps < np.pi).all()):
+        raise ValueError(f"amplitudes must be angles in [0, pi) rad, got {amplitudes!r}")
+    rtol, atol, lin = positive("rtol", rtol), positive("atol", atol), linear_modes(chain)
     cart = int(chain.pivot == "cart")
     omega, phi = lin.frequencies[column], lin.shapes[cart:, column]
     if link is not None and abs(phi[link - 1]) < 1e-9 * np.abs(phi).max():
         raise ValueError(f"link {link} does not move in mode {mode}; measure the amplitude on another link")
-    shooting = _Shooting(chain, omega, positive("rtol", rtol), positive("atol", atol))
+    orbits = _Orbits(chain, omega, rtol, atol)
+    ratios = 2j * np.pi * np.delete(lin.frequencies[cart:], column - cart) / omega  # linear: exp(+-2 pi i w_j / w)
 
-    def measure(angles: NDArray[np.float64]) -> float:
-        return float(np.abs(angles).max() if link is None else abs(angles[link - 1]))
+    def solve(a: float, u: NDArray[np.float64], tau: float) -> tuple | None:
+        """The orbit of amplitude ``a`` near ``(u, tau)``: ``(a, u, tau, multipliers, y(T/4))``."""
+        found = orbits.symmetric(a, int(np.argmax(np.abs(u))) if link is None else link - 1, u, tau)
+        if found is not None and link is None and np.abs(found[0]).max() > 1 + 1e-9:  # another link outgrew it
+            found = orbits.symmetric(a, int(np.argmax(np.abs(found[0]))), found[0], found[1])
+        return None if found is None else (a, found[0], found[1], orbits.multipliers(
+            orbits.start("brake", np.r_[a * found[0], 0])[0], found[3] @ found[3]), found[2])
 
-    # branch points (amplitude, angles / amplitude, tau); the first is the linear mode
-    branch = [(0.0, phi / measure(phi), 1.0)]
-    freq, q0s = np.empty(amps.size), np.zeros((amps.size, chain.ndof))
-    step = MAX_STEP
-    for i in np.argsort(amps):
-        while branch[-1][0] < amps[i]:
-            a = min(amps[i], branch[-1][0] + step)
-            (a1, u1, t1), (a0, u0, t0) = branch[-1], branch[max(len(branch) - 2, 0)]
-            slope = 0.0 if a1 == a0 else (a - a1) / (a1 - a0)
-            u, tau = u1 + slope * (u1 - u0), t1 + slope * (t1 - t0)
-            pin = int(np.argmax(np.abs(u))) if link is None else link - 1
-            found = shooting.orbit(a, pin, a * u, tau)
-            if found is not None and abs(measure(found[0]) - a) > 1e-9 * a:  # another link outgrew the pinned one
-                pin = int(np.argmax(np.abs(found[0])))
-                found = shooting.orbit(a, pin, found[0] * a / measure(found[0]), found[1])
-            near = found is not None and max(np.abs(found[0] / a - u).max(), abs(found[1] - tau)) < 0.05
-            if not near:
+    points: list[tuple] = [(0.0, phi / np.abs(phi if link is None else phi[link - 1]).max(), 1.0,
+                            np.sort_complex(np.exp(np.r_[ratios, -ratios]))[::-1], None)]
+    crossings: list[BranchPoint] = []
+
+    def locate(p0: tuple, p1: tuple, kind: int) -> None:
+        def at(a: float) -> tuple:
+            s = (a - p0[0]) / (p1[0] - p0[0])
+            found = solve(a, (1 - s) * p0[1] + s * p1[1], (1 - s) * p0[2] + s * p1[2])
+            if found is None:
+                raise RuntimeError(f"backbone of mode {mode}: cannot locate the multiplier crossing near {a:.6g} rad")
+            return found
+
+        root = scipy.optimize.brentq(lambda a: _crossing(at(a)[3], kind), p0[0], p1[0], xtol=1e-10, rtol=1e-12)
+        (a, u, tau, _, quarter), family = at(root), "period-doubling"
+        if kind == 1:  # the reversible shooting problem that is singular there: that family branches off
+            starts = {"brake": np.r_[a * u, tau], "odd": np.r_[quarter[orbits.nd + cart :] / omega, tau]}
+            sv = {f: np.linalg.svd(orbits.half(f, x)[1], compute_uv=False) for f, x in starts.items()}
+            family = min(sv, key=lambda f: sv[f][-1] / sv[f][0])
+        crossings.append(BranchPoint(int(mode), a, omega / tau, _place_cart(chain, a * u), kind, family))
+
+    step, result = MAX_STEP, {}
+    for target in np.unique(amps[amps > 0]):
+        while points[-1][0] < target:
+            p1, p0 = points[-1], points[max(len(points) - 2, 0)]
+            a = min(target, p1[0] + step)
+            slope = 0.0 if p1[0] == p0[0] else (a - p1[0]) / (p1[0] - p0[0])
+            u_pred, tau_pred = p1[1] + slope * (p1[1] - p0[1]), p1[2] + slope * (p1[2] - p0[2])
+            new = solve(a, u_pred, tau_pred)
+            u = p1[1] if new is None else new[1]  # on the family: near the prediction, MAC with the last shape
+            mac = (u @ p1[1]) ** 2 / ((u @ u) * (p1[1] @ p1[1]))
+            if (new is None or np.abs(u - u_pred).max() > SHAPE_JUMP or abs(new[2] - tau_pred) > TAU_JUMP
+                    or mac < MAC_MIN):
                 step /= 2
-                if step < 1e-4:
+                if step < 1e-6:
                     raise RuntimeError(f"backbone of mode {mode} cannot be continued beyond amplitude "
-                                       f"{branch[-1][0]:.6g} rad (asked for {amps[i]:.6g} rad)")
+                                       f"{p1[0]:.6g} rad (asked for {target:.6g} rad)")
                 continue
-            branch.append((a, found[0] / a, found[1]))
-            step = min(MAX_STEP, 1.5 * step)
-        a, u, tau = branch[-1] if amps[i] > 0 else (0.0, branch[0][1], 1.0)
-        freq[i] = omega / tau
-        q0s[i, cart:] = a * u
-        if cart:
-            x = bob_positions(chain, q0s[i])[0][1:]
-            q0s[i, 0] = -chain.masses @ x / (chain.cart_mass + chain.total_mass)
-    return Backbone(amps, freq, q0s)
+            for kind in (1, -1):
+                if np.sign(_crossing(p1[3], kind)) != np.sign(_crossing(new[3], kind)):
+                    locate(p1, new, kind)
+            points.append(new)
+            d1, d2 = (np.abs(np.abs(p[3].real) + 1j * p[3].imag - 1).min(initial=9) for p in (p1, new))  # to +-1
+            step = min(MAX_STEP, 2 * (a - p1[0]), max(MIN_STEP, 0.25 * d2 * (a - p1[0]) / max(d1 - d2, 1e-300)))
+        result[float(target)] = points[-1]
+    rows = [result[float(a)] if a > 0 else points[0] for a in amps]
+    lam = np.array([r[3] for r in rows])
+    return Backbone(amps, np.array([omega / r[2] for r in rows]),
+                    np.array([_place_cart(chain, a * r[1]) for a, r in zip(amps, rows, strict=True)]), lam,
+                    np.abs(lam).max(axis=1, initial=0.0) <= 1 + STABILITY_TOL, tuple(crossings))
