@@ -31,8 +31,12 @@ def test_verdict_is_the_one_the_book_states(claim_id):
     assert r.verdict == claims.CLAIMS[claim_id].expected
     assert r.tested == sum(f.tested for f in r.families) > 0
     # the verdict rule
+    paper = [f for f in r.families if f.paper]
+    assert paper, "every claim is tested on some of the paper's own chains"
     if r.failed == 0:
         assert r.verdict == "holds" and r.counterexample is None
+    elif sum(f.failed for f in paper) == 0:
+        assert r.verdict == "holds for the paper's chains, not in general"
     elif 2 * r.failed >= r.tested:
         assert r.verdict == "does not hold"
     else:
@@ -185,5 +189,35 @@ def test_every_claim_that_fails_has_an_erratum_and_its_label_is_in_the_book():
     for e in entries.values():
         assert f"({e['label']})=" in starts, e["id"]
     for eid in failing:  # the counterexample's numbers are the ones the erratum quotes
-        w = claims.evaluate(eid.removeprefix("claim-")).counterexample
+        result = claims.evaluate(eid.removeprefix("claim-"))
+        w = result.counterexample
         assert f"{w.value_before:.5f}" in entries[eid]["evidence"], eid
+        # ... its parameters exactly, so that a reader typing them in gets the quoted frequencies
+        before = w.before
+        for value in [*before.masses, *before.lengths, *([before.cart_mass] if before.cart_mass else [])]:
+            if value != 1.0:
+                assert repr(float(value)).removesuffix(".0") in entries[eid]["evidence"], (eid, value)
+        # an erratum that only overreaches is a "scope" erratum, counted apart from the errors
+        scope = result.verdict == "holds for the paper's chains, not in general"
+        assert entries[eid]["kind"] == ("scope" if scope else "claim"), eid
+
+
+def test_a_counterexample_typed_in_from_its_description_gives_its_frequencies():
+    """The review's complaint: parameters printed to 3 digits did not reproduce the quoted frequencies."""
+    w = claims.evaluate("adding-below-lowers").counterexample
+    text = claims.describe_chain(w.before)
+    masses = [float(x) for x in text.split("m=[")[1].split("]")[0].split(", ")]
+    lengths = [float(x) for x in text.split("l=[")[1].split("]")[0].split(", ")]
+    cart = float(text.split("m0=")[1].split(" ")[0])
+    typed = pp.Chain.cart(masses, lengths, cart)
+    assert typed == w.before
+    assert f"{pp.natural_frequencies(typed)[w.mode_before]:.5f}" == f"{w.value_before:.5f}" == "7.43401"
+
+
+def test_verdicts_distinguish_the_papers_chains_from_others():
+    fam = claims.Family
+    assert claims.verdict([fam("paper", 10, 0, True), fam("random", 10, 9)]) == claims.VERDICTS[1]
+    assert claims.verdict([fam("paper", 10, 1, True), fam("random", 10, 9)]) == "does not hold"
+    assert claims.verdict([fam("paper", 10, 1, True), fam("random", 10, 1)]) == "holds only partly"
+    assert claims.verdict([fam("paper", 10, 0, True), fam("random", 10, 0)]) == "holds"
+    assert claims.verdict([fam("random", 10, 1)]) == "holds only partly"  # no paper family: no scope verdict

@@ -163,3 +163,19 @@ def test_a_parameter_record_needs_a_group_and_a_sweep():
         pub._record(raw)
     with pytest.raises(ValueError, match="'group' goes with"):
         pub._record({**raw, "sweep": {"parameter": "stiffness", "link": 1, "start": 1.0, "stop": 2.0}})
+
+
+def test_errata_write_their_math_between_dollars():
+    """The errata chapter renders math: LaTeX only inside $...$, with the $ balanced."""
+    for e in pendpaper.errata.collect():
+        for name in ("where", "paper", "correct", "evidence", "caveat"):
+            text = getattr(e, name)
+            assert text.count("$") % 2 == 0, (e.id, name)
+            outside = text.split("$")[::2]
+            assert not any("\\" in part for part in outside), (e.id, name, text)
+
+
+def test_the_equation_errata_read_in_the_extracted_text_say_so():
+    caveats = {e.id: e.caveat for e in pendpaper.errata.collect() if e.caveat}
+    assert set(caveats) == {"eq33-missing-plus", "eq52-repeated", "eq73-duplicate"}
+    assert all("extract" in text for text in caveats.values())

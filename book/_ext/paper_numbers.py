@@ -19,6 +19,24 @@ book order (figures from ``paper_numbers_last["figure"] + 1``, equations from
 ``paper_numbers_last["displaymath"] + 1``), so no number means two things.
 
 Needs ``numfig`` and ``math_numfig`` (Jupyter Book sets both).
+
+What of Sphinx it relies on, and why:
+
+* The tags are kept on the environment (``env.paper_equation_tags``, by document),
+  as Sphinx's own tutorial extension keeps its data: ``env-purge-doc`` drops a
+  re-read document's tags and ``env-merge-info`` brings a parallel reader's tags
+  into the main environment, so the extension is parallel-read safe.
+* ``env.toc_fignumbers`` is not public API, and it is the one private detail used.
+  Sphinx has no public way to choose a figure's or an equation's number: it numbers
+  every enumerable node in ``env-get-updated`` (``TocTreeCollector``, at the default
+  priority) into that mapping, and both the caption a builder writes and the text
+  of every ``{numref}``/``{eq}`` are read from it.  So the numbers are rewritten
+  there, in a later ``env-get-updated`` handler (priority 900), which changes all
+  of them consistently; rewriting captions and references in the doctrees instead
+  would have to redo what Sphinx does for each kind of reference.
+* A displayed equation is a ``math_block`` node whose ``label`` and first id are
+  set by Sphinx's ``math`` directive (and MyST's ``$$ ... $$ (label)``); the id is
+  the key of the equation in ``env.toc_fignumbers``.
 """
 
 from __future__ import annotations

@@ -63,7 +63,7 @@ def backbone(
 ) -> Backbone:
     """Backbone curve of mode ``mode``: frequency, Floquet multipliers and stability against amplitude.
 
-    Supersedes :func:`pendpaper.simulate.backbone` (same signature and first three fields).  The family
+    Supersedes ``pendpaper.simulate.backbone`` (same signature and first three fields).  The family
     is followed from ``A = 0`` at zero tilt (module text) in steps of at most :data:`MAX_STEP` rad, at most
     a quarter of the way to where a multiplier would reach +1 or -1; each crossing is located to about
     1e-10 rad and its branching family classified.

@@ -21,7 +21,8 @@ from importlib.resources import files
 from .._namespace import publish
 from .published import reproduce
 
-KINDS = ("number", "equation", "unit", "caption", "claim", "text")
+KINDS = ("number", "equation", "unit", "caption", "claim", "scope", "text")
+"""``"scope"``: a claim that holds for the paper's own chains but not in general (not an error in its results)."""
 _FIELDS = ("id", "kind", "where", "paper", "correct", "evidence", "label")
 
 
@@ -34,7 +35,7 @@ class Erratum:
     id : str
         Unique id.
     kind : str
-        One of ``"number"``, ``"equation"``, ``"unit"``, ``"caption"``, ``"claim"``, ``"text"``.
+        One of :data:`KINDS`.
     where : str
         Where in the paper (section, equation, figure).
     paper : str
@@ -47,6 +48,10 @@ class Erratum:
         The MyST target of the book cell that shows the evidence.
     source : str
         ``"published"`` (the registry) or the errata file's stem.
+    caveat : str
+        How far the evidence goes, where it stops short of the typeset article (``""``: it does not).  The
+        book reads the paper in a text extraction (LaTeX), so a slip it finds in an equation may be the
+        extraction's.
     """
 
     id: str
@@ -57,6 +62,7 @@ class Erratum:
     evidence: str
     label: str
     source: str
+    caveat: str = ""
 
 
 def published_label(section: str) -> str:
@@ -98,7 +104,8 @@ def _from_files() -> list[Erratum]:
             if raw["kind"] not in KINDS:
                 kind = raw["kind"]
                 raise ValueError(f"erratum {raw['id']!r} in {entry.name}: kind must be one of {KINDS}, got {kind!r}")
-            out.append(Erratum(**{f: str(raw[f]).strip() for f in _FIELDS}, source=stem))
+            out.append(Erratum(**{f: str(raw[f]).strip() for f in _FIELDS}, source=stem,
+                               caveat=str(raw.get("caveat", "")).strip()))
     return out
 
 
@@ -117,10 +124,16 @@ def collect() -> list[Erratum]:
     return items
 
 
+def errors() -> list[Erratum]:
+    """The errata that are errors in the paper: every kind but ``"scope"`` (claims that only overreach)."""
+    return [e for e in collect() if e.kind != "scope"]
+
+
 __all__ = [
     "KINDS",
     "Erratum",
     "collect",
+    "errors",
     "published_label",
 ]
 publish("pendpaper.errata", __all__, globals())

@@ -11,15 +11,19 @@ first counterexample found, as a :class:`Witness` that anyone can recompute.
 
 Words are read the way the paper uses them: "the frequency of the k-th pendulum"
 is the k-th lowest non-zero natural frequency (mode ``k``); a mass "increase"
-is a tenfold one (the paper's 1 -> 10 kg; a hundredfold for the translating
-top-mass claim, see :data:`CART_TOP_FACTOR`) and a frequency "increases" when it
+is a tenfold one (1 -> 10 kg, the book's assumption: the paper states no range for
+its mass sweeps; a hundredfold for the translating top-mass claim, see
+:data:`CART_TOP_FACTOR`) and a frequency "increases" when it
 ends above where it started.  Where the paper says a change of lengths or of
 stiffness moves *every* frequency one way, the sweep (lengths 0.1 ... 3 m,
 stiffness times 1 ... 10) is tested step by step.  A change smaller than
 :data:`RTOL` times the largest frequency is rounding: it contradicts nothing.
 
-Verdicts: ``"holds"`` -- no system tested contradicts it; ``"does not hold"`` --
-at least half of the systems tested do; ``"holds only partly"`` -- in between.
+Verdicts (:func:`verdict`): ``"holds"`` -- no system tested contradicts it;
+``"holds for the paper's chains, not in general"`` -- none of the paper's own
+equal-link chains does, but other chains do (counted apart from the errors);
+``"does not hold"`` -- at least half of the systems tested do; ``"holds only
+partly"`` -- in between.
 
 >>> from pendpaper import claims
 >>> r = claims.evaluate("stiffness-raises-frequencies")
@@ -54,6 +58,7 @@ from ._framework import (
     baseline,
     describe_chain,
     random_chains,
+    verdict,
 )
 
 __all__ = [
@@ -82,22 +87,23 @@ __all__ = [
     "report",
     "table",
     "tilt_middle_mass_rule",
+    "verdict",
 ]
 
 Systems = Callable[[], list[Chain]]
 
 
-def _families(spec: dict[str, Any]) -> list[tuple[str, Systems]]:
-    """The families one ``families`` entry of ``data/claims.toml`` stands for."""
+def _families(spec: dict[str, Any]) -> list[tuple[str, Systems, bool]]:
+    """The families one ``families`` entry of ``data/claims.toml`` stands for, each marked if it is the paper's."""
     if "uniform" in spec:
         pivot = spec["uniform"]
         return [(f"uniform {pivot} chains n=1..{N_MAX}, l={ln:g} m, k_r={s:g} N m/rad",
-                 lambda ln=ln, s=s: [Chain.uniform(1, pivot, length=ln, stiffness=s)])
+                 lambda ln=ln, s=s: [Chain.uniform(1, pivot, length=ln, stiffness=s)], ln == 1.0 and s == 1.0)
                 for s in spec["stiffness"] for ln in spec["lengths"]]
     pivot, lo, hi = spec["pivot"], spec.get("lo", 1), spec.get("hi", N_MAX)
     count, n_range = spec.get("count", RANDOM_COUNT), tuple(spec.get("n_range", (2, 12)))
-    return [(f"{pivot} baseline n={lo}..{hi}", lambda: baseline(pivot, range(lo, hi + 1))),
-            (f"{pivot} random n={n_range[0]}..{n_range[1]}", lambda: random_chains(pivot, count, n_range))]
+    return [(f"{pivot} baseline n={lo}..{hi}", lambda: baseline(pivot, range(lo, hi + 1)), True),
+            (f"{pivot} random n={n_range[0]}..{n_range[1]}", lambda: random_chains(pivot, count, n_range), False)]
 
 
 def _claim(raw: dict[str, Any]) -> Claim:
@@ -127,15 +133,13 @@ def evaluate(claim_id: str) -> ClaimResult:
     """Test one claim over all its families (cached: the systems are fixed)."""
     claim = CLAIMS[one_of("claim_id", claim_id, sorted(CLAIMS))]
     families, first = [], None
-    for name, systems in claim.families:
+    for name, systems, paper in claim.families:
         chains = systems()
         witnesses = [claim.check(c) for c in chains]
         failed = [w for w in witnesses if w is not None]
-        families.append(Family(name, len(chains), len(failed)))
+        families.append(Family(name, len(chains), len(failed), paper))
         first = first or (failed[0] if failed else None)
-    tested, n_failed = sum(f.tested for f in families), sum(f.failed for f in families)
-    verdict = VERDICTS[0] if n_failed == 0 else VERDICTS[2] if 2 * n_failed >= tested else VERDICTS[1]
-    return ClaimResult(claim.id, claim.claim, claim.where, verdict, tuple(families), first, claim.proof)
+    return ClaimResult(claim.id, claim.claim, claim.where, verdict(families), tuple(families), first, claim.proof)
 
 
 def evaluate_all(conclusions_only: bool = False) -> list[ClaimResult]:
@@ -145,9 +149,9 @@ def evaluate_all(conclusions_only: bool = False) -> list[ClaimResult]:
 
 def table(results: Sequence[ClaimResult]) -> str:
     """A fixed-width verdict table: id | verdict | systems tested | contradicting."""
-    width = max(len(r.id) for r in results)
-    lines = [f"{'claim':<{width}}  {'verdict':<17}  {'tested':>6}  {'contra':>6}"]
-    lines += [f"{r.id:<{width}}  {r.verdict:<17}  {r.tested:>6}  {r.failed:>6}" for r in results]
+    width, vw = max(len(r.id) for r in results), max(len(r.verdict) for r in results)
+    lines = [f"{'claim':<{width}}  {'verdict':<{vw}}  {'tested':>6}  {'contra':>6}"]
+    lines += [f"{r.id:<{width}}  {r.verdict:<{vw}}  {r.tested:>6}  {r.failed:>6}" for r in results]
     return "\n".join(lines)
 
 

@@ -17,7 +17,8 @@ from ...studies.sweep import chain_at
 from ._framework import N_MAX, RTOL, Witness, _elastic, _sweep, describe_chain
 
 FACTORS = np.linspace(1.0, 10.0, 46)
-"""A hinge stiffness is swept step by step from its value to ten times it (the paper's 1 -> 10 N m/rad)."""
+"""A hinge stiffness is swept step by step from its value to ten times it (1 -> 10 N m/rad: the book's range,
+the paper states none; its Fig. 46 end values point to about 10)."""
 LENGTHS = np.linspace(0.1, 3.0, 59)
 """Lengths are swept over the paper's 0.1 ... 3 m."""
 
@@ -101,7 +102,8 @@ CART_TOP_FACTOR = 100.0
 """How many times m_1 is raised for the translating top-mass claim.
 
 The bottom mode's dip moves to larger m_1 as n grows (Chapter 7 locates it), so
-the paper's 1 -> 10 kg window would cut the claimed rise off."""
+a tenfold window (the book's default 1 -> 10 kg; the paper states no range for Figs. 14-16) would cut the
+claimed rise off."""
 
 
 def _cart_top_mass(chain: Chain) -> Witness | None:

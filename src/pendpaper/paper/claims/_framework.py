@@ -16,7 +16,8 @@ from ...modal import natural_frequencies
 from ...model import PIVOTS, Chain
 from ...studies.sweep import vary
 
-VERDICTS = ("holds", "holds only partly", "does not hold")
+VERDICTS = ("holds", "holds for the paper's chains, not in general", "holds only partly", "does not hold")
+"""From no contradiction to at least half the systems contradicting; see :func:`verdict`."""
 SEED = 20230917
 """Seed of the random systems, fixed so that the verdicts and counterexamples are reproducible."""
 N_MAX = 25
@@ -88,11 +89,32 @@ class Witness:
 
 @dataclass(frozen=True)
 class Family:
-    """One family of systems a claim was tested on, with how many contradict it."""
+    """One family of systems a claim was tested on, with how many contradict it.
+
+    ``paper`` marks the paper's own chains: equal links of 1 kg and 1 m, cart 1 kg, hinges 1 N m/rad.
+    """
 
     name: str
     tested: int
     failed: int
+    paper: bool = False
+
+
+def verdict(families: Sequence[Family]) -> str:
+    """The verdict on a claim from the families it was tested on (one of :data:`VERDICTS`).
+
+    ``"holds"``: no system contradicts it.  ``"holds for the paper's chains, not in
+    general"``: none of the paper's own chains does, other chains do -- a limit of the
+    claim's scope rather than an error in the paper's results.  Otherwise ``"does not
+    hold"`` when at least half of all the systems tested contradict it, ``"holds only
+    partly"`` when fewer do.
+    """
+    tested, failed = sum(f.tested for f in families), sum(f.failed for f in families)
+    if failed == 0:
+        return VERDICTS[0]
+    if any(f.paper for f in families) and not any(f.failed for f in families if f.paper):
+        return VERDICTS[1]
+    return VERDICTS[3] if 2 * failed >= tested else VERDICTS[2]
 
 
 @dataclass(frozen=True, eq=False)
@@ -122,7 +144,7 @@ class ClaimResult:
 class Claim:
     """A claim of the paper and how it is tested.
 
-    ``families`` holds ``(name, systems)`` pairs, ``systems()`` returning the
+    ``families`` holds ``(name, systems, paper)`` triples, ``systems()`` returning the
     family's chains; ``check(chain)`` returns a :class:`Witness` when the chain contradicts the
     claim, else ``None``.  ``expected`` is the verdict the book states (the
     tests and the book's checked cells hold it).
@@ -133,7 +155,7 @@ class Claim:
     where: str
     expected: str
     check: Callable[[Chain], Witness | None]
-    families: tuple[tuple[str, Callable[[], list[Chain]]], ...]
+    families: tuple[tuple[str, Callable[[], list[Chain]], bool], ...]
     proof: str = ""
     conclusion: bool = True
     """True for the conclusions of Sect. 7 (Chapter 7's table); False for Sect. 6.2-only claims."""
@@ -153,17 +175,23 @@ def _sweep(chain: Chain, parameter: str, values: NDArray[np.float64], link: int 
     return w[:, 1:] if chain.pivot == "cart" else w
 
 
+def _exact(value: float) -> str:
+    """The shortest decimal that reads back as exactly ``value`` (so a reader can type it in): 0.261, 2.5, 10."""
+    text = repr(float(value))
+    return text.removesuffix(".0")
+
+
 def _fmt(values: NDArray[np.float64]) -> str:
     if np.all(values == values[0]):
-        return f"{values[0]:.3g} each"
-    return "[" + ", ".join(f"{v:.3g}" for v in values) + "]"
+        return f"{_exact(values[0])} each"
+    return "[" + ", ".join(_exact(v) for v in values) + "]"
 
 
 def describe_chain(chain: Chain) -> str:
     """A short platform-stable description: pivot, n, masses, lengths, cart mass or stiffnesses."""
     parts = [f"{chain.pivot}, n={chain.n}", f"m={_fmt(chain.masses)} kg", f"l={_fmt(chain.lengths)} m"]
     if chain.cart_mass is not None:
-        parts.append(f"m0={chain.cart_mass:.3g} kg")
+        parts.append(f"m0={_exact(chain.cart_mass)} kg")
     if chain.stiffness is not None:
         parts.append(f"k_r={_fmt(chain.stiffness)} N m/rad")
     return "(" + ", ".join(parts) + ")"
