@@ -29,4 +29,5 @@ parts:
   - caption: Reference
     chapters:
       - file: book/api
+      - file: book/cite
       - file: book/bibliography
