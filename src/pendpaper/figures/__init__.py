@@ -29,7 +29,8 @@ from matplotlib.figure import Figure
 from .._namespace import publish
 from .._validation import integer
 from .captions import CAPTIONS
-from .studies import FigureData, Study, figure_data, write_figure_data
+from .data import FigureData, figure_data, write_figure_data
+from .studies import Study
 
 MODULES = ("schematics", "translation", "tilt")
 

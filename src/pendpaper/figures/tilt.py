@@ -26,7 +26,7 @@ import numpy as np
 from .common import ADDED as ADDED
 from .common import LENGTHS as LENGTHS
 from .common import MASSES as MASSES
-from .studies import define
+from .study_figures import define
 
 STIFFNESSES = np.linspace(1.0, 10.0, 181)
 """Hinge stiffnesses swept, 1-10 N m/rad (the paper states no range; see the module docstring)."""

@@ -19,7 +19,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .studies import define
+from .study_figures import define
 
 CART_MASSES = np.linspace(1.0, 20.0, 191)
 """Cart masses swept, kg: 1-20 kg as the paper states, step 0.1 kg."""

@@ -1,0 +1,237 @@
+"""The numbers behind each data figure: :func:`figure_data` and its CSV (see :mod:`pendpaper.figures.studies`)."""
+
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+import numpy.typing as npt
+from numpy.typing import NDArray
+
+from .._validation import chain as check_chain
+from .._validation import finite_array, integer
+from ..modal import natural_frequencies
+from ..model import Chain
+from .captions import CAPTIONS
+from .common import PIVOT_NAME, nonzero_modes, tracked_mode
+from .studies import SWEPT, Study, shown_modes, study, system_name
+
+
+@dataclass(frozen=True)
+class FigureData:
+    """The numbers behind one data figure, as :func:`figure_data` returns them.
+
+    Attributes
+    ----------
+    study : Study
+        The figure (its number, parameter and defaults).
+    chain : Chain
+        The chain swept, or grown by the links added.
+    link : int or None
+        The link swept (1-based, top = 1) for the per-link parameters, else None.
+    values : ndarray
+        The values swept (kg, m, N m/rad, a factor), or the numbers of links added.
+    x : ndarray
+        The x coordinate of each point as plotted: ``values``, or for a growth figure
+        the number of pendulums ``chain.n + values``.
+    curves : ndarray, shape (len(x), m)
+        The plotted frequencies, rad/s, one column per curve: modes 1..n of a sweep
+        (ascending; a cart's rigid-body zero left out), or the one tracked mode of a
+        growth figure.
+    columns : tuple of str
+        The CSV header: the name of ``x``, then one name per curve.
+    limit : dict of int to float
+        Mode -> fixed-pivot frequency (rad/s) drawn dashed (Figs. 12 and 13), else empty.
+    """
+
+    study: Study
+    chain: Chain
+    link: int | None
+    values: NDArray
+    x: NDArray
+    curves: NDArray[np.float64]
+    columns: tuple[str, ...]
+    limit: dict[int, float] = field(default_factory=dict)
+
+    @property
+    def key(self) -> str:
+        """``"figNN"``."""
+        return self.study.key
+
+    def comments(self) -> list[str]:
+        """The CSV's comment lines (without ``#``): the figure, its chain, its fixed parameters and units."""
+        s, chain = self.study, self.chain
+        lines = [f"pendpaper: the data of Fig. {s.number} of Bondada & Nair (2023), {s.key}",
+                 f"paper's caption: {CAPTIONS[s.number]}",
+                 f"the paper's figure, as the book draws it: {s.summary.replace('``', '')}",
+                 f"chain: {system_name(chain.n)}, {PIVOT_NAME[chain.pivot]}"
+                 + ("" if chain == s.chain() else f" (the paper's: Chain.uniform({s.n}, {s.pivot!r}))"),
+                 *self._fixed()]
+        x, first = self.x, self.columns[0]
+        if s.growth:
+            mode = "n (the highest mode)" if s.where == "above" else f"{chain.n}"
+            added = ", ".join(str(int(v)) for v in self.values)
+            lines += [f"swept (first column, {first}): the number of pendulums, {chain.n} + the unit links added "
+                      f"{s.where} ({added})",
+                      f"curve: omega, rad/s: the frequency of the selected pendulum, mode {mode} of the grown chain"]
+        else:
+            _, unit, what = SWEPT[s.parameter]
+            lines += [f"swept (first column, {first}): {what}, {unit}: {x.size} values from {x.min():.12g} to "
+                      f"{x.max():.12g}",
+                      f"curves: {', '.join(self.columns[1:])}, rad/s: every non-zero natural frequency, ascending"
+                      + (" (the cart's rigid-body zero left out)" if chain.pivot == "cart" else "")]
+        if self.limit:
+            pairs = ", ".join(f"omega_{k} = {w!r}" for k, w in self.limit.items())
+            lines.append(f"dashed in the figure, the fixed-pivot limit (m_0 -> infinity), rad/s: {pairs}")
+        return lines
+
+    def _fixed(self) -> list[str]:
+        s, chain = self.study, self.chain
+        swept = None if s.growth else s.parameter
+
+        def row(name: str, symbol: str, unit: str, values: NDArray, parameter: str) -> str:
+            items = ["swept" if swept == parameter and k == self.link else f"{v:.12g}"
+                     for k, v in enumerate(values, start=1)]
+            return f"{name} {symbol}_1..{symbol}_{chain.n} ({unit}): {', '.join(items)}"
+
+        lines = [row("masses", "m", "kg", chain.masses, "mass"), row("lengths", "l", "m", chain.lengths, "length")]
+        if chain.stiffness is not None:
+            lines.append(row("hinge stiffnesses", "k_r", "N m/rad", chain.stiffness, "stiffness"))
+        if chain.cart_mass is not None:
+            cart = "swept" if swept == "cart_mass" else f"{chain.cart_mass:.12g}"
+            lines.append(f"cart mass m_0 (kg): {cart}")
+        lines.append(f"g (m/s^2): {chain.g:.12g}")
+        if swept == "mass_scale":
+            lines.append("every mass above (bobs and cart) is multiplied by the swept mass_scale")
+        if s.growth:
+            hinge = ", k_r = 1 N m/rad" if chain.pivot == "tilt" else ""
+            lines.append(f"links added: 1 kg, 1 m{hinge} each")
+        return ["fixed: " + line for line in lines]
+
+    def to_csv(self) -> str:
+        """The CSV text: ``#`` comment lines, a header row, then one row per point.
+
+        The first column is the swept parameter (the number of pendulums for a growth
+        figure), then one column per curve, rad/s; numbers are written with
+        ``repr``, so they read back exactly: with pandas,
+        ``pandas.read_csv(path, comment="#")``; with NumPy, without the comment lines,
+        ``numpy.loadtxt([s for s in open(path) if s[0] != "#"], delimiter=",", skiprows=1)``.
+        """
+        out = [f"# {line}" for line in self.comments()]
+        out.append(",".join(self.columns))
+        first = [str(int(v)) for v in self.x] if self.study.growth else [repr(float(v)) for v in self.x]
+        for head, row in zip(first, self.curves, strict=True):
+            out.append(",".join([head, *(repr(float(w)) for w in row)]))
+        return "\n".join(out) + "\n"
+
+
+def _chain_for(s: Study, chain: object) -> Chain:
+    if chain is None:
+        return s.chain()
+    try:
+        return check_chain("chain", chain, pivots=(s.pivot,))
+    except ValueError as exc:
+        raise ValueError(f"{exc} ({s.key} is the {PIVOT_NAME[s.pivot]} study)") from None
+
+
+def _link_for(s: Study, chain: Chain, link: object) -> int | None:
+    if s.link is None:
+        if link is not None:
+            raise ValueError(f"link applies only to the per-link sweeps; {s.key} sweeps {s.parameter}, got "
+                             f"link={link!r}")
+        return None
+    link = s.link if link is None else link
+    try:
+        return integer("link", link, low=1, high=chain.n, what="a link number")
+    except ValueError:
+        raise ValueError(f"link must be a link number in 1..{chain.n} of the {chain.n}-link chain, got {link!r} "
+                         f"({s.key} sweeps link {s.link} of the paper's {s.n}-pendulum unless link is given)") from None
+
+
+def _counts(values: object) -> NDArray[np.int64]:
+    if isinstance(values, (str, bytes)) or np.ndim(values) != 1 or np.size(values) == 0:  # type: ignore[arg-type]
+        raise ValueError(f"values must be a sequence of numbers of links added (integers >= 0), got {values!r}")
+    return np.array([integer(f"values[{i}]", v, low=0, what="a number of links")
+                     for i, v in enumerate(values)])  # type: ignore[arg-type]
+
+
+def _sweep_values(values: object) -> NDArray[np.float64]:
+    x = finite_array("values", values)
+    if x.size == 0:
+        raise ValueError(f"values must hold at least one value, got {values!r}")
+    return x
+
+
+def figure_data(ref: int | str, chain: Chain | None = None, values: npt.ArrayLike | None = None, *,
+                link: int | None = None) -> FigureData:
+    """The numbers a data figure plots: the swept values and one curve per mode, rad/s.
+
+    Parameters
+    ----------
+    ref : int or str
+        The figure: its number, 8-50, or its id, ``"fig08"`` to ``"fig50"``.
+    chain, values, link
+        As for the figure's function (``figNN``): ``None`` gives the paper's chain,
+        sweep and link.
+
+    Returns
+    -------
+    FigureData
+        What ``figNN(chain, values, link=link)`` draws.
+
+    Raises
+    ------
+    ValueError
+        For a figure that is not a data figure, a chain of another pivot, a link
+        outside the chain, or bad values.
+
+    Examples
+    --------
+    >>> from pendpaper.figures import figure_data
+    >>> d = figure_data(12, values=[1.0, 20.0])
+    >>> d.columns, d.curves.round(3).tolist()
+    (('m_0', 'omega_1', 'omega_2'), [[3.527, 6.813], [2.496, 5.83]])
+    """
+    s = study(ref)
+    chain = _chain_for(s, chain)
+    link = _link_for(s, chain, link)
+    if s.growth:
+        counts = s.values() if values is None else _counts(values)
+        tracked = tracked_mode(chain, counts, s.where, chain.n)
+        return FigureData(s, chain, None, counts, chain.n + counts, tracked[:, None], ("n", "omega"))
+    x = s.values() if values is None else _sweep_values(values)
+    curves = nonzero_modes(chain, s.parameter, x, link)
+    columns = (SWEPT[s.parameter][0].format(k=link), *(f"omega_{k}" for k in range(1, curves.shape[1] + 1)))
+    limit = {}
+    if s.fixed_limit:
+        fixed = natural_frequencies(chain.replace(pivot="fixed"))
+        limit = {k: float(fixed[k - 1]) for k in (shown_modes(s.highlight, chain.n) or range(1, chain.n + 1))}
+    return FigureData(s, chain, link, x, x, curves, columns, limit)
+
+
+def write_figure_data(ref: int | str, path: str | Path, chain: Chain | None = None,
+                      values: npt.ArrayLike | None = None, *, link: int | None = None) -> Path:
+    """Write :func:`figure_data` as CSV (:meth:`~pendpaper.figures.FigureData.to_csv`).
+
+    Parameters
+    ----------
+    ref : int or str
+        The figure, as for :func:`figure_data`.
+    path : str or pathlib.Path
+        The file to write, or a directory: then the file is ``path/figNN.csv``.
+    chain, values, link
+        As for :func:`figure_data` (default: the paper's).
+
+    Returns
+    -------
+    pathlib.Path
+        The file written.
+    """
+    data = figure_data(ref, chain, values, link=link)
+    target = Path(path)
+    if target.is_dir():
+        target = target / f"{data.key}.csv"
+    target.write_text(data.to_csv(), encoding="utf-8")
+    return target
