@@ -10,7 +10,7 @@ export PATH := $(CURDIR)/$(BIN):$(PATH)
 export MPLBACKEND := Agg
 export PYDEVD_DISABLE_FILE_VALIDATION := 1
 
-.PHONY: setup book test fuzz lint notebooks lab figures benchmark clean
+.PHONY: setup book draft test fuzz lint notebooks lab figures benchmark clean
 
 setup: $(STAMP)
 
@@ -25,6 +25,11 @@ $(STAMP): requirements.txt pyproject.toml
 
 book: setup
 	$(BIN)/jupyter-book build --all -W -n --keep-going .
+
+# The writing loop: after a `make book`, rebuild only the pages whose source changed, re-executing only notebooks
+# whose code changed (the execution cache); a prose edit shows in well under a minute.
+draft: setup
+	$(BIN)/jupyter-book build -W -n --keep-going .
 
 # Test files run in TEST_JOBS parallel workers, each file (notebook) whole on one worker; the browser test
 # builds the book strictly from the committed outputs (nbval re-executes the notebooks in the same run).

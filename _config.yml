@@ -10,7 +10,11 @@ exclude_patterns: [".venv/*", "_build/*", "README.md", "benchmarks/*", "tests/*"
                    "**/.ipynb_checkpoints"]
 
 execute:
-  execute_notebooks: force       # `make book` executes every notebook; the browser test overrides this to off
+  # `make book` executes every notebook whose code has no stored result in the execution cache (_build/.jupyter_cache):
+  # all of them on a fresh clone, none whose code cells are unchanged since the last build (a prose edit).  The
+  # performance chapter's timings are re-executed whenever it is read (its mystnb.execution_mode is force).  The
+  # browser test overrides this to off.
+  execute_notebooks: cache
   timeout: 300
   allow_errors: false
   stderr_output: warn            # a cell writing to stderr is a build warning, hence an error under -W
@@ -55,11 +59,10 @@ sphinx:
       - sphinx_book_theme
       - sphinxcontrib.bibtex
       - sphinx.ext.autodoc
-      - sphinx.ext.autosummary
-      - sphinx.ext.napoleon
+      - numpydoc                 # numpy-style docstrings; their types become cross-references
       - sphinx-mathjax-offline   # MathJax 3 copied into _static/mathjax; sets mathjax_path
       - paper_numbers            # book/_ext/paper_numbers.py: paper figures/equations keep the paper's numbers
-      - api_refs                 # book/_ext/api_refs.py: bare package names in docstring types resolve
+      - api_refs                 # book/_ext/api_refs.py: aliases of the package's classes; what autodoc misses
     bibtex_reference_style: author_year   # {cite:t} -> "Bondada and Nair (2023)"
     html_context:
       default_mode: light        # pydata-sphinx-theme: without it a first visit logs "Got invalid theme mode"
@@ -69,8 +72,8 @@ sphinx:
     nb_execution_raise_on_error: true
     nb_merge_streams: true
     nb_execution_show_tb: true
-    # API chapter (book/api.md): autodoc + napoleon (numpy docstrings) + autosummary
-    autosummary_generate: false
+    # API chapter (book/api.md): autodoc + numpydoc.  Members are found through each namespace's __all__
+    # (or, without one, through __module__, which pendpaper._namespace sets to the public namespace).
     autodoc_typehints: description
     autodoc_typehints_description_target: documented_params
     autodoc_member_order: bysource
@@ -79,20 +82,47 @@ sphinx:
     autodoc_type_aliases:
       ArrayLike: numpy.typing.ArrayLike
       NDArray: numpy.typing.NDArray
-    napoleon_google_docstring: false
-    napoleon_numpy_docstring: true
-    napoleon_use_ivar: false         # Attributes -> attribute entries (linkable); api_refs skips NamedTuple duplicates
-    napoleon_use_rtype: false
-    napoleon_type_aliases:           # other libraries' classes named briefly in docstrings
+    numpydoc_show_class_members: false   # autodoc documents members (`members: true`); numpydoc's tables repeat them
+    numpydoc_attributes_as_param_list: true  # Attributes: a list of the fields (NamedTuple accessors skipped)
+    numpydoc_xref_param_type: true       # docstring types become cross-references, and -n checks them
+    numpydoc_xref_aliases:               # api_refs adds the package's classes ("Chain" -> pendpaper.model.Chain)
+      # other libraries' classes named briefly in docstrings
       Axes: matplotlib.axes.Axes
       Figure: matplotlib.figure.Figure
-    napoleon_preprocess_types: true  # types become cross-references: the package's resolve, -n checks them
+      path: pathlib.Path
+      # numpydoc's defaults send these to the python: and numpy: intersphinx inventories, which an offline build
+      # lacks: builtins resolve by their own names (Sphinx knows them), the rest are words (numpydoc_xref_ignore)
+      "None": "None"
+      "True": "True"
+      "False": "False"
+      bool: bool
+      boolean: bool
+      list: list
+      tuple: tuple
+      str: str
+      string: str
+      dict: dict
+      float: float
+      int: int
+      callable: callable
+      iterable: iterable
+      sequence: sequence
+      generator: generator
+      contextmanager: contextlib.contextmanager
+      namedtuple: collections.namedtuple
+      array: numpy.ndarray
+      array_like: array_like
+      array-like: array-like
+      scalar: scalar
+    numpydoc_xref_ignore: !!set {     # the numpydoc vocabulary of docstring types: words, not Python names
+      "True", "False", optional, default, of, or, shape, like, object, expression, matrix, number, ints,
+      callable, iterable, sequence, collection, generator, array_like, scalar, broadcastable, to, sympy,
+      # the names in shape descriptions, "ndarray, shape (p, n + 1)", "list of (x, y, Record)"
+      p, m, n, k, N, ndof, count, samples, bands, k_a, k_b, len, values, omega, chain.ndof, coordinates, x, y}
     nitpicky: true
     nitpick_ignore_regex:
       # other libraries' objects (no intersphinx: the build is offline)
-      - ["py:.*", "(numpy|np|scipy|matplotlib|mpl|sympy|sp|mpmath|collections\\.abc|typing|pathlib|argparse)\\..+"]
-      # the numpydoc vocabulary of docstring types
-      - ["py:(class|obj)", "array_like|ndarray|NDArray|ArrayLike|callable|sequence|collection|iterable|scalar|optional|True|False"]
-      # shape descriptions ("shape (p, m)"), which napoleon splits like types: not Python names
-      - ["py:(class|obj)", ".*[\\s(),].*"]
+      - ["py:.*", "(numpy|np|scipy|matplotlib|mpl|sympy|sp|mpmath|collections\\.abc|collections|contextlib|typing|pathlib|argparse|IPython)\\..+"]
+      # numpy.typing names in the "Return type" lines autodoc writes from the (string) annotations, as written
+      - ["py:class", "NDArray|ArrayLike"]
     suppress_warnings: []

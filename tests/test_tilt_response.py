@@ -55,9 +55,10 @@ def ladder_static_tilt(chain: pp.Chain) -> np.ndarray:
 @pytest.mark.parametrize("function", TILT_FUNCTIONS, ids=lambda f: f.__name__)
 @pytest.mark.parametrize("pivot", ["fixed", "cart"])
 def test_only_a_tilt_chain_has_a_tilt_input(function, pivot):
-    with pytest.raises(ValueError, match=f"chain must have pivot='tilt'.*got pivot='{pivot}'"):
+    refused = rf"chain must have pivot in \('tilt',\) for a platform tilt input, got pivot='{pivot}'"
+    with pytest.raises(ValueError, match=refused):
         function(pp.Chain.uniform(2, pivot), [1.0], Structural(0.01))
-    with pytest.raises(ValueError, match="pivot='tilt'"):
+    with pytest.raises(ValueError, match=refused):
         simulated_tilt_response(pp.Chain.uniform(2, pivot), [1.0])
 
 
@@ -90,7 +91,7 @@ def test_bad_damping_is_refused():
 
 
 def test_inertial_sensor_needs_a_ground():
-    with pytest.raises(ValueError, match="'fixed' or 'tilt' pivot"):
+    with pytest.raises(ValueError, match=r"chain must have pivot in \('fixed', 'tilt'\) for an inertial sensor"):
         acceleration_sensitivity(pp.Chain.uniform(2, "cart"))
     with pytest.raises(ValueError, match=r"bob must be a bob number in 1\.\.2"):
         acceleration_sensitivity(pp.Chain.uniform(2, "fixed"), bob=3)

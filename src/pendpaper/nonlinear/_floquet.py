@@ -54,10 +54,13 @@ class Branch(NamedTuple):
     :func:`branching_family`."""
 
     amplitude: NDArray[np.float64]
+    """The largest link angle over the whole motion, rad."""
     frequency: NDArray[np.float64]
+    """Angular frequency of the periodic motion, rad/s."""
     y0: NDArray[np.float64]
     """Shape (points, 2 ndof): the state at ``t = 0``, at rest (brake) or in the hanging configuration (odd)."""
     multipliers: NDArray[np.complex128]
+    """The nontrivial Floquet multipliers, largest modulus first."""
     stable: NDArray[np.bool_]
     asymmetry: NDArray[np.float64]
     """Largest link angle of ``(q(t) + q(t + T/2)) / 2``, rad: zero on the backbone."""

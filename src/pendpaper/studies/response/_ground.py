@@ -59,11 +59,24 @@ DAMPING_MODELS = (ViscousLinks, Structural)
 
 
 def _frequencies(omega: ArrayLike, *, positive: bool) -> NDArray[np.float64]:
-    w = np.asarray(omega, dtype=float)
+    """``omega`` as a 1-D array of angular frequencies (rad/s), ``> 0`` or ``>= 0``; a ValueError for anything else."""
+    bound = "> 0" if positive else ">= 0"
+    message = f"omega must be finite angular frequencies {bound} rad/s (scalar or 1-D), got {omega!r}"
+    try:
+        w = np.asarray(omega, dtype=float)
+    except (TypeError, ValueError) as exc:
+        raise ValueError(message) from exc
     if w.ndim > 1 or not np.all(np.isfinite(w)) or np.any(w < 0) or (positive and np.any(w == 0)):
-        bound = "> 0" if positive else ">= 0"
-        raise ValueError(f"omega must be finite angular frequencies {bound} rad/s (scalar or 1-D), got {omega!r}")
+        raise ValueError(message)
     return np.atleast_1d(w)
+
+
+def _driven(chain: Chain, damping: object, bob: int | None, pivots: tuple[str, ...], what: str) -> int:
+    """Check a chain driven as ``what`` (its pivot in ``pivots``) and its damping; return the 1-based bob."""
+    _check(chain, damping)
+    if chain.pivot not in pivots:
+        raise ValueError(f"chain must have pivot in {pivots} for {what}, got pivot={chain.pivot!r}")
+    return chain.n if bob is None else integer("bob", bob, low=1, high=chain.n, what="a bob number")
 
 
 def _check(chain: Chain, damping: object) -> None:
@@ -142,10 +155,7 @@ def ground_transmissibility(
     >>> [f"{x:.4g}" for x in np.abs(h)]  # one pendulum: g / |g - omega^2 l|
     ['1', '0.000982']
     """
-    _check(chain, damping)
-    if chain.pivot == "cart":
-        raise ValueError("chain must have a 'fixed' or 'tilt' pivot for a ground transmissibility, got pivot='cart'")
-    b = chain.n if bob is None else integer("bob", bob, low=1, high=chain.n, what="a bob number")
+    b = _driven(chain, damping, bob, ("fixed", "tilt"), "a ground transmissibility")
     w = _frequencies(omega, positive=False)
     pm, w_reduced, _ = _reduced(chain, w)
     with np.errstate(over="ignore", invalid="ignore"):
@@ -214,20 +224,18 @@ def inertial_sensor_response(
     Parameters
     ----------
     chain, omega, damping, bob
-        As for :func:`ground_transmissibility`.
+        The chain (a ``"fixed"`` or ``"tilt"`` pivot), the frequencies, the damping and the bob, as for
+        :func:`ground_transmissibility`.
 
     Returns
     -------
-    ndarray of complex, shape (len(omega),)
+    ndarray of complex, one value per ``omega``, in s^2
         :func:`acceleration_sensitivity` at ``omega = 0`` (divided by ``1 + i eta``
         with structural damping); ``-1 / omega^2`` far above the resonances, where
         the sensor reads displacement, ``x_0 - x_b = x_0``.
     """
-    _check(chain, damping)
-    if chain.pivot == "cart":
-        raise ValueError("chain must have a 'fixed' or 'tilt' pivot for an inertial sensor, got pivot='cart'")
-    b = chain.n if bob is None else integer("bob", bob, low=1, high=chain.n, what="a bob number")
-    w = _angular_frequencies(omega, positive=False)
+    b = _driven(chain, damping, bob, ("fixed", "tilt"), "an inertial sensor")
+    w = _frequencies(omega, positive=False)
     pm, w_reduced, units = _reduced(chain, w)
     with np.errstate(over="ignore", under="ignore", invalid="ignore"):
         u = _solve(pm.stiffness[1:, 1:], pm.masses[1:], damping.factor(w), w_reduced, pm.masses[1:].astype(complex))
@@ -272,12 +280,3 @@ def acceleration_sensitivity(chain: Chain, *, bob: int | None = None) -> float:
     '2.250000000000'
     """
     return float(inertial_sensor_response(chain, 0.0, Structural(0.0), bob=bob)[0].real)
-
-
-def _angular_frequencies(omega: ArrayLike, *, positive: bool) -> NDArray[np.float64]:
-    """:func:`_frequencies`, with a value that is not a number at all refused in the same words."""
-    try:
-        np.asarray(omega, dtype=float)
-    except (TypeError, ValueError) as exc:
-        raise ValueError(f"omega must be finite angular frequencies in rad/s (scalar or 1-D), got {omega!r}") from exc
-    return _frequencies(omega, positive=positive)

@@ -78,19 +78,16 @@ from ...nonlinear import bob_positions, simulate
 from ._ground import (
     Damping,
     Structural,
-    _angular_frequencies,
-    _check,
+    _driven,
     _finite,
+    _frequencies,
     _solve,
     inertial_sensor_response,
 )
 
 
 def _tilt_chain(chain: Chain, damping: object, bob: int | None) -> int:
-    _check(chain, damping)
-    if chain.pivot != "tilt":
-        raise ValueError(f"chain must have pivot='tilt' for a platform tilt input, got pivot={chain.pivot!r}")
-    return chain.n if bob is None else integer("bob", bob, low=1, high=chain.n, what="a bob number")
+    return _driven(chain, damping, bob, ("tilt",), "a platform tilt input")
 
 
 def _rest_depth(chain: Chain, bob: int) -> float:
@@ -101,7 +98,7 @@ def _rest_depth(chain: Chain, bob: int) -> float:
 
 def _tilt_response(chain: Chain, omega: ArrayLike, damping: Damping, bob: int) -> NDArray[np.complex128]:
     """``x_b / alpha`` (m/rad) for a checked tilt chain; ``omega`` not yet checked."""
-    w = _angular_frequencies(omega, positive=False)
+    w = _frequencies(omega, positive=False)
     unit, units = reduced_chain(chain)
     line = mass_spring_line(unit)
     assert unit.stiffness is not None
@@ -201,7 +198,7 @@ def tilt_sensor_reading(
     ('-2.966519', '-2.966519')
     """
     b = _tilt_chain(chain, damping, bob)
-    w = _angular_frequencies(omega, positive=False)
+    w = _frequencies(omega, positive=False)
     with np.errstate(over="ignore", invalid="ignore"):
         return _finite(_tilt_response(chain, w, damping, b) - _rest_depth(chain, b), w)
 
@@ -223,11 +220,12 @@ def tilt_apparent_acceleration(
     Parameters
     ----------
     chain, omega, damping, bob
-        As for :func:`tilt_transmissibility`.
+        The tilt chain, the frequencies (rad/s), the damping model and the bob (1-based, default the bottom
+        one), as for :func:`tilt_transmissibility`.
 
     Returns
     -------
-    ndarray of complex, shape (len(omega),)
+    ndarray of complex, one value per ``omega``, (m/s^2)/rad
         Exactly ``g`` at ``omega = 0`` for every tilt chain, whatever its hinges,
         undamped or with viscous link damping (``g (1 + i eta)`` with structural
         damping, whose loss does not vanish at zero frequency); ``-Lambda_b
@@ -242,7 +240,7 @@ def tilt_apparent_acceleration(
     ['9.810000', '9.810000']
     """
     b = _tilt_chain(chain, damping, bob)
-    w = _angular_frequencies(omega, positive=False)
+    w = _frequencies(omega, positive=False)
     reading = tilt_sensor_reading(chain, w, damping, bob=b)
     sensitivity = inertial_sensor_response(chain, w, damping, bob=b)
     with np.errstate(over="ignore", under="ignore", invalid="ignore", divide="ignore"):
@@ -287,7 +285,7 @@ def simulated_tilt_response(
     """
 
     b = _tilt_chain(chain, Structural(0.0), bob)
-    w = _angular_frequencies(omega, positive=True)
+    w = _frequencies(omega, positive=True)
     a0 = positive("amplitude", amplitude)
     periods = integer("periods", periods, low=1)
     assert chain.stiffness is not None
