@@ -125,8 +125,6 @@ class Convergence(NamedTuple):
         The chains' first ``k`` non-zero frequencies, rad/s.
     limit : ndarray, shape (k,)
         The hanging chain's.
-    errors : ndarray, shape (p, k)
-        Relative errors ``omega_N / omega - 1``.
     order : ndarray, shape (k,)
         Fitted convergence order per mode: minus the least-squares slope of
         ``log |error|`` against ``log N`` over the counts ``N >= fit_from``.
@@ -134,10 +132,14 @@ class Convergence(NamedTuple):
         The fit's prefactor ``C`` in ``error ~ C / N^order`` (signed).
     """
 
+    @property
+    def errors(self) -> NDArray[np.float64]:
+        """Relative errors ``omega_N / omega - 1``, shape (p, k)."""
+        return self.frequencies / self.limit - 1
+
     counts: NDArray[np.int_]
     frequencies: NDArray[np.float64]
     limit: NDArray[np.float64]
-    errors: NDArray[np.float64]
     order: NDArray[np.float64]
     coefficient: NDArray[np.float64]
 
@@ -189,7 +191,7 @@ def convergence(
     limit = hanging_chain_frequencies(k, total_length, g, cart_ratio=ratio)
     errors = freqs / limit - 1
     slopes, intercepts = np.polyfit(np.log(ns[fit]), np.log(np.abs(errors[fit])), 1)
-    return Convergence(ns, freqs, limit, errors, -slopes, np.sign(errors[fit][-1]) * np.exp(intercepts))
+    return Convergence(ns, freqs, limit, -slopes, np.sign(errors[fit][-1]) * np.exp(intercepts))
 
 
 __all__ = [
