@@ -1,4 +1,7 @@
-"""The numbers behind each data figure: :func:`figure_data` and its CSV (see :mod:`pendpaper.figures.studies`)."""
+"""The numbers behind each data figure: :func:`~pendpaper.figures.figure_data` and its CSV.
+
+See :mod:`pendpaper.figures.studies` for how the figures are declared.
+"""
 
 
 from __future__ import annotations
@@ -21,7 +24,7 @@ from .studies import SWEPT, Study, shown_modes, study, system_name
 
 @dataclass(frozen=True)
 class FigureData:
-    """The numbers behind one data figure, as :func:`figure_data` returns them.
+    """The numbers behind one data figure, as :func:`~pendpaper.figures.figure_data` returns them.
 
     Attributes
     ----------
@@ -213,16 +216,16 @@ def figure_data(ref: int | str, chain: Chain | None = None, values: npt.ArrayLik
 
 def write_figure_data(ref: int | str, path: str | Path, chain: Chain | None = None,
                       values: npt.ArrayLike | None = None, *, link: int | None = None) -> Path:
-    """Write :func:`figure_data` as CSV (:meth:`~pendpaper.figures.FigureData.to_csv`).
+    """Write :func:`~pendpaper.figures.figure_data` as CSV (:meth:`~pendpaper.figures.FigureData.to_csv`).
 
     Parameters
     ----------
     ref : int or str
-        The figure, as for :func:`figure_data`.
+        The figure, as for :func:`~pendpaper.figures.figure_data`.
     path : str or pathlib.Path
         The file to write, or a directory: then the file is ``path/figNN.csv``.
     chain, values, link
-        As for :func:`figure_data` (default: the paper's).
+        As for :func:`~pendpaper.figures.figure_data` (default: the paper's).
 
     Returns
     -------

@@ -3,7 +3,7 @@
 Every data figure sweeps one parameter of a chain -- a bob mass, a link length,
 a hinge stiffness, the cart mass, all masses together -- or adds links to it,
 and plots natural frequencies (rad/s) against it.  The file ``studies.toml``
-beside this module declares each figure once (a :class:`Study`): its default
+beside this module declares each figure once (a :class:`~pendpaper.figures.Study`): its default
 chain (the paper's), the parameter swept and its default values, the link, the
 modes drawn thicker, and the notes on the paper's caption and errata.  From
 each entry this module builds
@@ -11,10 +11,10 @@ each entry this module builds
 * the figure's function ``figNN(chain=None, values=None, ...)``, published in
   :mod:`pendpaper.figures.translation` (Figs. 8-34) or
   :mod:`pendpaper.figures.tilt` (Figs. 35-50), with a docstring that states its
-  defaults (:func:`define`);
-* the numbers it plots: :func:`figure_data` returns a :class:`FigureData` (the
+  defaults (:func:`~pendpaper.figures.study_figures.define`);
+* the numbers it plots: :func:`~pendpaper.figures.figure_data` returns a :class:`~pendpaper.figures.FigureData` (the
   swept values and one curve per mode), :meth:`~pendpaper.figures.FigureData.to_csv` and
-  :func:`write_figure_data` write them as CSV.
+  :func:`~pendpaper.figures.write_figure_data` write them as CSV.
 
 Called without arguments a figure is the paper's, exactly as the book shows it;
 any other chain (of the figure's pivot) or sweep redraws it for other values::
@@ -162,11 +162,11 @@ def _load() -> dict[str, Study]:
 
 
 STUDIES: dict[str, Study] = _load()
-"""The paper's data figures: ``"figNN"`` -> :class:`Study`, Figs. 8-50 in order."""
+"""The paper's data figures: ``"figNN"`` -> :class:`~pendpaper.figures.Study`, Figs. 8-50 in order."""
 
 
 def study(ref: int | str) -> Study:
-    """The :class:`Study` of a data figure, by number (``12``) or id (``"fig12"``)."""
+    """The :class:`~pendpaper.figures.Study` of a data figure, by number (``12``) or id (``"fig12"``)."""
     key = ref if isinstance(ref, str) else f"fig{integer('figure', ref):02d}"
     if key not in STUDIES:
         raise ValueError(f"figure must be a data figure 8-50 or id 'fig08'..'fig50' (Figs. 1-7 are schematics), "

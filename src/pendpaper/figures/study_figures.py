@@ -1,5 +1,8 @@
-"""The data figures' functions ``figNN(chain=None, values=None, ...)``, built from their :class:`Study` (see
-:mod:`pendpaper.figures.studies`): :func:`define` makes them, :func:`draw` plots a :class:`FigureData`."""
+"""The data figures' functions ``figNN(chain=None, values=None, ...)``, built from their study.
+
+:func:`define` makes them from each :class:`~pendpaper.figures.Study` (see :mod:`pendpaper.figures.studies`);
+:func:`draw` plots a :class:`~pendpaper.figures.FigureData`.
+"""
 
 
 from __future__ import annotations
@@ -28,7 +31,7 @@ def _highlight(s: Study, chain: Chain, highlight: Sequence[int] | None) -> tuple
 
 
 def draw(data: FigureData, highlight: Sequence[int] | None = None) -> Figure:
-    """The figure of ``data`` (:func:`figure_data`), in the book's style; ``highlight`` as for ``figNN``."""
+    """The figure of ``data`` (:func:`~pendpaper.figures.figure_data`) in the book's style; ``highlight`` as figNN's."""
     s, chain = data.study, data.chain
     if s.growth:
         title = s.title.format(system=system_name(chain.n), nth=ordinal(chain.n))

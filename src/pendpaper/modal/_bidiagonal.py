@@ -29,6 +29,7 @@ SLICE = 2.0**-10
 SLICED_MIN_LINKS = 800
 """From this length on, one chain's full spectrum is sliced, if at most ``SLICED_MAX_SHARE`` of it lies below."""
 SLICED_MAX_SHARE = 0.2
+"""A spectrum is sliced only if at most this share of its modes lies below the cut; dqds takes them all otherwise."""
 
 
 def spectrum_cut(diagonal: Array, offdiagonal: Array) -> float:

@@ -26,6 +26,7 @@ Array = NDArray[np.float64]
 LANCZOS_MIN_LINKS = 1500
 """Tilt chains at least this long get their ``k <= LANCZOS_MAX_MODES`` lowest modes by Lanczos."""
 LANCZOS_MAX_MODES = 32
+"""At most this many lowest modes of a long tilt chain come from Lanczos (more: the banded solver alone)."""
 _DENSE_HINGED_LINKS = 32  # up to this a tilt chain's pentadiagonal is solved as a (tiny) dense matrix
 
 

@@ -16,6 +16,7 @@ from ._units import reduced, restored_frequencies
 
 Array = NDArray[np.float64]
 METHODS = ("auto", "structured", "dense")
+"""The ``method`` of :func:`natural_frequencies` and :func:`modes`: the structured solvers, or the paper's dense one."""
 
 
 def _check(chain: Chain, k: int | None, method: str) -> int:

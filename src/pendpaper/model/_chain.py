@@ -27,6 +27,7 @@ from .._validation import integer, one_of, positive, positive_array
 Array = NDArray[np.float64]
 Pivot = Literal["fixed", "cart", "tilt"]
 PIVOTS: tuple[str, ...] = ("fixed", "cart", "tilt")
+"""The pivots: fixed, a translating cart (Sects. 2-3), a tilting platform with hinge springs (Sects. 4-5)."""
 STANDARD_GRAVITY = 9.81
 """The paper's value of g in m/s^2 (Sect. 7)."""
 

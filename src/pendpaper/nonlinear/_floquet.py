@@ -28,8 +28,10 @@ from ..model import Chain, hinge_difference
 from ._integration import _mode_index
 from ._model import _Model, bob_positions
 
-STABILITY_TOL, RESIDUAL_TOL = 1e-6, 1e-10
-"""Stable: every nontrivial multiplier has ``|lambda| <= 1 + STABILITY_TOL``; shooting residual tolerance."""
+STABILITY_TOL = 1e-6
+"""A periodic motion is stable when every nontrivial multiplier has ``|lambda| <= 1 + STABILITY_TOL``."""
+RESIDUAL_TOL = 1e-10
+"""Largest shooting residual (relative) of an accepted periodic motion."""
 MAX_STEP, MIN_STEP = 0.1, 1e-3
 """Largest amplitude step (rad); smallest step the approach of a multiplier to +1 or -1 asks for."""
 SHAPE_JUMP, TAU_JUMP, MAC_MIN = 0.05, 0.02, 0.999

@@ -41,7 +41,10 @@ from ..studies.sweep import chain_at, extremum
 _SYMBOL = {"mass": "m_{}", "length": "l_{}", "stiffness": "k_r{}", "cart_mass": "m_0", "g": "g"}
 
 STATUSES = ("reproduced", "discrepancy")
+"""What the model gives for a printed number: the number again (to its printed digits), or not."""
 QUANTITIES = ("frequency", "argmin", "parameter")
+"""What a record prints: a frequency, where along a sweep a frequency is least, or a frequency at an unstated
+parameter."""
 READING_RTOL = 0.02
 """Records of one ``group`` agree when their parameters lie within 2 % of the group's median (a plot's reading)."""
 _BASELINE = {"masses": 1.0, "lengths": 1.0, "cart_mass": 1.0, "stiffness": 1.0, "g": STANDARD_GRAVITY}

@@ -26,6 +26,7 @@ from ..modal import METHODS, batch_frequencies, natural_frequencies
 from ..model import Chain, ChainArrays
 
 PARAMETERS = ("mass", "length", "stiffness", "cart_mass", "mass_scale", "g")
+"""What :func:`vary` can sweep: a link's mass, length or hinge stiffness, the cart's mass, every mass at once, g."""
 _PER_LINK = {"mass": "mass", "length": "length", "stiffness": "stiffness"}
 _FIELDS = {"mass": "masses", "length": "lengths", "stiffness": "stiffness"}  # the ChainArrays rows they set
 

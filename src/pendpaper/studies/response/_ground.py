@@ -55,7 +55,9 @@ class Structural:
 
 
 Damping = ViscousLinks | Structural
+"""A damping model: :class:`ViscousLinks` or :class:`Structural`."""
 DAMPING_MODELS = (ViscousLinks, Structural)
+"""The damping models, for ``isinstance`` checks."""
 
 
 def _frequencies(omega: ArrayLike, *, positive: bool) -> NDArray[np.float64]:
@@ -229,8 +231,8 @@ def inertial_sensor_response(
 
     Returns
     -------
-    ndarray of complex, one value per ``omega``, in s^2
-        :func:`acceleration_sensitivity` at ``omega = 0`` (divided by ``1 + i eta``
+    ndarray of complex, shape (len(omega),)
+        In s^2: :func:`acceleration_sensitivity` at ``omega = 0`` (divided by ``1 + i eta``
         with structural damping); ``-1 / omega^2`` far above the resonances, where
         the sensor reads displacement, ``x_0 - x_b = x_0``.
     """

@@ -225,8 +225,8 @@ def tilt_apparent_acceleration(
 
     Returns
     -------
-    ndarray of complex, one value per ``omega``, (m/s^2)/rad
-        Exactly ``g`` at ``omega = 0`` for every tilt chain, whatever its hinges,
+    complex ndarray, shape (len(omega),)
+        In (m/s^2)/rad: exactly ``g`` at ``omega = 0`` for every tilt chain, whatever its hinges,
         undamped or with viscous link damping (``g (1 + i eta)`` with structural
         damping, whose loss does not vanish at zero frequency); ``-Lambda_b
         omega^2`` far above the resonances, where the sensor reads displacement.
