@@ -119,3 +119,19 @@ def test_each_notebook_opens_with_a_note_for_jupyterlab(path):
     example = re.search(r"`([^`]+)`", note)
     assert example is not None and example.group(1) in {use.label for use in markdown_uses(path)}
     assert example.group(1) in guard_lines(path)  # the last cell prints it, as the note says
+
+
+def test_the_writing_loop_reuses_unchanged_code():
+    """`make book` executes through Jupyter Book's cache (a fresh clone executes all); `make draft` is incremental."""
+    import yaml
+
+    config = yaml.safe_load((ROOT / "_config.yml").read_text())
+    assert config["execute"]["execute_notebooks"] == "cache"
+    makefile = (ROOT / "Makefile").read_text()
+    draft = makefile.split("\ndraft:", 1)[1].split("\n\n", 1)[0]
+    book = makefile.split("\nbook:", 1)[1].split("\n\n", 1)[0]
+    assert "jupyter-book build" in draft and "--all" not in draft and "-W" in draft
+    assert "jupyter-book build --all -W -n" in book
+    forced = [p.name for p in NOTEBOOKS if json.loads(p.read_text())["metadata"].get("mystnb", {}).get(
+        "execution_mode") == "force"]
+    assert forced == ["performance.ipynb"]  # the one chapter whose timings are the build's own
