@@ -260,7 +260,7 @@ def test_landing_page_shows_the_numbers_of_this_build(browser: BrowserContext, s
     assert f"Of the {len(results)} numbers the paper prints, the model reproduces {reproduced};" in text, stale
     assert f"{len(results) - reproduced} are discrepancies" in text, stale
     assert f"All {len(figures.FIGURES)} of the paper" in text, stale
-    assert f"The book lists {len(errata.collect())} errata" in text, stale
+    assert f"The book lists {len(errata.errors())} errata" in text, stale
     assert eqno.startswith("(41)") and eqref == "(41)"
 
 
