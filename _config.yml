@@ -39,6 +39,7 @@ sphinx:
   local_extensions:
     paper_numbers: book/_ext
     api_refs: book/_ext
+    image_links: book/_ext
   config:
     # The full list: Jupyter Book's defaults without sphinx_thebe (its inline
     # `const THEBE_JS_URL` is registered after the builder starts and Sphinx 7.4
@@ -60,7 +61,10 @@ sphinx:
       - sphinx-mathjax-offline   # MathJax 3 copied into _static/mathjax; sets mathjax_path
       - paper_numbers            # book/_ext/paper_numbers.py: paper figures/equations keep the paper's numbers
       - api_refs                 # book/_ext/api_refs.py: bare package names in docstring types resolve
+      - image_links              # book/_ext/image_links.py: each image a link to its full-resolution file
     bibtex_reference_style: author_year   # {cite:t} -> "Bondada and Nair (2023)"
+    html_static_path: [book/_static]
+    html_css_files: [reading.css]  # phone layout, wrapping text outputs, captions (book/_static/reading.css)
     html_context:
       default_mode: light        # pydata-sphinx-theme: without it a first visit logs "Got invalid theme mode"
     paper_numbers_last:

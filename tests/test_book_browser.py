@@ -8,7 +8,12 @@ localhost port and every page is opened in headless Chromium (Debian's, driven b
 Playwright); every request that leaves localhost is blocked and counted.  For each
 page: no console errors, no page errors, no blocked, failed or 4xx/5xx requests,
 every image loaded, every math element typeset by MathJax without a TeX error.
-Screenshots of a few pages go to ``test-artifacts/``.
+And the page reads at its width (project issue 14, item 6), on a desktop and on a
+390 px phone: the page never scrolls sideways (what cannot wrap -- display math,
+wide tables, code cells -- scrolls inside its own box), no text output of a cell is
+cut at its right edge, no inline formula is cut off, every image is a link that opens
+its own full-resolution file, and captions meet WCAG AA contrast (4.5:1) in the
+light and the dark theme.  Screenshots of a few pages go to ``test-artifacts/``.
 """
 
 from __future__ import annotations
@@ -28,7 +33,7 @@ from urllib.parse import urlsplit
 
 import pytest
 import yaml
-from playwright.sync_api import BrowserContext, Page, Route, sync_playwright
+from playwright.sync_api import Browser, BrowserContext, Page, Route, sync_playwright
 
 pytestmark = pytest.mark.browser
 
@@ -49,6 +54,13 @@ SCREENSHOTS = {  # page -> what to bring into view first
     "book/02-translation-dynamics": "div.math",
     "book/06-1-translating-pivot": "figure",
 }
+PHONE_SCREENSHOTS = {  # page -> what to bring into view first, at phone size
+    "book/api": "dt.sig",
+    "book/continuum": "figure",
+    "book/06-1-translating-pivot": "div.cell_output pre",
+}
+PHONE = {"viewport": {"width": 390, "height": 844}, "device_scale_factor": 3, "is_mobile": True, "has_touch": True}
+AA_CONTRAST = 4.5  # WCAG 2 level AA, normal text
 GENERATED_PAGES = ["genindex", "search", "py-modindex"]
 # The performance chapter runs at build time (its timings are the build's own), in a kernel that myst-nb starts
 # over TCP on localhost; ipykernel says so on its stderr.  That is the kernel's notice, not a problem of the book.
@@ -111,15 +123,35 @@ def server(book: Path) -> Iterator[str]:
 
 
 @pytest.fixture(scope="module")
-def browser() -> Iterator[BrowserContext]:
-    """One browser context (its HTTP cache shared by the pages) whose pages all start with empty storage."""
+def chromium() -> Iterator[Browser]:
     with sync_playwright() as playwright:
-        chromium = playwright.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_ARGS)
-        context = chromium.new_context(viewport={"width": 1280, "height": 900})
-        context.add_init_script("localStorage.clear(); sessionStorage.clear();")  # every visit is a first visit
-        yield context
-        context.close()
-        chromium.close()
+        browser = playwright.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_ARGS)
+        yield browser
+        browser.close()
+
+
+def _context(chromium: Browser, **options: object) -> BrowserContext:
+    """A browser context (its HTTP cache shared by the pages) whose pages all start with empty storage."""
+    context = chromium.new_context(**options)
+    context.set_default_timeout(60_000)
+    context.add_init_script("localStorage.clear(); sessionStorage.clear();")  # every visit is a first visit
+    return context
+
+
+@pytest.fixture(scope="module")
+def browser(chromium: Browser) -> Iterator[BrowserContext]:
+    """A desktop browser, 1280 x 900."""
+    context = _context(chromium, viewport={"width": 1280, "height": 900})
+    yield context
+    context.close()
+
+
+@pytest.fixture(scope="module")
+def phone(chromium: Browser) -> Iterator[BrowserContext]:
+    """A phone: 390 x 844 CSS pixels at 3 device pixels each, mobile layout, touch."""
+    context = _context(chromium, **PHONE)
+    yield context
+    context.close()
 
 
 @dataclass
@@ -133,6 +165,7 @@ class PageReport:
     math: dict = field(default_factory=dict)
     broken_images: list[str] = field(default_factory=list)
     untypeset: list[str] = field(default_factory=list)
+    layout: dict = field(default_factory=dict)
 
     def problems(self) -> list[str]:
         out = [f"console error: {m}" for m in self.console_errors]
@@ -145,7 +178,28 @@ class PageReport:
         if m.get("elements", 0) != m.get("typeset", 0):
             out.append(f"math: {m['typeset']} of {m['elements']} math elements typeset by MathJax")
         out += [f"TeX error: {e}" for e in m.get("errors", [])]
+        out += layout_problems(self.layout)
         return out
+
+
+def layout_problems(layout: dict) -> list[str]:
+    """What LAYOUT_STATE found wrong with the page at its width."""
+    out = []
+    page = layout.get("page", {})
+    if page.get("scrollWidth", 0) > page.get("clientWidth", 0):
+        out.append(f"the page scrolls sideways: {page['scrollWidth']} px wide in a {page['clientWidth']} px window,"
+                   " because of " + "; ".join(page["wide"]))
+    out += [f"text output cut at its right edge: {o}" for o in layout.get("clippedOutputs", [])]
+    out += [f"inline formula cut off: {o}" for o in layout.get("cutMath", [])]
+    for image in layout.get("images", []):
+        if not image["href"]:
+            out.append(f"image not inside a link: {image['src']}")
+        elif image["problem"]:
+            out.append(f"image {image['src']} links to {image['href']}: {image['problem']}")
+    out += [f"caption contrast {c['ratio']:.2f} < {AA_CONTRAST} ({c['theme']} theme):"
+            f" {c['color']} on {c['background']}, {c['text']!r}"
+            for c in layout.get("captions", []) if not c["ratio"] >= AA_CONTRAST]
+    return out
 
 
 MATH_STATE = """async () => {
@@ -169,6 +223,122 @@ IMAGES_STATE = """async () => {
     const images = [...document.images];
     await Promise.all(images.map(i => i.complete ? null : new Promise(r => { i.onload = i.onerror = r; })));
     return images.filter(i => !(i.complete && i.naturalWidth > 0)).map(i => i.currentSrc || i.src);
+}"""
+
+# Run after MATH_STATE and IMAGES_STATE (typeset, images loaded).  Returns
+#   page: the document's scrollWidth against its clientWidth (and the outermost elements that stick out, to say
+#         why), and the layout viewport's width (innerWidth), which a mobile browser widens when it zooms out
+#         to fit a too-wide page (the phone test asserts it is the screen's);
+#   clippedOutputs: text outputs of cells (div.cell_output pre) wider than their box;
+#   cutMath: inline formulas wider than their span.math that the span does not let scroll;
+#   images: every image of the article that shows a file (not an animation's data: frames, not the module
+#           index's collapse buttons), the link it is in,
+#           and whether that link's file is the image's own (fetched: 200, an image, the same bytes as the
+#           <img>'s source), at least as large as it is shown;
+#   captions: the contrast of every piece of caption text (WCAG 2 relative luminance) against the first opaque
+#             background behind it, in the light and in the dark theme.
+LAYOUT_STATE = r"""async () => {
+    const doc = document.documentElement;
+    const W = doc.clientWidth;
+    const text = (e, n) => (e.textContent || "").trim().replace(/\s+/g, " ").slice(0, n);
+    const describe = e => [e.tagName.toLowerCase(), ...e.classList].join(".")
+        + ` (right edge ${Math.round(e.getBoundingClientRect().right)} px: ${text(e, 60)})`;
+    const scrolls = e => ["auto", "scroll"].includes(getComputedStyle(e).overflowX);
+    const clips = e => getComputedStyle(e).overflowX !== "visible";
+    const wide = [];
+    if (doc.scrollWidth > W) {
+        const sticking = [...document.body.querySelectorAll("*")].filter(e => {
+            if (e.getBoundingClientRect().right <= W + 1) return false;
+            if (e.closest(".skip-link, .bd-sidebar-primary, .bd-sidebar-secondary")) return false;  // follow the page
+            for (let p = e.parentElement; p && p !== document.body; p = p.parentElement) if (clips(p)) return false;
+            return true;
+        });
+        const set = new Set(sticking);
+        wide.push(...sticking.filter(e => !set.has(e.parentElement)).slice(0, 8).map(describe));
+    }
+    const clippedOutputs = [...document.querySelectorAll("div.cell_output pre")]
+        .filter(p => p.scrollWidth > p.clientWidth + 1)
+        .map(p => `${p.scrollWidth} px in ${p.clientWidth} px: ${text(p, 60)}`);
+    const cutMath = [...document.querySelectorAll("span.math")].filter(s => {
+        const c = s.querySelector("mjx-container");
+        return c && c.getBoundingClientRect().width > s.getBoundingClientRect().width + 1 && !scrolls(s);
+    }).map(s => text(s, 60));
+
+    const bytes = async url => {
+        const response = await fetch(url, {signal: AbortSignal.timeout(30000)});
+        return {status: response.status, type: response.headers.get("content-type") || "",
+                data: new Uint8Array(await response.arrayBuffer())};
+    };
+    const same = (a, b) => a.length === b.length && a.every((x, i) => x === b[i]);
+    const files = [...document.querySelectorAll(".bd-article img:not(.toggler)")]  // not the module index's [-]
+        .filter(img => img.getAttribute("src") && !img.currentSrc.startsWith("data:"));
+    const images = [];
+    for (const img of files) {
+        const link = img.closest("a[href]");
+        const entry = {src: img.getAttribute("src"), href: link ? link.getAttribute("href") : null, problem: null};
+        if (link) {
+            const [target, source] = [await bytes(link.href), await bytes(img.currentSrc)];
+            if (target.status !== 200) entry.problem = `HTTP ${target.status}`;
+            else if (!target.type.startsWith("image/")) entry.problem = `not an image (${target.type})`;
+            else if (!same(target.data, source.data)) entry.problem = "not the image's own file";
+            else if (img.naturalWidth < img.clientWidth) {
+                entry.problem = `file ${img.naturalWidth} px wide, shown ${img.clientWidth} px wide`;
+            }
+        }
+        images.push(entry);
+    }
+
+    const rgba = text => {
+        const m = text.match(/^rgba?\(([^)]+)\)$/);
+        if (!m) return null;
+        const v = m[1].split(/[\s,\/]+/).filter(Boolean).map(Number);
+        return [v[0], v[1], v[2], v.length > 3 ? v[3] : 1];
+    };
+    const over = (top, bottom) => top.slice(0, 3).map((c, i) => c * top[3] + bottom[i] * (1 - top[3])).concat([1]);
+    const luminance = c => {
+        const linear = v => v <= 0.04045 ? v / 12.92 : ((v + 0.055) / 1.055) ** 2.4;
+        const [r, g, b] = c.slice(0, 3).map(v => linear(v / 255));
+        return 0.2126 * r + 0.7152 * g + 0.0722 * b;
+    };
+    const background = e => {  // the backgrounds behind e, composed down to the first opaque one (white below all)
+        const layers = [];
+        for (let p = e; p; p = p.parentElement) {
+            const c = rgba(getComputedStyle(p).backgroundColor);
+            if (c === null) return null;
+            if (c[3] > 0) layers.push(c);
+            if (c[3] >= 1) break;
+        }
+        return layers.reverse().reduce((below, c) => over(c, below), [255, 255, 255, 1]);
+    };
+    const captionTexts = [...document.querySelectorAll("figcaption, caption, div.code-block-caption")]
+        .flatMap(c => [c, ...c.querySelectorAll("*")])
+        .filter(e => [...e.childNodes].some(n => n.nodeType === Node.TEXT_NODE && n.textContent.trim()));
+    const captions = [];
+    const theme = doc.dataset.theme;
+    for (const mode of ["light", "dark"]) {
+        doc.dataset.theme = mode;
+        for (const e of captionTexts) {
+            const style = getComputedStyle(e);
+            if (style.display === "none") continue;
+            const bg = background(e), fg = rgba(style.color);
+            const own = [...e.childNodes].filter(n => n.nodeType === Node.TEXT_NODE).map(n => n.textContent);
+            const label = own.join("").trim().slice(0, 40);
+            if (bg === null || fg === null) {
+                captions.push({theme: mode, text: label, color: style.color, background: "unparsed", ratio: NaN});
+                continue;
+            }
+            const [a, b] = [luminance(over(fg, bg)), luminance(bg)];
+            captions.push({theme: mode, text: label, color: style.color,
+                           background: `rgb(${bg.slice(0, 3).map(Math.round).join(", ")})`,
+                           ratio: (Math.max(a, b) + 0.05) / (Math.min(a, b) + 0.05)});
+        }
+    }
+    doc.dataset.theme = theme;
+    return {
+        page: {scrollWidth: doc.scrollWidth, clientWidth: W, wide,
+               layoutWidth: window.innerWidth},
+        clippedOutputs, cutMath, images, captions,
+    };
 }"""
 
 PROSE_TEXT = """() => {
@@ -211,18 +381,19 @@ def visit(
         report.math = page.evaluate(MATH_STATE)
         report.broken_images = page.evaluate(IMAGES_STATE)
         report.untypeset = sorted({m.group(0) for m in UNTYPESET_TEX.finditer(page.evaluate(PROSE_TEXT))})
+        report.layout = page.evaluate(LAYOUT_STATE)
         yield report, page
     finally:
         page.close()
 
 
-def screenshot(page: Page, doc: str) -> None:
-    """Save the view of ``doc`` (scrolled to its first SCREENSHOTS element) to test-artifacts/."""
+def screenshot(page: Page, doc: str, targets: dict[str, str | None] = SCREENSHOTS, prefix: str = "") -> None:
+    """Save the view of ``doc`` (scrolled to its first ``targets[doc]`` element) to test-artifacts/."""
     ARTIFACTS.mkdir(exist_ok=True)
-    target = SCREENSHOTS[doc]
+    target = targets[doc]
     if target and page.locator(target).count():
         page.locator(target).first.scroll_into_view_if_needed()
-    page.screenshot(path=str(ARTIFACTS / f"{doc.replace('/', '-')}.png"))
+    page.screenshot(path=str(ARTIFACTS / f"{prefix}{doc.replace('/', '-')}.png"))
 
 
 @pytest.mark.parametrize("doc", PAGES)
@@ -231,6 +402,19 @@ def test_page_is_clean_offline(browser: BrowserContext, server: str, doc: str) -
         if doc in SCREENSHOTS:
             screenshot(page, doc)
     assert not report.problems(), f"{doc}:\n  " + "\n  ".join(report.problems())
+
+
+@pytest.mark.parametrize("doc", PAGES)
+def test_page_reads_on_a_phone(phone: BrowserContext, server: str, doc: str) -> None:
+    """The same checks on a 390 px phone: above all, the page does not scroll sideways."""
+    with visit(phone, server, f"{doc}.html") as (report, page):
+        if doc in PHONE_SCREENSHOTS:
+            screenshot(page, doc, PHONE_SCREENSHOTS, prefix="phone-")
+    problems = report.problems()
+    layout_width, width = report.layout["page"]["layoutWidth"], PHONE["viewport"]["width"]
+    if layout_width != width:  # the page is too wide: the phone zooms out to show all of it
+        problems.append(f"laid out {layout_width} px wide on a {width} px screen (zoomed out)")
+    assert not problems, f"{doc} on a phone:\n  " + "\n  ".join(problems)
 
 
 def test_every_built_page_is_tested(book: Path) -> None:
