@@ -276,7 +276,11 @@ LAYOUT_STATE = r"""async () => {
     for (const img of files) {
         const link = img.closest("a[href]");
         const entry = {src: img.getAttribute("src"), href: link ? link.getAttribute("href") : null, problem: null};
-        if (link) {
+        if (link && img.classList.contains("paper-gallery-thumb")) {  // a gallery thumbnail: to its figure's place
+            const target = await bytes(link.href);
+            if (!/#paper-fig-\d\d$/.test(entry.href)) entry.problem = "a gallery thumbnail not linked to its figure";
+            else if (target.status !== 200) entry.problem = `HTTP ${target.status}`;
+        } else if (link) {
             const [target, source] = [await bytes(link.href), await bytes(img.currentSrc)];
             if (target.status !== 200) entry.problem = `HTTP ${target.status}`;
             else if (!target.type.startsWith("image/")) entry.problem = `not an image (${target.type})`;
