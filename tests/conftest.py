@@ -1,3 +1,23 @@
-"""Test configuration: the hypothesis profiles (tests/profiles.py) load before any test module."""
+"""Test configuration: the hypothesis profiles, and the order in which the test files are handed to the workers.
+
+``make test`` runs the files on two workers, each file whole on one (``--dist loadfile``), a file to whichever
+worker is free.  The longest files are handed out first (longest processing time first): started last, the
+browser test (it builds the book, then opens every page twice) would run on alone for minutes.
+"""
+
+from pathlib import Path
 
 import profiles  # noqa: F401  (registers and loads the profile)
+import pytest
+
+LONGEST_FIRST = ("test_book_browser.py", "nonlinear.ipynb", "06-1-translating-pivot.ipynb", "test_prose.py",
+                 "06-2-tilting-pivot.ipynb", "performance.ipynb")
+"""The longest test files, longest first (``--durations`` on the 2-core machine); the others keep their order."""
+
+
+def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item]) -> None:
+    def rank(item: pytest.Item) -> int:
+        name = Path(str(item.path)).name
+        return LONGEST_FIRST.index(name) if name in LONGEST_FIRST else len(LONGEST_FIRST)
+
+    items.sort(key=rank)  # stable: within a file, and among the rest, the collection order stays
