@@ -34,7 +34,7 @@ draft: setup
 # Test files run in TEST_JOBS parallel workers, each file (notebook) whole on one worker; the browser test
 # builds the book strictly from the committed outputs (nbval re-executes the notebooks in the same run).
 # Property tests use hypothesis's derandomized "ci" profile (tests/profiles.py): the same examples every run.
-TEST_JOBS ?= 2
+TEST_JOBS ?= 3
 test: setup
 	bash tools/setup-system.sh
 	$(BIN)/python -m pytest -n $(TEST_JOBS) --dist loadfile

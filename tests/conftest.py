@@ -1,9 +1,10 @@
 """Test configuration: the hypothesis profiles, and the order in which the test files are handed to the workers.
 
-``make test`` runs the files on two workers, each file whole on one (``--dist loadfile``), a file to whichever
-worker is free.  The longest files are handed out first (longest processing time first): started last, the
-browser test (it builds the book, then opens every page) would run on alone for minutes.  The phone test comes
-a little later, on the other worker, by when the desktop test's build of the book (shared: book_site.py) is done.
+``make test`` runs the files on three workers (on two cores: while a notebook's kernel computes, its worker
+waits), each file whole on one (``--dist loadfile``), a file to whichever worker is free.  The longest files are
+handed out first (longest processing time first): started last, the browser test (it builds the book, then opens
+every page) would run on alone for minutes.  The phone test comes a little later, on another worker, by when the
+desktop test's build of the book (shared: book_site.py) is done.
 """
 
 from pathlib import Path
@@ -12,8 +13,8 @@ import profiles  # noqa: F401  (registers and loads the profile)
 import pytest
 from book_site import book, browser, chromium, phone, server  # noqa: F401  (the browser tests' fixtures)
 
-LONGEST_FIRST = ("test_book_browser.py", "nonlinear.ipynb", "06-1-translating-pivot.ipynb", "test_book_phone.py",
-                 "test_prose.py", "06-2-tilting-pivot.ipynb", "performance.ipynb")
+LONGEST_FIRST = ("test_book_browser.py", "nonlinear.ipynb", "06-1-translating-pivot.ipynb", "test_prose.py",
+                 "test_book_phone.py", "06-2-tilting-pivot.ipynb", "performance.ipynb")
 """The longest test files, longest first (``--durations`` on the 2-core machine); the others keep their order."""
 
 
