@@ -23,7 +23,14 @@ $(STAMP): requirements.txt pyproject.toml
 	$(BIN)/python -m ipykernel install --sys-prefix --name pendpaper --display-name "Python (pendpaper)" >/dev/null
 	touch $(STAMP)
 
+# The notebooks are first executed two at a time into Jupyter Book's execution cache (jupyter-cache, MyST-NB's own),
+# which the strict build then reads; a notebook that fails there is executed again by the build, which reports it.
+# The performance chapter is left to the build: its timings run alone (mystnb.execution_mode: force).
+CACHE := _build/.jupyter_cache
+PARALLEL_NOTEBOOKS := $(filter-out book/performance.ipynb,$(wildcard book/*.ipynb))
 book: setup
+	yes y | $(BIN)/jcache notebook -p $(CACHE) add $(PARALLEL_NOTEBOOKS) >/dev/null
+	$(BIN)/jcache project -p $(CACHE) execute --executor local-parallel --timeout 300
 	$(BIN)/jupyter-book build --all -W -n --keep-going .
 
 # The writing loop: after a `make book`, rebuild only the pages whose source changed, re-executing only notebooks
