@@ -418,3 +418,12 @@ def screenshot(page: Page, doc: str, targets: dict[str, str | None] = SCREENSHOT
     page.screenshot(path=str(ARTIFACTS / f"{prefix}{doc.replace('/', '-')}.png"))
 
 
+
+
+def checked_page(context: BrowserContext, server: str, doc: str, targets: dict[str, str | None],
+                 prefix: str = "") -> PageReport:
+    """Open ``doc`` in ``context`` (screenshot if it is one of ``targets``) and return what :func:`visit` found."""
+    with visit(context, server, f"{doc}.html") as (report, page):
+        if doc in targets:
+            screenshot(page, doc, targets, prefix)
+    return report

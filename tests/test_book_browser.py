@@ -10,7 +10,7 @@ import re
 from pathlib import Path
 
 import pytest
-from book_site import PAGES, ROOT, SCREENSHOTS, screenshot, toc_pages, visit
+from book_site import PAGES, ROOT, SCREENSHOTS, checked_page, toc_pages, visit
 from playwright.sync_api import BrowserContext
 
 pytestmark = pytest.mark.browser
@@ -18,10 +18,8 @@ pytestmark = pytest.mark.browser
 
 @pytest.mark.parametrize("doc", PAGES)
 def test_page_is_clean_offline(browser: BrowserContext, server: str, doc: str) -> None:
-    with visit(browser, server, f"{doc}.html") as (report, page):
-        if doc in SCREENSHOTS:
-            screenshot(page, doc)
-    assert not report.problems(), f"{doc}:\n  " + "\n  ".join(report.problems())
+    problems = checked_page(browser, server, doc, SCREENSHOTS).problems()
+    assert not problems, f"{doc}:\n  " + "\n  ".join(problems)
 
 
 def test_every_built_page_is_tested(book: Path) -> None:
