@@ -10,7 +10,7 @@ export PATH := $(CURDIR)/$(BIN):$(PATH)
 export MPLBACKEND := Agg
 export PYDEVD_DISABLE_FILE_VALIDATION := 1
 
-.PHONY: setup book draft test fuzz lint notebooks lab figures benchmark clean
+.PHONY: setup book draft test check fuzz lint notebooks lab figures benchmark clean
 
 setup: $(STAMP)
 
@@ -23,14 +23,19 @@ $(STAMP): requirements.txt pyproject.toml
 	$(BIN)/python -m ipykernel install --sys-prefix --name pendpaper --display-name "Python (pendpaper)" >/dev/null
 	touch $(STAMP)
 
-# The notebooks are first executed two at a time into Jupyter Book's execution cache (jupyter-cache, MyST-NB's own),
-# which the strict build then reads; a notebook that fails there is executed again by the build, which reports it.
-# The performance chapter is left to the build: its timings run alone (mystnb.execution_mode: force).
+# One execution cache (Jupyter Book's, jupyter-cache: _build/.jupyter_cache) for `make book` and `make test`.
+# `make book` executes, two at a time, every notebook whose code has no result there (all on a fresh clone, none
+# after `make test`, which stores its own executions there), then re-measures the performance chapter alone with
+# its timing bounds checked (PENDPAPER_CHECK_TIMINGS=1: the timings a reader sees are this build's own), then builds
+# strictly from the cache.  A notebook that fails in the cache run is executed again by the build, which reports it.
 CACHE := _build/.jupyter_cache
-PARALLEL_NOTEBOOKS := $(filter-out book/performance.ipynb,$(wildcard book/*.ipynb))
+PERFORMANCE := book/performance.ipynb
+JCACHE := $(BIN)/jcache
 book: setup
-	yes y | $(BIN)/jcache notebook -p $(CACHE) add $(PARALLEL_NOTEBOOKS) >/dev/null
-	$(BIN)/jcache project -p $(CACHE) execute --executor local-parallel --timeout 300
+	yes y | $(JCACHE) notebook -p $(CACHE) add $(filter-out $(PERFORMANCE),$(wildcard book/*.ipynb)) >/dev/null
+	$(JCACHE) project -p $(CACHE) execute --executor local-parallel --timeout 600
+	yes y | $(JCACHE) notebook -p $(CACHE) add $(PERFORMANCE) >/dev/null
+	PENDPAPER_CHECK_TIMINGS=1 $(JCACHE) notebook -p $(CACHE) execute --force --timeout 600 $(PERFORMANCE)
 	$(BIN)/jupyter-book build --all -W -n --keep-going .
 
 # The writing loop: after a `make book`, rebuild only the pages whose source changed, re-executing only notebooks
@@ -38,13 +43,26 @@ book: setup
 draft: setup
 	$(BIN)/jupyter-book build -W -n --keep-going .
 
-# Test files run in TEST_JOBS parallel workers, each file (notebook) whole on one worker; the browser test
-# builds the book strictly from the committed outputs (nbval re-executes the notebooks in the same run).
-# Property tests use hypothesis's derandomized "ci" profile (tests/profiles.py): the same examples every run.
+# Every test, in two runs of pytest (tests/README.md says what each checks):
+#  1. unit and property tests, and nbval over book/*.ipynb: each notebook executed once, every cell compared with the
+#     committed one (tests/fresh_notebooks.py), the executions stored in the execution cache;
+#  2. the browser tests: the book built strictly from those executions (`make book`'s build, which then executes
+#     nothing) and opened page by page in Chromium, desktop and phone.
+# Files run on TEST_JOBS workers, each file (notebook) whole on one; property tests use hypothesis's derandomized
+# profile "ci" (tests/profiles.py).  The last line totals both runs.
 TEST_JOBS ?= 3
+RESULTS := _build/test-results
 test: setup
 	bash tools/setup-system.sh
-	$(BIN)/python -m pytest -n $(TEST_JOBS) --dist loadfile
+	rm -rf $(RESULTS)
+	$(BIN)/python -m pytest -n $(TEST_JOBS) --dist loadfile -m "not browser" --junitxml=$(RESULTS)/1-tests.xml
+	$(BIN)/python -m pytest -n 2 --dist loadfile -m browser tests --junitxml=$(RESULTS)/2-browser.xml
+	$(BIN)/python tools/test_summary.py $(RESULTS)
+
+# The fast tier, for the edit-test loop: lint, unit and property tests; no notebook, no browser, nothing marked slow.
+check: setup
+	$(BIN)/ruff check src tests benchmarks tools book
+	$(BIN)/python -m pytest -n 2 --dist load -m "not browser and not slow" tests -q
 
 # Long randomized property runs: fresh examples, twenty times as many (hypothesis profile "fuzz").
 fuzz: setup
@@ -73,7 +91,7 @@ figures: setup
 	$(BIN)/python -m pendpaper figures --out figures-out
 
 benchmark: setup
-	$(BIN)/python benchmarks/bench_solvers.py
+	PENDPAPER_CHECK_TIMINGS=1 $(BIN)/python benchmarks/bench_solvers.py
 
 clean:
 	rm -rf _build figures-out .pytest_cache test-artifacts

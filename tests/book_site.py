@@ -6,10 +6,11 @@ desktop pages (``test_book_browser.py``) and the phone pages (``test_book_phone.
 workers.
 The built book, opened page by page in a real browser, offline.
 
-The book is built strictly (``-W -n --keep-going``: no warnings, no broken references)
-into a temporary directory from the notebooks' committed outputs -- execution is
-switched off here because nbval re-executes every notebook in the same test run, and
-``make book`` executes them for the user-facing build.  The HTML is served on a
+The book is built strictly (``-W -n --keep-going``: no warnings, no broken references),
+with ``make book``'s own command, into ``_build/html``: the book that ships.  It shows
+the outputs of this test run's one execution of each notebook (nbval's, which
+``fresh_notebooks.py`` checks against the committed notebooks and puts into the
+execution cache), not the committed outputs.  The HTML is served on a
 localhost port and every page is opened in headless Chromium (Debian's, driven by
 Playwright); every request that leaves localhost is blocked and counted.  For each
 page: no console errors, no page errors, no blocked, failed or 4xx/5xx requests,
@@ -91,37 +92,46 @@ def toc_pages() -> list[str]:
 PAGES = toc_pages() + GENERATED_PAGES
 
 
-def _build(out: Path) -> dict[str, object]:
-    """Build the book strictly into ``out``, without executing notebooks: ``{"ok": ..., "log": ...}``."""
-    out.mkdir(parents=True, exist_ok=True)
-    config = yaml.safe_load((ROOT / "_config.yml").read_text(encoding="utf-8"))
-    config["execute"]["execute_notebooks"] = "off"
-    local = config["sphinx"].get("local_extensions", {})
-    config["sphinx"]["local_extensions"] = {name: str(ROOT / path) for name, path in local.items()}
-    (out / "_config.yml").write_text(yaml.safe_dump(config, sort_keys=False, allow_unicode=True), encoding="utf-8")
+BUILD = ["build", "--all", "-W", "-n", "--keep-going", "."]
+"""``make book``'s strict build (Makefile), run by the browser tests at the project root into ``_build/html``."""
+EXECUTED = re.compile(r"Executing notebook|Executed notebook in")
+FROM_CACHE = re.compile(r"Using cached notebook")
+
+
+def _build() -> dict[str, object]:
+    """Build the book as ``make book`` does, from the execution cache; ``{"ok", "log", "executed", "cached"}``.
+
+    The test run's nbval execution has just put every notebook into that cache (``fresh_notebooks.py``), so the
+    build shows this run's outputs and executes nothing (``test_the_book_shows_this_runs_executions`` holds it).
+    """
     jupyter_book = Path(sys.executable).with_name("jupyter-book")
-    command = [str(jupyter_book), "build", "--all", "-W", "-n", "--keep-going",
-               "--path-output", str(out), "--config", str(out / "_config.yml"), str(ROOT)]
-    done = subprocess.run(command, capture_output=True, text=True, cwd=ROOT, timeout=600)
+    done = subprocess.run([str(jupyter_book), *BUILD], capture_output=True, text=True, cwd=ROOT, timeout=1800)
     log = done.stdout + done.stderr
     problems = [line for line in log.splitlines()
                 if ("WARNING" in line or "ERROR" in line) and not KERNEL_OVER_TCP.search(line)]
-    return {"ok": done.returncode == 0 and not problems, "log": "\n".join(problems or log.splitlines()[-40:])}
+    return {"ok": done.returncode == 0 and not problems,
+            "log": "\n".join(problems or log.splitlines()[-40:]),
+            "executed": len(EXECUTED.findall(log)), "cached": len(FROM_CACHE.findall(log))}
 
 
-@pytest.fixture(scope="session")
-def book(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    """The book, built strictly once per test run (shared by the workers); return the HTML folder."""
+def build_status(tmp_path_factory: pytest.TempPathFactory) -> dict[str, object]:
+    """The book, built once per test run (the workers share it: a lock in xdist's shared folder)."""
     base = tmp_path_factory.getbasetemp()
     shared = base.parent if os.environ.get("PYTEST_XDIST_WORKER") else base
     with (shared / "book.lock").open("w") as lock:
         fcntl.flock(lock, fcntl.LOCK_EX)  # released when the file closes, also if the build raises
         result = shared / "book.json"
         if not result.exists():
-            result.write_text(json.dumps(_build(shared / "book")), encoding="utf-8")
-    status = json.loads(result.read_text(encoding="utf-8"))
+            result.write_text(json.dumps(_build()), encoding="utf-8")
+    return json.loads(result.read_text(encoding="utf-8"))
+
+
+@pytest.fixture(scope="session")
+def book(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """The book, built strictly once per test run from this run's executions; return the HTML folder."""
+    status = build_status(tmp_path_factory)
     assert status["ok"], "strict build failed:\n" + status["log"]
-    return shared / "book" / "_build" / "html"
+    return ROOT / "_build" / "html"
 
 
 class _QuietHandler(SimpleHTTPRequestHandler):

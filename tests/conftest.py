@@ -1,17 +1,24 @@
-"""Test configuration: the hypothesis profiles, and the order in which the test files are handed to the workers.
+"""Test configuration: the hypothesis profiles, no timing checks, and the order of the test files.
 
 ``make test`` runs the files on three workers (on two cores: while a notebook's kernel computes, its worker
 waits), each file whole on one (``--dist loadfile``), a file to whichever worker is free.  The longest files are
-handed out first (longest processing time first): started last, the browser test (it builds the book, then opens
-every page) would run on alone for minutes.  The phone test comes a little later, on another worker, by when the
-desktop test's build of the book (shared: book_site.py) is done.
+handed out first (longest processing time first), so that no long file starts last and runs on alone.
+
+The timing bounds of the book (``pendpaper.prose.glue(..., timing=...)``) are checked only where
+``PENDPAPER_CHECK_TIMINGS=1`` (``make book``, ``make benchmark``); it is removed here, before any notebook kernel
+starts (kernels inherit the environment), so that no clock can fail a test.
 """
 
+import os
 from pathlib import Path
 
 import profiles  # noqa: F401  (registers and loads the profile)
 import pytest
 from book_site import book, browser, chromium, phone, server  # noqa: F401  (the browser tests' fixtures)
+
+from pendpaper.prose import TIMINGS
+
+os.environ.pop(TIMINGS, None)
 
 LONGEST_FIRST = ("test_book_browser.py", "nonlinear.ipynb", "06-1-translating-pivot.ipynb", "test_prose.py",
                  "test_book_phone.py", "06-2-tilting-pivot.ipynb", "performance.ipynb")

@@ -67,6 +67,7 @@ def test_analytic_jacobian_matches_finite_differences_of_the_equations_of_motion
 
 
 # ---------------------------------------------------------------- the reviewer's numbers
+@pytest.mark.slow
 def test_unstable_band_of_the_cart_double_pendulum(mode1):
     crossings = [(p.kind, p.family) for p in mode1.branch_points]
     assert crossings == [(1, "odd"), (1, "brake")]  # only these two between 0 and 36 degrees
@@ -217,6 +218,7 @@ def test_single_pendulum_has_no_nontrivial_multipliers():
                                rtol=1e-9)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("mode", [1, 2])
 def test_fixed_pivot_double_pendulum_backbones_are_stable_to_60_degrees(mode):
     b = bb.backbone(pp.Chain.uniform(2, "fixed"), mode, np.radians([30.0, 60.0]))
@@ -225,6 +227,7 @@ def test_fixed_pivot_double_pendulum_backbones_are_stable_to_60_degrees(mode):
     np.testing.assert_allclose(np.abs(b.multipliers), 1.0, atol=1e-9)
 
 
+@pytest.mark.slow
 def test_cart_double_pendulum_mode_2_loses_stability_at_42_degrees():
     b = bb.backbone(CART2, 2, np.radians([40.0, 45.0, 60.0]))
     assert [(p.kind, p.family) for p in b.branch_points] == [(1, "brake")]

@@ -10,7 +10,7 @@ import re
 from pathlib import Path
 
 import pytest
-from book_site import PAGES, ROOT, SCREENSHOTS, checked_page, toc_pages, visit
+from book_site import PAGES, ROOT, SCREENSHOTS, build_status, checked_page, toc_pages, visit
 from playwright.sync_api import BrowserContext
 
 pytestmark = pytest.mark.browser
@@ -20,6 +20,26 @@ pytestmark = pytest.mark.browser
 def test_page_is_clean_offline(browser: BrowserContext, server: str, doc: str) -> None:
     problems = checked_page(browser, server, doc, SCREENSHOTS).problems()
     assert not problems, f"{doc}:\n  " + "\n  ".join(problems)
+
+
+def test_the_book_shows_this_runs_executions(book: Path, tmp_path_factory: pytest.TempPathFactory) -> None:
+    """The build executed nothing: every notebook came from the cache, holding this run's one execution of it."""
+    import nbformat
+    from fresh_notebooks import CACHE, FRESH
+    from jupyter_cache import get_cache
+
+    status = build_status(tmp_path_factory)
+    notebooks = sorted((ROOT / "book").glob("*.ipynb"))
+    rerun = "run the whole test command (`make test`): its first pytest run executes each notebook and caches it"
+    assert status["executed"] == 0, f"the book build executed {status['executed']} notebook(s): {rerun}"
+    assert status["cached"] == len(notebooks), rerun
+    cache = get_cache(str(CACHE))
+    for path in notebooks:
+        assert (FRESH / path.name).is_file(), f"{path.name} was not executed whole in this run: {rerun}"
+        fresh = nbformat.read(FRESH / path.name, as_version=4)
+        record = cache.match_cache_notebook(nbformat.read(path, as_version=4))
+        cached = cache.get_cache_bundle(record.pk).nb
+        assert [c.get("outputs") for c in cached.cells] == [c.get("outputs") for c in fresh.cells], path.name
 
 
 def test_every_built_page_is_tested(book: Path) -> None:

@@ -21,6 +21,7 @@ import numpy as np
 import pytest
 from matplotlib.figure import Figure
 
+pytestmark = pytest.mark.slow  # small Sphinx builds
 ROOT = Path(__file__).resolve().parent.parent
 CONF = """
 import sys
@@ -115,6 +116,7 @@ def test_gallery_links_each_thumbnail_to_its_figure_with_its_status(site):
     assert len(list((site / "_images").iterdir())) == 1  # one image: the thumbnails are the chapter's
 
 
+@pytest.mark.slow
 def test_a_paper_figure_missing_from_the_book_is_a_warning(tmp_path):
     out, done = build(tmp_path, ["fig12", "fig13"])
     assert done.returncode == 0

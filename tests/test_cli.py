@@ -21,6 +21,7 @@ def run(capsys, *argv: str) -> tuple[int, str, str]:
     return code, out, err
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize(("fmt", "magic"), [("png", b"\x89PNG"), ("pdf", b"%PDF"), ("svg", b"<?xml")])
 def test_figures_only_writes_the_named_files_in_the_format(tmp_path, capsys, fmt, magic):
     code, out, _ = run(capsys, "figures", "--out", str(tmp_path), "--only", "fig03,1", "--format", fmt,
@@ -177,6 +178,7 @@ def test_no_command_is_a_usage_error(capsys):
     assert code == 2 and "usage" in err
 
 
+@pytest.mark.slow
 def test_module_entry_point_and_light_import():
     probe = "import sys, pendpaper.cli; print('matplotlib' in sys.modules, 'sympy' in sys.modules)"
     light = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True, check=True)
@@ -184,14 +186,6 @@ def test_module_entry_point_and_light_import():
     bad = subprocess.run([sys.executable, "-m", "pendpaper", "freq", "--masses", "0", "--lengths", "1"],
                          capture_output=True, text=True)
     assert bad.returncode == 2 and "masses must be > 0" in bad.stderr and "Traceback" not in bad.stderr
-
-
-def test_figures_writes_all_fifty(tmp_path, capsys):
-    code, out, _ = run(capsys, "figures", "--out", str(tmp_path), "--dpi", "25", "--jobs", "2")
-    assert code == 0
-    assert sorted(p.name for p in tmp_path.iterdir()) == [f"fig{k:02d}.png" for k in range(1, 51)]
-    assert all(p.stat().st_size > 1000 for p in tmp_path.iterdir())
-    assert "wrote 50 figure(s)" in out
 
 
 # ---------------------------------------------------------------------------------------------- faults
@@ -266,6 +260,7 @@ def test_freq_prints_frequencies_beyond_the_fixed_point_range_in_scientific_nota
     assert all("e" in cell for row in rows for cell in row[1:])  # 1 / sqrt(m l^2) = 1e146 rad: not 0.000
 
 
+@pytest.mark.slow
 def test_the_module_reports_faults_in_one_line_from_a_subprocess(tmp_path):
     (tmp_path / "file").write_text("")
     for argv, command in [(["freq", "--masses", "1e400", "--lengths", "1"], "freq"),

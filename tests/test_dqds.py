@@ -96,6 +96,7 @@ def test_all_singular_values_match_lapack_dlasq1(size, seed):
 
 @settings(max_examples=examples(100), deadline=None)
 @given(size=st.integers(2, 120), seed=st.integers(0, 2**32 - 1), data=st.data())
+@pytest.mark.slow
 def test_stopping_early_returns_exactly_the_smallest_of_the_full_run(size, seed, data):
     """The steps before the stop are those of the full run, so the values are identical, not just close."""
     d, f = random_bidiagonal(size, seed)
@@ -106,6 +107,7 @@ def test_stopping_early_returns_exactly_the_smallest_of_the_full_run(size, seed,
     np.testing.assert_array_equal(lowest_singular_values(d, f, below=cut), full[full < cut])
 
 
+@pytest.mark.slow
 def test_a_zero_diagonal_entry_keeps_its_tiny_coupling():
     """The counterexample hypothesis found (size 54, seed 1680): d_1 = 0 with f_1 = 7e-37 beside d_2 = 8e-4.
 
@@ -261,6 +263,7 @@ def test_sliced_spectrum_agrees_with_dqds_throughout(pivot, n, spread):
         assert 0 < np.count_nonzero(omega[rigid:] ** 2 < spectrum_cut(gram_d, gram_e))
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("pivot", ["fixed", "cart"])
 def test_sliced_spectrum_against_mpmath_on_both_sides_of_the_cut(pivot):
     chain = pp.Chain.uniform(SLICED_MIN_LINKS, pivot)
@@ -278,6 +281,7 @@ def test_sliced_spectrum_against_mpmath_on_both_sides_of_the_cut(pivot):
     assert max(err) < EPS / SLICE, err
 
 
+@pytest.mark.slow
 def test_long_tilt_chain_lowest_modes_from_lanczos_beside_the_banded_solver():
     """Each mode from the solver with the smaller error bound: at most eps omega_max / omega_1 relative to omega^2."""
     chain = pp.Chain.uniform(LANCZOS_MIN_LINKS, "tilt")

@@ -121,6 +121,7 @@ def test_the_notebooks_extra_names_every_module_the_notebooks_import():
     assert not missing, f"the notebooks import these, which the notebooks extra does not name: {missing}"
 
 
+@pytest.mark.slow
 def test_the_notebooks_extra_installs_every_module_the_package_imports():
     """What the notebooks reach through pendpaper (myst_nb for glue, matplotlib, sympy, ...) comes with the extra."""
     closure = with_requirements(declared("notebooks"))
@@ -129,6 +130,7 @@ def test_the_notebooks_extra_installs_every_module_the_package_imports():
     assert {"myst-nb", "ipykernel", "jupyterlab"} <= declared("notebooks")
 
 
+@pytest.mark.slow
 def test_jupyterlab_is_the_pinned_version():
     jupyter = Path(sys.executable).with_name("jupyter")
     done = subprocess.run([str(jupyter), "lab", "--version"], capture_output=True, text=True, timeout=120, check=True)

@@ -97,6 +97,7 @@ def test_structured_agrees_with_the_dense_eigenproblem(pivot, n, seed):
 @settings(max_examples=examples(40), deadline=None)
 @given(pivot=st.sampled_from(["fixed", "cart"]), n=st.integers(5, 500), seed=st.integers(0, 2**32 - 1),
        share=st.floats(0.01, 0.2))
+@pytest.mark.slow
 def test_few_lowest_by_dqds_stopped_early_match_the_full_spectrum(pivot, n, seed, share):
     """``k`` up to a fifth of the modes: dqds stopped early, against dqds run to the end and the dense solver.
 
@@ -115,6 +116,7 @@ def test_few_lowest_by_dqds_stopped_early_match_the_full_spectrum(pivot, n, seed
     assert relative_residual(chain, md).max() < 1e-12
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("pivot", PIVOTS)
 @pytest.mark.parametrize("n", [100, 300, 500])
 def test_longer_chains_every_mode(pivot, n):
@@ -185,6 +187,7 @@ def test_reference_matches_mpmath_eigsy_on_the_papers_matrices(pivot):
         assert max(abs(a - b) / b for a, b in zip(got, expected, strict=True)) < mpmath.mpf("1e-28")
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("pivot", PIVOTS)
 def test_lowest_modes_of_a_long_chain(pivot):
     """dqds stopped early (fixed, cart) or Lanczos (tilt), against mpmath; shapes by inverse iteration or Lanczos."""
@@ -217,7 +220,7 @@ def test_arpack_takes_over_when_lanczos_runs_out_of_steps(monkeypatch):
     np.testing.assert_allclose(got.shapes, expected.shapes, atol=1e-9)
 
 
-@pytest.mark.parametrize("pivot", PIVOTS)
+@pytest.mark.parametrize("pivot", ["fixed", "tilt"])
 def test_flexibility_is_the_inverse_problem(pivot):
     """``H`` of :func:`pendpaper.modal._forms.flexibility` has the eigenvalues ``1 / omega^2`` of the elastic modes."""
     chain = random_chain(pivot, 30, 11)
@@ -226,6 +229,11 @@ def test_flexibility_is_the_inverse_problem(pivot):
     np.testing.assert_allclose(h, h.T, rtol=0, atol=1e-12 * np.abs(h).max())
     omega = pp.natural_frequencies(chain)[elastic(chain)]
     np.testing.assert_allclose(np.sort(1 / np.linalg.eigvalsh(h)), omega**2, rtol=1e-10)
+
+
+def test_flexibility_is_for_a_pivot_that_does_not_move():
+    with pytest.raises(ValueError, match="pivot that does not move"):
+        flexibility(pp.Chain.uniform(3, "cart"))
 
 
 def test_lanczos_reports_no_convergence():
@@ -237,6 +245,7 @@ def test_lanczos_reports_no_convergence():
     np.testing.assert_allclose(np.abs(vectors[-3:, ::-1]), np.eye(3), atol=1e-7)
 
 
+@pytest.mark.slow
 def test_hanging_chain_limit_and_its_one_over_n_law():
     """A uniform chain of unit length: omega_k (N) -> (j_0k / 2) sqrt(g) with N (omega / omega_inf - 1) -> -1/4."""
     n = 4000

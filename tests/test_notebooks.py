@@ -9,6 +9,7 @@ the page's format, and agree with the glued values stored for the book build.
 from __future__ import annotations
 
 import json
+import os
 import re
 from pathlib import Path
 
@@ -20,7 +21,7 @@ from pendpaper.prose import CONTINUATION, Use, page_uses, shown
 ROOT = Path(__file__).resolve().parent.parent
 NOTEBOOKS = sorted((ROOT / "book").glob("*.ipynb"))
 GUARD = re.compile(r'^prose\.check\("([^"]+)"\)\s*$', re.MULTILINE)
-MACHINE = re.compile(r"machine-dependent, checked in \[[^\]]+\]")
+MACHINE = re.compile(r"(machine-dependent, checked|a timing, make book checks it) in \[[^\]]+\]")
 
 
 def cells(path: Path) -> list[dict]:
@@ -72,13 +73,49 @@ def test_committed_notebook_is_canonical(path):
         f"{path.name} is not in the canonical stored form: run `make notebooks NOTEBOOKS=book/{path.name}`")
 
 
+def makefile_recipe(target: str) -> str:
+    return (ROOT / "Makefile").read_text().split(f"\n{target}:", 1)[1].split("\n\n", 1)[0]
+
+
 @pytest.mark.parametrize("path", NOTEBOOKS, ids=lambda p: p.name)
-def test_wall_clock_cells_store_no_output_and_their_notebook_runs_at_build(path):
+def test_wall_clock_cells_store_no_output_and_make_book_measures_them(path):
     nb = json.loads(path.read_text(encoding="utf-8"))
     timed = [c for c in nb["cells"] if WALL_CLOCK in c.get("metadata", {}).get("tags", [])]
     assert all(c["outputs"] == [] for c in timed)
-    if timed:
-        assert nb["metadata"].get("mystnb", {}).get("execution_mode") == "force", path.name
+    assert "execution_mode" not in nb["metadata"].get("mystnb", {}), "one execution cache: no per-notebook mode"
+    if timed:  # re-measured by `make book` alone, its timing bounds checked
+        assert f"book/{path.name}" == re.search(r"^PERFORMANCE := (\S+)$", (ROOT / "Makefile").read_text(),
+                                                  re.MULTILINE).group(1)
+        assert re.search(r"PENDPAPER_CHECK_TIMINGS=1 \S+ notebook .* execute --force .*\$\(PERFORMANCE\)",
+                         makefile_recipe("book"))
+
+
+TIMING = re.compile(r"\btiming=\(")
+BOUND = re.compile(r"\bbound=\(")
+
+
+@pytest.mark.parametrize("path", NOTEBOOKS, ids=lambda p: p.name)
+def test_clock_derived_values_are_glued_as_timings(path):
+    """What a wall-clock cell glues comes from a clock: ``timing=``, whose bound only the book build checks."""
+    for number, cell in enumerate(c for c in cells(path) if c["cell_type"] == "code"):
+        code = source(cell)
+        timed = WALL_CLOCK in cell.get("metadata", {}).get("tags", [])
+        glues = code.count("glue(")
+        if timed:
+            assert not BOUND.search(code) and len(TIMING.findall(code)) == glues, (path.name, number)
+        else:
+            assert not TIMING.search(code), f"{path.name} code cell {number}: timing= outside a wall-clock cell"
+
+
+def test_no_clock_can_fail_the_test_run():
+    """The test run never checks a timing bound: neither its process nor its kernels see PENDPAPER_CHECK_TIMINGS."""
+    from pendpaper.prose import TIMINGS
+
+    assert TIMINGS not in os.environ
+    for target in ("test", "check"):
+        assert TIMINGS not in makefile_recipe(target)
+    for target in ("book", "benchmark"):
+        assert f"{TIMINGS}=1" in makefile_recipe(target)
 
 
 @pytest.mark.parametrize("path", NOTEBOOKS, ids=lambda p: p.name)
@@ -132,6 +169,3 @@ def test_the_writing_loop_reuses_unchanged_code():
     book = makefile.split("\nbook:", 1)[1].split("\n\n", 1)[0]
     assert "jupyter-book build" in draft and "--all" not in draft and "-W" in draft
     assert "jupyter-book build --all -W -n" in book
-    forced = [p.name for p in NOTEBOOKS if json.loads(p.read_text())["metadata"].get("mystnb", {}).get(
-        "execution_mode") == "force"]
-    assert forced == ["performance.ipynb"]  # the one chapter whose timings are the build's own

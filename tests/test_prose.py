@@ -78,6 +78,20 @@ def test_glue_refuses(value, bound, match):
         prose.glue("k", value, bound=bound)
 
 
+def test_a_timing_bound_is_checked_only_in_the_book_build(tmp_path, capsys, monkeypatch):
+    """A clock under load may give anything: the test run shows the bound and checks nothing; `make book` checks."""
+    path = notebook(tmp_path, "t = {glue:text}`t:.1f` s")
+    prose.glue("t", 99.0, timing=(0.0, 10.0))  # outside: no error where PENDPAPER_CHECK_TIMINGS is not 1
+    prose.check(path)
+    assert capsys.readouterr().out.splitlines() == ["t:.1f = a timing, make book checks it in [0, 10]"]
+    monkeypatch.setenv(prose.TIMINGS, "1")
+    with pytest.raises(ValueError, match=r"timing 't' = 99.0 is outside its bound \[0, 10\]"):
+        prose.glue("t", 99.0, timing=(0.0, 10.0))
+    prose.glue("t", 9.0, timing=(0.0, 10.0))
+    with pytest.raises(ValueError, match="bound or timing, not both"):
+        prose.glue("t", 9.0, bound=(0.0, 10.0), timing=(0.0, 10.0))
+
+
 def _page(tmp_path: Path, factor: str) -> Path:
     """A two-cell chapter: glue 2/3 * factor, show it at 3 decimals, end with the guard; stored by nbconvert."""
     cells = [

@@ -113,6 +113,7 @@ def test_mass_matrix_is_batched():
 
 
 # ---------------------------------------------------------------- conservation
+@pytest.mark.slow
 def test_energy_and_momentum_are_conserved_over_100_periods():
     c = pp.Chain.uniform(2, "cart")
     slowest = pp.natural_frequencies(c)[1]
@@ -124,6 +125,7 @@ def test_energy_and_momentum_are_conserved_over_100_periods():
     assert np.abs(tr.q[:, 1:]).max() > 0.5  # the motion is not small
 
 
+@pytest.mark.slow
 def test_constant_tilt_conserves_energy_about_the_tilted_equilibrium():
     c = chain_of("tilt", 3, seed=7).replace(stiffness=[4.0, 1.0, 2.0])
     alpha = 0.3
@@ -184,6 +186,7 @@ def test_small_amplitude_backbone_is_the_linear_frequency(pivot):
         assert shift[1] / shift[0] == pytest.approx(4.0, rel=1e-3)
 
 
+@pytest.mark.slow
 def test_single_pendulum_backbone_is_the_elliptic_integral():
     c = pp.Chain.fixed([2.0], [1.5])
     amps = np.array([1.2, 0.3, 0.8])  # any order
@@ -193,6 +196,7 @@ def test_single_pendulum_backbone_is_the_elliptic_integral():
     assert sm.simple_pendulum_ratio(0.1) == pytest.approx(1 - 0.1**2 / 16, abs=1e-6)
 
 
+@pytest.mark.slow
 def test_pendulum_on_a_cart_backbone_matches_quadrature():
     """One link on a cart: with zero momentum the period is a one-dimensional quadrature."""
     m0, m1, ell, g, amp = 0.7, 1.3, 0.9, 9.81, 1.0
@@ -208,6 +212,7 @@ def test_pendulum_on_a_cart_backbone_matches_quadrature():
     assert sm.backbone(c, 1, [amp]).frequency[0] == pytest.approx(2 * np.pi / period, rel=1e-8)
 
 
+@pytest.mark.slow
 def test_backbone_orbit_is_periodic_at_large_amplitude():
     c = pp.Chain.uniform(2, "cart")
     b = sm.backbone(c, 2, [np.radians(40)])

@@ -49,6 +49,7 @@ positive = st.floats(0.1, 10, allow_nan=False)
 
 @settings(max_examples=examples(30), deadline=None)
 @given(pivot=st.sampled_from(PIVOTS), n=st.integers(1, 5), data=st.data())
+@pytest.mark.slow
 def test_symbolic_matrices_equal_the_numeric_core(pivot, n, data):
     masses, lengths = (data.draw(st.lists(positive, min_size=n, max_size=n)) for _ in range(2))
     g = data.draw(positive)
@@ -61,6 +62,7 @@ def test_symbolic_matrices_equal_the_numeric_core(pivot, n, data):
     np.testing.assert_allclose(stiffness(*args), chain.stiffness_matrix(), rtol=1e-12, atol=1e-12)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("pivot", PIVOTS)
 @pytest.mark.parametrize("n", range(1, 5))
 def test_mechanics_derivation_agrees(pivot, n):
@@ -73,6 +75,7 @@ def test_mechanics_derivation_agrees(pivot, n):
         assert B_mech.shape[1] == 0
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("pivot", PIVOTS)
 def test_hessians_are_the_coefficients_of_the_linearized_equations(pivot):
     for n in N:

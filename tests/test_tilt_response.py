@@ -215,6 +215,7 @@ def test_rolloff_skips_stages_through_the_hinges(n):
 ALPHA0 = 1e-4  # rad: the equations are odd in angles and tilt, so the linear result holds to O(ALPHA0^2)
 
 
+@pytest.mark.slow
 def test_agrees_with_the_nonlinear_simulation():
     wn = pp.natural_frequencies(TILT)
     drives = np.array([0.5 * wn[0], np.sqrt(wn[0] * wn[1]), np.sqrt(wn[1] * wn[2]), 2.0 * wn[2]])

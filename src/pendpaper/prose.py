@@ -7,17 +7,22 @@ A chapter glues the numbers its text shows with :func:`glue` (a thin layer over
 page shows it, one line per use.  nbval compares those lines on every test run, so a
 changed number anywhere in the prose fails the tests.
 
-Values that depend on the machine (timings, round-off-level residuals) cannot be
-compared that way.  They are glued with ``bound=(low, high)``, which declares them
-machine-dependent: :func:`glue` raises if the value leaves the bound, and
-:func:`check` prints the bound instead of the value.
+Values that depend on the machine cannot be compared that way, and :func:`check`
+prints their bound instead of the value:
+
+* a round-off-level residual is glued with ``bound=(low, high)``, and :func:`glue`
+  raises if it leaves the bound;
+* a value derived from a clock (a time, a ratio of times, a fitted exponent) is glued
+  with ``timing=(low, high)``, and its bound is checked only where the environment
+  variable ``PENDPAPER_CHECK_TIMINGS`` is ``1`` -- ``make book`` and ``make benchmark``
+  set it; the test run never does, so no clock can fail a test.
 
 >>> from pendpaper import prose                          # doctest: +SKIP
 >>> prose.glue("ch61-fig08-n5", w[4])                     # doctest: +SKIP
->>> prose.glue("perf-t-million", seconds, bound=(0, 60))  # doctest: +SKIP
+>>> prose.glue("perf-t-million", seconds, timing=(0, 60))  # doctest: +SKIP
 >>> prose.check("06-1-translating-pivot.ipynb")           # doctest: +SKIP
 ch61-fig08-n5:.3f = 1.234
-perf-t-million:.1f = machine-dependent, checked in [0, 60]
+perf-t-million:.1f = a timing, make book checks it in [0, 60]
 """
 
 from __future__ import annotations
@@ -25,6 +30,7 @@ from __future__ import annotations
 import json
 import math
 import numbers
+import os
 import re
 from dataclasses import dataclass
 from pathlib import Path
@@ -66,9 +72,12 @@ class Use:
 class _Glued:
     value: Any
     bound: tuple[float, float] | None
+    timing: bool = False
 
 
 _GLUED: dict[str, _Glued] = {}
+TIMINGS = "PENDPAPER_CHECK_TIMINGS"
+"""The environment variable that turns the check of ``timing=`` bounds on (``make book``, ``make benchmark``)."""
 CONTINUATION = "    "
 """Indent of a multi-line value's further lines in :func:`check`'s output (a ``{glue:md}`` table)."""
 
@@ -78,7 +87,9 @@ def _plain(value: Any) -> Any:
     return value.item() if isinstance(value, np.generic) else value
 
 
-def glue(key: str, value: Any, *, bound: tuple[float, float] | None = None) -> None:
+def glue(
+    key: str, value: Any, *, bound: tuple[float, float] | None = None, timing: tuple[float, float] | None = None
+) -> None:
     """Glue ``value`` under ``key`` for the page (not displayed in the cell), and remember it.
 
     Parameters
@@ -88,28 +99,38 @@ def glue(key: str, value: Any, *, bound: tuple[float, float] | None = None) -> N
     value : number, str or IPython.display.Markdown
         The value.  Numpy scalars are stored as Python numbers.
     bound : (float, float), optional
-        Declares the value machine-dependent (a timing, a round-off-level residual):
-        it must lie in ``[low, high]``, and :func:`check` prints the bound, not the value.
+        Declares the value machine-dependent (a round-off-level residual): it must
+        lie in ``[low, high]``, and :func:`check` prints the bound, not the value.
+    timing : (float, float), optional
+        Declares the value derived from a clock: :func:`check` prints the bound, not
+        the value, and the value must lie in ``[low, high]`` only where the
+        environment variable ``PENDPAPER_CHECK_TIMINGS`` is ``1`` (the book build).
 
     Raises
     ------
     ValueError
-        If a number is not finite, if ``bound`` is not an increasing pair, or if a
-        machine-dependent value lies outside its bound.
+        If a number is not finite, if a bound is not an increasing pair, if both
+        ``bound`` and ``timing`` are given, or if the value lies outside a bound
+        that is checked.
     """
     from myst_nb import glue as myst_glue
 
     value = _plain(value)
     if isinstance(value, numbers.Real) and not isinstance(value, bool) and not math.isfinite(value):
         raise ValueError(f"glued value {key!r} must be finite, got {value!r}")
-    if bound is not None:
-        low, high = (float(b) for b in bound)
+    if bound is not None and timing is not None:
+        raise ValueError(f"glued value {key!r} takes bound or timing, not both, got bound={bound!r}, timing={timing!r}")
+    limits = bound if timing is None else timing
+    if limits is not None:
+        low, high = (float(b) for b in limits)
         if not low < high:
-            raise ValueError(f"bound of {key!r} must be an increasing pair, got {bound!r}")
-        if not low <= value <= high:
-            raise ValueError(f"machine-dependent value {key!r} = {value!r} is outside its bound [{low:g}, {high:g}]")
-        bound = (low, high)
-    _GLUED[key] = _Glued(value, bound)
+            raise ValueError(f"bound of {key!r} must be an increasing pair, got {limits!r}")
+        checked = timing is None or os.environ.get(TIMINGS) == "1"
+        if checked and not low <= value <= high:
+            what = "timing" if timing is not None else "machine-dependent value"
+            raise ValueError(f"{what} {key!r} = {value!r} is outside its bound [{low:g}, {high:g}]")
+        limits = (low, high)
+    _GLUED[key] = _Glued(value, limits, timing is not None)
     myst_glue(key, value, display=False)
 
 
@@ -176,5 +197,8 @@ def check(notebook: str | Path) -> None:
             lines.append(f"{use.label} = {text}")
         else:
             low, high = glued.bound
-            lines.append(f"{use.label} = machine-dependent, checked in [{low:g}, {high:g}]")
+            if glued.timing:
+                lines.append(f"{use.label} = a timing, make book checks it in [{low:g}, {high:g}]")
+            else:
+                lines.append(f"{use.label} = machine-dependent, checked in [{low:g}, {high:g}]")
     print("\n".join(lines))

@@ -169,21 +169,23 @@ class Flexibility(NamedTuple):
     apply: Callable[[Array], Array]
     """``H z`` for ``z`` of shape (n, k)."""
     angles: Callable[[Array], Array]
-    """``K^{-1} F^T P z``: the link angles of the mode ``z`` (times its eigenvalue ``1 / omega^2``)."""
+    """``K^{-1} F^T z``: the link angles of the mode ``z`` (times its eigenvalue ``1 / omega^2``)."""
 
 
 def flexibility(chain: Chain) -> Flexibility:
-    """The symmetric operator ``H = P F K^{-1} F^T P``, whose eigenvalues are ``1 / omega^2``.
+    """The symmetric operator ``H = F K^{-1} F^T``, whose eigenvalues are ``1 / omega^2``.
 
     In the link angles the paper's pencil is ``K theta = omega^2 M theta`` with
     ``K`` tridiagonal (:func:`angle_stiffness`) and ``M = F^T F``,
     ``F = diag(m)^{1/2} S diag(l)``, ``S`` the running sum from the top (angles to
-    bob positions).  For the cart the momentum is eliminated (the Schur complement
-    of the paper's ``M``): ``M = F^T P^2 F`` with the rank-one correction
-    ``P = I - c q q^T``, ``q = sqrt(m) / sqrt(m_0 + sum m)``, ``P^2 = I - q q^T``,
-    which leaves the rigid-body mode out.  ``H`` costs ``O(n)``: two running sums
-    and a tridiagonal solve (LAPACK ``dpttrf``/``dpttrs``; a division without hinges).
+    bob positions).  ``H`` costs ``O(n)``: two running sums and a tridiagonal solve
+    (LAPACK ``dpttrf``/``dpttrs``; a division without hinges).
+
+    For a chain on a pivot that does not move (fixed or tilt): Lanczos serves only
+    long tilt chains, and the fixed and cart chains have their own bidiagonal solver.
     """
+    if chain.cart_mass is not None:
+        raise ValueError(f"chain must hang from a pivot that does not move for its flexibility, got {chain!r}")
     arrays = ChainArrays.from_chain(chain)
     diagonal, offdiagonal = (a[0] for a in angle_stiffness(arrays))
     if offdiagonal.any():
@@ -198,21 +200,11 @@ def flexibility(chain: Chain) -> Flexibility:
             return x / diagonal[:, None]
 
     root_m, lengths = np.sqrt(chain.masses)[:, None], chain.lengths[:, None]
-    if chain.cart_mass is None:
-        def project(z: Array) -> Array:
-            return z
-    else:
-        moving = chain.cart_mass + chain.total_mass
-        q = root_m / np.sqrt(moving)
-        c = (1.0 - np.sqrt(chain.cart_mass / moving)) / (chain.total_mass / moving)  # P^2 = I - q q^T
-
-        def project(z: Array) -> Array:
-            return z - c * q * (q.T @ z)
 
     def angles(z: Array) -> Array:
-        return solve(lengths * np.cumsum((root_m * project(z))[::-1], axis=0)[::-1])
+        return solve(lengths * np.cumsum((root_m * z)[::-1], axis=0)[::-1])
 
     def apply(z: Array) -> Array:
-        return project(root_m * relative_positions(chain.lengths, angles(z)))
+        return root_m * relative_positions(chain.lengths, angles(z))
 
     return Flexibility(apply, angles)

@@ -5,13 +5,14 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import NDArray
 
+from .._memory import FREQUENCY_BYTES_PER_LINK, SHAPE_BYTES_PER_LINK, affordable
 from .._validation import chain as check_chain
 from .._validation import integer, one_of
 from ..model import Chain, ChainArrays
 from ._bidiagonal import _bidiagonal_lowest, _bidiagonal_modes, bidiagonal_frequencies
 from ._dense import _dense
 from ._hinged import _hinged_modes, _lanczos, _lanczos_pays, hinged_frequencies
-from ._shapes import Modes, _signed
+from ._shapes import INVERSE_ITERATION_MAX, Modes, _signed
 from ._units import reduced, restored_frequencies
 
 Array = NDArray[np.float64]
@@ -19,12 +20,17 @@ METHODS = ("auto", "structured", "dense")
 """The ``method`` of :func:`natural_frequencies` and :func:`modes`: the structured solvers, or the paper's dense one."""
 
 
-def _check(chain: Chain, k: int | None, method: str) -> int:
+def _check(chain: Chain, k: int | None, method: str, vectors: bool) -> int:
     check_chain("chain", chain)
     one_of("method", method, METHODS)
-    if k is None:
-        return chain.ndof
-    return integer("k", k, low=1, high=chain.ndof)
+    count = chain.ndof if k is None else integer("k", k, low=1, high=chain.ndof)
+    n = chain.ndof
+    needed = FREQUENCY_BYTES_PER_LINK[chain.pivot] * n + (SHAPE_BYTES_PER_LINK * n * count if vectors else 0)
+    if method == "dense" or (vectors and chain.pivot == "tilt" and count > INVERSE_ITERATION_MAX):
+        needed += 6 * 8 * n * n  # the n x n matrices and LAPACK's copies
+    what = "modes" if vectors else "natural frequencies"
+    affordable(f"the {what} of a chain of {chain.n:,} links ({k or 'all'} of them, method={method!r})", needed)
+    return count
 
 
 def batch_frequencies(arrays: ChainArrays) -> Array:
@@ -149,6 +155,10 @@ def natural_frequencies(chain: Chain, k: int | None = None, method: str = "auto"
         overflowing in the reduced units, or a frequency in rad/s beyond the double
         range.  ``method="dense"`` may also refuse a chain whose paper matrices are
         not numerically positive definite.
+    MemoryError
+        Before anything is allocated, if the solve would need more memory than is
+        available (see ``pendpaper._memory``: about 320 bytes a link for a fixed or
+        cart chain, 1,800 for a tilt chain), naming what it would need.
 
     Notes
     -----
@@ -163,7 +173,7 @@ def natural_frequencies(chain: Chain, k: int | None = None, method: str = "auto"
     >>> pp.natural_frequencies(pp.Chain.uniform(2, "cart")).round(3)
     array([0.   , 3.527, 6.813])
     """
-    return _solve(chain, _check(chain, k, method), method, vectors=False).frequencies
+    return _solve(chain, _check(chain, k, method, False), method, vectors=False).frequencies
 
 
 def modes(chain: Chain, k: int | None = None, method: str = "auto") -> Modes:
@@ -177,4 +187,4 @@ def modes(chain: Chain, k: int | None = None, method: str = "auto") -> Modes:
     tilt chain, where the banded eigensolver's reduction to tridiagonal form keeps
     an ``n x n`` matrix (``method="dense"`` needs ``O(n^2)`` always).
     """
-    return _solve(chain, _check(chain, k, method), method, vectors=True)
+    return _solve(chain, _check(chain, k, method, True), method, vectors=True)

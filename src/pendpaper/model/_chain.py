@@ -22,6 +22,7 @@ from typing import Literal, NamedTuple
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from .._memory import CHAIN_BYTES_PER_LINK, affordable
 from .._validation import integer, one_of, positive, positive_array
 
 Array = NDArray[np.float64]
@@ -158,10 +159,17 @@ class Chain:
         pivot : {"fixed", "cart", "tilt"}
             The pivot. ``cart_mass`` is used only for ``"cart"`` and ``stiffness``
             only for ``"tilt"``.
+
+        Raises
+        ------
+        MemoryError
+            Before anything is allocated, if the chain would not fit in the memory
+            available (about 50 bytes a link), naming what it would need.
         """
         n = integer("n", n, low=1)
         mass = positive("mass", mass)
         length = positive("length", length)
+        affordable(f"a chain of {n:,} links", CHAIN_BYTES_PER_LINK * n)
         masses, lengths = np.full(n, mass), np.full(n, length)
         if pivot == "cart":
             return cls.cart(masses, lengths, cart_mass, g=g)

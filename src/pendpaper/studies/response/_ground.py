@@ -152,6 +152,7 @@ def ground_transmissibility(
 
     Examples
     --------
+    >>> import numpy as np
     >>> import pendpaper as pp
     >>> h = ground_transmissibility(pp.Chain.uniform(1, "fixed"), [0.0, 100.0], Structural(0.0))
     >>> [f"{x:.4g}" for x in np.abs(h)]  # one pendulum: g / |g - omega^2 l|

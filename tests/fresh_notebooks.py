@@ -1,0 +1,192 @@
+"""pytest plugin: each notebook executed once, by nbval, and that one execution checked and kept for the book.
+
+nbval executes every code cell of ``book/*.ipynb`` and compares the guard cells (``# NBVAL_CHECK_OUTPUT``) with
+the committed outputs.  This plugin takes the outputs of that same execution and
+
+* compares every cell with the committed one, exactly, in the stored canonical form (``tools/canonical.py``:
+  streams merged, no outputs for ``wall-clock`` cells).  A cell whose fresh outputs differ -- a number, a table,
+  a line of text, a figure -- fails, naming the notebook and the cell and saying to run ``make notebooks``.  A PNG
+  whose bytes differ but whose pixels are the same counts as the same (what it shows);
+* writes the executed notebook, wall-clock outputs included, to ``_build/fresh/`` (:data:`FRESH`);
+* at the end of the run (once, in the controlling process) stores those notebooks in the book's execution cache
+  (``_build/.jupyter_cache``, the one ``make book`` uses), so the build that follows -- the browser tests', and a
+  ``make book`` after the tests -- executes nothing and shows this run's outputs.
+
+Loaded for every run by ``-p fresh_notebooks`` in pyproject's ``addopts``.
+"""
+
+from __future__ import annotations
+
+import base64
+import copy
+import difflib
+import hashlib
+import io
+import json
+from pathlib import Path
+
+import nbformat
+import pytest
+from canonical import CanonicalPreprocessor
+from nbconvert.preprocessors import CoalesceStreamsPreprocessor
+from nbval.plugin import IPyNbCell, NbCellError
+
+ROOT = Path(__file__).resolve().parent.parent
+BOOK = ROOT / "book"
+FRESH = ROOT / "_build" / "fresh"
+CACHE = ROOT / "_build" / ".jupyter_cache"
+REEXECUTE = "make notebooks NOTEBOOKS=book/{name}"
+
+_executed: dict[Path, dict[int, dict]] = {}
+"""Per notebook being run: code-cell number (nbval's) -> the fresh cell (outputs and execution count)."""
+
+
+def _is_book_notebook(item: pytest.Item) -> bool:
+    return isinstance(item, IPyNbCell) and Path(str(item.path)).parent == BOOK
+
+
+def _fresh_cell(item: IPyNbCell, count: int) -> dict:
+    """The committed cell with the outputs nbval received, as the notebook stores them (streams merged)."""
+    cell = copy.deepcopy(item.cell)
+    cell.outputs = [nbformat.from_dict(dict(out)) for out in item.test_outputs or []]
+    for out in cell.outputs:
+        if out.output_type == "execute_result":
+            out.execution_count = count
+    cell.execution_count = count
+    cell, _ = CoalesceStreamsPreprocessor().preprocess_cell(cell, {}, 0)
+    return cell
+
+
+def _stored(cell: dict, *, digest: bool = False) -> list[str]:
+    """The cell's outputs and execution count as ``make notebooks`` writes them, line by line.
+
+    With ``digest``, each PNG is shown by its size and hash instead of its bytes (for a readable diff).
+    """
+    cell = copy.deepcopy(cell)
+    cell, _ = CanonicalPreprocessor().preprocess_cell(cell, {}, 0)
+    nb = nbformat.v4.new_notebook(cells=[cell])
+    stored = json.loads(nbformat.writes(nb))["cells"][0]
+    for out in stored["outputs"] if digest else []:
+        png = out.get("data", {}).get("image/png")
+        if png is not None:
+            raw = base64.b64decode("".join(png))
+            out["data"]["image/png"] = f"<PNG, {len(raw)} bytes, sha256 {hashlib.sha256(raw).hexdigest()[:16]}>"
+    return json.dumps({"execution_count": stored["execution_count"], "outputs": stored["outputs"]},
+                      indent=1, sort_keys=True).splitlines()
+
+
+def _pixels(b64: str) -> bytes:
+    from PIL import Image
+
+    with Image.open(io.BytesIO(base64.b64decode(b64))) as image:
+        return image.size.__repr__().encode() + image.convert("RGBA").tobytes()
+
+
+def _same_picture(fresh: dict, committed: dict) -> bool:
+    """True if the outputs differ only in PNG bytes that decode to the same pixels."""
+    if len(fresh.outputs) != len(committed.outputs):
+        return False
+    for a, b in zip(fresh.outputs, committed.outputs, strict=True):
+        da, db = dict(a.get("data", {})), dict(b.get("data", {}))
+        pa, pb = da.pop("image/png", None), db.pop("image/png", None)
+        if (pa is None) != (pb is None):
+            return False
+        if pa is not None and pa != pb and _pixels(pa) != _pixels(pb):
+            return False
+        if {**a, "data": da} != {**b, "data": db}:
+            return False
+    return True
+
+
+def _difference(item: IPyNbCell, fresh: dict) -> str | None:
+    """How the fresh cell differs from the committed one (a unified diff), or None if it does not."""
+    if _stored(fresh) == _stored(item.cell) or _same_picture(fresh, item.cell):
+        return None
+    committed, executed = _stored(item.cell, digest=True), _stored(fresh, digest=True)
+    diff = difflib.unified_diff(committed, executed, "committed", "fresh execution", n=1, lineterm="")
+    lines = [line if len(line) < 200 else line[:200] + " ...(cut)" for line in diff]
+    return "\n".join(lines[:60] + (["... (diff cut)"] if len(lines) > 60 else []))
+
+
+@pytest.hookimpl(wrapper=True)
+def pytest_runtest_call(item: pytest.Item):
+    if not _is_book_notebook(item):
+        return (yield)
+    path = Path(str(item.path))
+    if path not in _executed:  # the notebook's first cell: an older execution is no longer this run's
+        (FRESH / path.name).unlink(missing_ok=True)
+    cells = _executed.setdefault(path, {})
+    try:
+        result = yield
+    except BaseException:
+        _record(item, cells)
+        raise
+    fresh = _record(item, cells)
+    problem = None if fresh is None else _difference(item, fresh)
+    if problem is not None:
+        count = fresh.execution_count
+        raise NbCellError(
+            item.cell_num,
+            f"stale output: book/{path.name}, code cell {item.cell_num} (execution count {count}) does not show "
+            f"what its code now computes. Re-execute and commit: `{REEXECUTE.format(name=path.name)}`",
+            item.cell.source,
+            problem,
+        )
+    return result
+
+
+def _record(item: IPyNbCell, cells: dict[int, dict]) -> dict | None:
+    """Keep the cell's fresh outputs (none for a skipped cell, which nbval does not execute)."""
+    if item.test_outputs is None:
+        return None
+    cells[item.cell_num] = fresh = _fresh_cell(item, len(cells) + 1)
+    return fresh
+
+
+def pytest_runtest_teardown(item: pytest.Item, nextitem: pytest.Item | None) -> None:
+    """After a notebook's last cell: write the executed notebook to FRESH."""
+    if not _is_book_notebook(item) or (nextitem is not None and nextitem.parent is item.parent):
+        return
+    path = Path(str(item.path))
+    cells = _executed.pop(path, {})
+    nb = nbformat.read(path, as_version=4)
+    code = [c for c in nb.cells if c.cell_type == "code"]
+    if len(cells) != len(code):
+        return  # not every cell ran (a selection, or a skip): nothing to build from
+    for number, cell in enumerate(code):
+        cell.outputs = cells[number].outputs
+        cell.execution_count = cells[number].execution_count
+    FRESH.mkdir(parents=True, exist_ok=True)
+    nbformat.write(nb, FRESH / path.name)
+    _written.append(path.name)
+
+
+_written: list[str] = []
+"""The notebooks this process executed whole and wrote to FRESH (in the controller: every worker's too)."""
+
+
+def pytest_sessionfinish(session: pytest.Session) -> None:
+    """A worker reports what it wrote; the controlling process stores this run's executions in the cache."""
+    workeroutput = getattr(session.config, "workeroutput", None)
+    if workeroutput is not None:
+        workeroutput["fresh_notebooks"] = list(_written)
+    elif _written:
+        cache_fresh_notebooks(sorted(_written))
+
+
+@pytest.hookimpl(optionalhook=True)
+def pytest_testnodedown(node, error) -> None:  # pytest-xdist's hook, in the controlling process
+    _written.extend(getattr(node, "workeroutput", {}).get("fresh_notebooks", []))
+
+
+def cache_fresh_notebooks(names: list[str]) -> None:
+    """Store the executed notebooks ``names`` of FRESH in the execution cache, under their book paths."""
+    from jupyter_cache import get_cache
+    from jupyter_cache.base import CacheBundleIn
+
+    cache = get_cache(str(CACHE))
+    for name in names:
+        source = BOOK / name
+        cache.add_nb_to_project(str(source))
+        cache.cache_notebook_bundle(CacheBundleIn(nbformat.read(FRESH / name, as_version=4), str(source)),
+                                    check_validity=False, overwrite=True)

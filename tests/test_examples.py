@@ -1,0 +1,126 @@
+"""Examples are tests: every docstring example of the package and every code block of README.md runs, and passes.
+
+* Docstring examples run as doctests (``ELLIPSIS``, ``NORMALIZE_WHITESPACE``), one test per docstring that has
+  any, in every module of ``pendpaper`` (the figures with matplotlib's Agg backend).
+* README's Python blocks run in order in one namespace, as a reader pastes them into one session.
+* README's shell blocks: each ``pendpaper`` command runs as written, in a fresh folder (``.venv/bin/`` is this
+  environment's); each ``make`` target named must exist in the Makefile; every other line is one of
+  :data:`ENVIRONMENT_LINES`, commands that set up or run the environment itself, each covered by the test named.
+"""
+
+from __future__ import annotations
+
+import doctest
+import importlib
+import pkgutil
+import re
+import shlex
+import subprocess
+import sys
+from pathlib import Path
+
+import matplotlib
+import pytest
+
+import pendpaper
+
+matplotlib.use("Agg")
+ROOT = Path(__file__).resolve().parent.parent
+README = (ROOT / "README.md").read_text(encoding="utf-8")
+FLAGS = doctest.ELLIPSIS | doctest.NORMALIZE_WHITESPACE
+
+
+def package_modules() -> list[str]:
+    found = pkgutil.walk_packages(pendpaper.__path__, "pendpaper.")
+    return sorted(m.name for m in found if m.name != "pendpaper.__main__")
+
+
+def docstring_examples() -> list[doctest.DocTest]:
+    finder = doctest.DocTestFinder(exclude_empty=True)
+    found: dict[str, doctest.DocTest] = {}
+    for name in ["pendpaper", *package_modules()]:
+        module = importlib.import_module(name)
+        for test in finder.find(module, name):
+            if any(not e.options.get(doctest.SKIP) for e in test.examples):
+                found.setdefault(test.name, test)  # a public name reached from two modules is one example
+    return sorted(found.values(), key=lambda t: t.name)
+
+
+EXAMPLES = docstring_examples()
+
+
+def test_the_package_has_docstring_examples():
+    assert len(EXAMPLES) >= 20
+
+
+@pytest.mark.parametrize("test", EXAMPLES, ids=lambda t: t.name)
+def test_docstring_example(test: doctest.DocTest) -> None:
+    runner = doctest.DocTestRunner(optionflags=FLAGS)
+    output: list[str] = []
+    test.globs = dict(test.globs)
+    result = runner.run(test, out=output.append, clear_globs=True)
+    assert result.failed == 0, "".join(output)
+
+
+def blocks(language: str) -> list[str]:
+    return re.findall(rf"^```{language}\n(.*?)^```", README, re.S | re.M)
+
+
+def test_readme_python_blocks_run_in_one_session(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)  # the examples write files (fig12.csv) where the reader is
+    namespace: dict[str, object] = {"__name__": "__main__"}
+    code = blocks("python")
+    assert len(code) >= 2
+    for number, block in enumerate(code):
+        try:
+            exec(compile(block, f"README.md python block {number + 1}", "exec"), namespace)
+        except Exception as error:  # the block and the error, not just a traceback into exec
+            raise AssertionError(f"README's python block {number + 1} fails: {error!r}\n{block}") from error
+    import matplotlib.pyplot as plt
+
+    plt.close("all")
+
+
+ENVIRONMENT_LINES = {
+    'pip install -e ".[notebooks]"': "tests/test_lab.py (the notebooks extra lists every module they import)",
+    "jupyter lab book/": "tests/test_lab.py::test_make_lab_serves_the_book_on_localhost_with_the_project_kernels",
+}
+"""Shell lines of README that set up or serve the environment: not run here, each covered by the test named."""
+
+
+def shell_lines() -> list[str]:
+    lines = []
+    for block in blocks("bash"):
+        for line in block.splitlines():
+            command = line.split(" #", 1)[0].strip()
+            if command:
+                lines.append(command)
+    return lines
+
+
+def test_readme_make_targets_exist():
+    targets = set(re.findall(r"^([a-z][\w-]*):", (ROOT / "Makefile").read_text(), re.M))
+    named = {line.split()[1] for line in shell_lines() if line.startswith("make ")}
+    assert named and named <= targets, named - targets
+
+
+def test_readme_shell_lines_are_known():
+    unknown = [line for line in shell_lines() if not line.startswith(("make ", ".venv/bin/pendpaper "))
+               and line not in ENVIRONMENT_LINES]
+    assert not unknown, f"README shell lines no test runs: {unknown}"
+
+
+PENDPAPER_LINES = [line for line in shell_lines() if line.startswith(".venv/bin/pendpaper ")]
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("line", PENDPAPER_LINES)
+def test_readme_command_line_runs(line: str, tmp_path: Path) -> None:
+    argv = shlex.split(line)
+    argv[0] = str(Path(sys.executable).with_name("pendpaper"))
+    done = subprocess.run(argv, cwd=tmp_path, capture_output=True, text=True, timeout=900)
+    assert done.returncode == 0, f"{line}\n{done.stdout[-2000:]}\n{done.stderr[-2000:]}"
+    if "figures" in argv and "--data" in argv:  # all fifty figures, and the CSV of each data figure
+        out = tmp_path / argv[argv.index("--out") + 1]
+        assert sorted(p.stem for p in out.glob("*.png")) == sorted(pendpaper.figures.FIGURES)
+        assert len(list(out.glob("*.csv"))) == len(pendpaper.figures.FIGURES) - 7
