@@ -1,4 +1,10 @@
-"""Parameter studies: vary one parameter of a chain, or add links above / below.
+"""Parameter studies: vary one parameter of a chain, or add links above / below; and the exact slopes.
+
+:func:`vary` sweeps a parameter; :func:`derivative` gives the exact slope ``d omega_k / d p`` of every
+mode at a point, from the modes (Rayleigh / Fox-Kapoor; within a cluster of frequencies closer than
+``CLUSTER_RTOL`` the one-sided slopes of the projected problem, see
+:mod:`pendpaper.studies.sensitivity`), and :func:`sensitivity` the matrix ``d ln omega_k / d ln p_j``
+over every parameter of a chain.
 
 ``parameter`` names what is varied:
 
@@ -24,9 +30,9 @@ from .._namespace import publish
 from .._validation import integer, one_of, positive
 from ..modal import METHODS, batch_frequencies, natural_frequencies
 from ..model import Chain, ChainArrays
+from ._parameters import PARAMETERS
+from .sensitivity import CLUSTER_RTOL, Sensitivity, derivative, sensitivity
 
-PARAMETERS = ("mass", "length", "stiffness", "cart_mass", "mass_scale", "g")
-"""What :func:`vary` can sweep: a link's mass, length or hinge stiffness, the cart's mass, every mass at once, g."""
 _PER_LINK = {"mass": "mass", "length": "length", "stiffness": "stiffness"}
 _FIELDS = {"mass": "masses", "length": "lengths", "stiffness": "stiffness"}  # the ChainArrays rows they set
 
@@ -247,11 +253,15 @@ def extremum(
 
 
 __all__ = [
+    "CLUSTER_RTOL",
     "PARAMETERS",
     "Extremum",
+    "Sensitivity",
     "chain_at",
+    "derivative",
     "extremum",
     "grow",
+    "sensitivity",
     "vary",
 ]
 publish("pendpaper.sweep", __all__, globals())

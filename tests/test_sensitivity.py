@@ -1,0 +1,211 @@
+"""Exact eigenvalue sensitivities (pp.sweep.derivative, pp.sweep.sensitivity): against differences and mpmath."""
+
+import re
+
+import mpmath
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from profiles import examples
+
+import pendpaper as pp
+from pendpaper import sweep
+from pendpaper.modal import reference_frequencies
+
+PIVOTS = ("fixed", "cart", "tilt")
+
+
+def value_of(chain, parameter, link=None):
+    """The current value of ``parameter`` of ``chain`` (1 for ``mass_scale``)."""
+    fields = {"mass": chain.masses, "length": chain.lengths, "stiffness": chain.stiffness}
+    if parameter in fields:
+        return float(fields[parameter][link - 1])
+    return {"cart_mass": chain.cart_mass, "mass_scale": 1.0, "g": chain.g}[parameter]
+
+
+def parameters_of(chain):
+    """Every (parameter, link) that applies to ``chain``."""
+    out = [("mass", k) for k in range(1, chain.n + 1)] + [("length", k) for k in range(1, chain.n + 1)]
+    if chain.pivot == "tilt":
+        out += [("stiffness", k) for k in range(1, chain.n + 1)]
+    if chain.pivot == "cart":
+        out.append(("cart_mass", None))
+    return [*out, ("mass_scale", None), ("g", None)]
+
+
+def log_error(chain, parameter, link, found, reference):
+    """Largest absolute error in ``d ln omega / d ln p`` over the non-rigid modes."""
+    omega = pp.natural_frequencies(chain)
+    first = int(chain.pivot == "cart")
+    scale = value_of(chain, parameter, link) / omega[first:]
+    return float(np.max(np.abs(found[first:] - reference[first:]) * scale))
+
+
+# ---------------------------------------------------------------------------------------------- differences
+DIFFERENCE_CHAINS = [
+    pp.Chain.fixed([1.0, 2.5, 0.4, 1.7], [0.6, 1.3, 0.9, 2.0]),
+    pp.Chain.cart([0.8, 3.0, 1.1], [1.4, 0.5, 1.0], cart_mass=2.2),
+    pp.Chain.tilt([1.2, 0.7, 2.0], [0.9, 1.6, 0.4], stiffness=[3.0, 0.5, 1.5]),
+    pp.Chain.uniform(8, "cart"),
+    pp.Chain.uniform(5, "tilt", stiffness=10.0),
+]
+
+
+@pytest.mark.parametrize("chain", DIFFERENCE_CHAINS, ids=lambda c: f"{c.pivot}{c.n}")
+def test_derivative_agrees_with_central_differences_of_vary(chain):
+    """Central differences of ``sweep.vary`` with a relative step 1e-5: agreement to 1e-9 in d ln w / d ln p.
+
+    Measured: at most 2e-10 (truncation ~1e-10, rounding ~1e-11).
+    """
+    for parameter, link in parameters_of(chain):
+        p = value_of(chain, parameter, link)
+        h = 1e-5 * p
+        w = sweep.vary(chain, parameter, [p - h, p + h], link=link)
+        differences = (w[1] - w[0]) / (2 * h)
+        found = sweep.derivative(chain, parameter, link=link)
+        assert log_error(chain, parameter, link, found, differences) < 1e-9, (parameter, link)
+
+
+# ---------------------------------------------------------------------------------------------- mpmath
+dyadic = st.integers(min_value=4, max_value=160).map(lambda k: k / 16)  # 0.25 .. 10, exact with few bits
+
+
+@st.composite
+def small_chains(draw, pivot):
+    n = draw(st.integers(min_value=1, max_value=3))
+    masses, lengths = draw(st.lists(dyadic, min_size=n, max_size=n)), draw(st.lists(dyadic, min_size=n, max_size=n))
+    g = draw(st.integers(min_value=16, max_value=320).map(lambda k: k / 16))
+    if pivot == "cart":
+        return pp.Chain.cart(masses, lengths, cart_mass=draw(dyadic), g=g)
+    if pivot == "tilt":
+        return pp.Chain.tilt(masses, lengths, stiffness=draw(st.lists(dyadic, min_size=n, max_size=n)), g=g)
+    return pp.Chain.fixed(masses, lengths, g=g)
+
+
+def mpmath_derivative(chain, parameter, link):
+    """``d omega / d p`` by Richardson-extrapolated central differences of 40-digit mpmath frequencies.
+
+    The steps ``p * 2**-24`` and ``p * 2**-25`` move the dyadic parameters exactly, so the error is the
+    extrapolation's O(h^4) ~ 1e-29 relative plus mpmath's rounding over h, ~1e-33.
+    """
+    p = value_of(chain, parameter, link)
+    indices = range(chain.ndof)
+
+    def central(step):
+        plus = sweep.chain_at(chain, parameter, p + step, link)
+        minus = sweep.chain_at(chain, parameter, p - step, link)
+        with mpmath.workdps(45):
+            wp = reference_frequencies(plus, indices, digits=40)
+            wm = reference_frequencies(minus, indices, digits=40)
+            return [(a - b) / (2 * mpmath.mpf(step)) for a, b in zip(wp, wm, strict=True)]
+
+    coarse, fine = central(p * 2.0**-24), central(p * 2.0**-25)
+    return np.array([float((4 * f - c) / 3) for f, c in zip(fine, coarse, strict=True)])
+
+
+@pytest.mark.parametrize("pivot", PIVOTS)
+@settings(max_examples=examples(12), deadline=None)
+@given(data=st.data())
+def test_derivative_agrees_with_mpmath(pivot, data):
+    """Against high-precision differences: d ln w / d ln p to 1e-12 absolute.
+
+    Measured over 24 chains (8 per pivot) and every parameter of each: at most 2.6e-16 (fixed, cart),
+    6.3e-15 (tilt, whose banded solver is accurate relative to the highest mode).
+    """
+    chain = data.draw(small_chains(pivot))
+    parameter, link = data.draw(st.sampled_from(parameters_of(chain)))
+    found = sweep.derivative(chain, parameter, link=link)
+    assert log_error(chain, parameter, link, found, mpmath_derivative(chain, parameter, link)) < 1e-12
+
+
+def test_rigid_mode_has_derivative_zero():
+    chain = pp.Chain.uniform(3, "cart")
+    for parameter, link in parameters_of(chain):
+        assert sweep.derivative(chain, parameter, link=link)[0] == 0.0
+
+
+# ---------------------------------------------------------------------------------------------- identities
+hinge_free = st.builds(
+    lambda pivot, masses, lengths, cart: pp.Chain(pivot, masses[: len(lengths)], lengths[: len(masses)],
+                                                 cart_mass=cart if pivot == "cart" else None),
+    st.sampled_from(("fixed", "cart")),
+    st.lists(st.floats(0.05, 20.0), min_size=1, max_size=12),
+    st.lists(st.floats(0.05, 20.0), min_size=1, max_size=12),
+    st.floats(0.05, 20.0),
+)
+
+
+@settings(max_examples=examples(60), deadline=None)
+@given(hinge_free)
+def test_identities_of_hinge_free_chains(chain):
+    """omega^2 is homogeneous of degree 1 in g, 0 in the masses, -1 in the lengths."""
+    s = sweep.sensitivity(chain)
+    masses = [p for p in s.parameters if p.startswith("m_")]
+    lengths = [p for p in s.parameters if p.startswith("l_")]
+    np.testing.assert_allclose(s["g"], 0.5, rtol=0, atol=1e-12)
+    np.testing.assert_allclose(sum(s[p] for p in masses), 0.0, rtol=0, atol=1e-11)
+    np.testing.assert_allclose(sum(s[p] for p in lengths), -0.5, rtol=0, atol=1e-11)
+    np.testing.assert_allclose(sweep.derivative(chain, "mass_scale"), 0.0, rtol=0, atol=1e-11 * s.frequencies.max())
+
+
+def test_sensitivity_matrix_is_the_scaled_derivatives():
+    chain = DIFFERENCE_CHAINS[2]
+    s = sweep.sensitivity(chain)
+    assert s.parameters == ("m_1", "m_2", "m_3", "l_1", "l_2", "l_3", "k_r1", "k_r2", "k_r3", "g")
+    assert s.values.shape == (3, 10) and s.modes.tolist() == [1, 2, 3]
+    np.testing.assert_allclose(s["l_2"], sweep.derivative(chain, "length", link=2) * 1.6 / s.frequencies, rtol=1e-14)
+    cart = sweep.sensitivity(DIFFERENCE_CHAINS[1])
+    assert cart.parameters[-2:] == ("m_0", "g") and cart.values.shape == (3, 8)
+    assert "m_0" in repr(cart) and "<table>" in cart._repr_html_()
+
+
+def test_sensitivity_plot():
+    import matplotlib
+
+    matplotlib.use("Agg")
+    ax = sweep.sensitivity(DIFFERENCE_CHAINS[2]).plot()
+    assert [t.get_text() for t in ax.get_xticklabels()][-2:] == ["$k_{r3}$", "$g$"]
+    matplotlib.pyplot.close(ax.figure)
+
+
+# ---------------------------------------------------------------------------------------------- veering
+def test_veering_pair_gives_the_one_sided_derivatives():
+    """A bob of 1e-20 kg below a 1 kg one, both on 1 m links: omega_1, omega_2 within 1e-10 (relative).
+
+    The projected-cluster derivatives in l_1 are the slopes of the two branches through the veering
+    (one follows l_1, one does not), sorted ascending for an increasing l_1, reversed for a decreasing one;
+    second-order one-sided differences over steps of 1e-3 (far wider than the veering) agree to 1e-5.
+    """
+    chain = pp.Chain.fixed([1.0, 1e-20], [1.0, 1.0])
+    omega = pp.natural_frequencies(chain)
+    assert 0 < (omega[1] - omega[0]) / omega[1] < sweep.CLUSTER_RTOL
+    found = sweep.derivative(chain, "length", link=1)
+    np.testing.assert_allclose(found, [-omega[0] / 2, 0.0], atol=1e-12)
+    h = 1e-3
+    w = sweep.vary(chain, "length", [1 - 2 * h, 1 - h, 1.0, 1 + h, 1 + 2 * h], link=1)
+    right = (-3 * w[2] + 4 * w[3] - w[4]) / (2 * h)
+    left = (3 * w[2] - 4 * w[1] + w[0]) / (2 * h)
+    np.testing.assert_allclose(right, found, rtol=0, atol=1e-5)
+    np.testing.assert_allclose(left, found[::-1], rtol=0, atol=1e-5)
+
+
+# ---------------------------------------------------------------------------------------------- bad input
+@pytest.mark.parametrize(
+    ("call", "message"),
+    [
+        (lambda: sweep.derivative([1, 1], "g"), "chain must be a pendpaper.Chain, got [1, 1]"),
+        (lambda: sweep.derivative(pp.Chain.uniform(2, "fixed"), "mas", link=1), "parameter must be one of"),
+        (lambda: sweep.derivative(pp.Chain.uniform(2, "fixed"), "mass"), "link is required for parameter='mass'"),
+        (lambda: sweep.derivative(pp.Chain.uniform(2, "fixed"), "mass", link=3), "link must be a link number in 1..2"),
+        (lambda: sweep.derivative(pp.Chain.uniform(2, "fixed"), "length", link=1.0), "got 1.0"),
+        (lambda: sweep.derivative(pp.Chain.uniform(2, "fixed"), "g", link=1), "link applies only to per-link"),
+        (lambda: sweep.derivative(pp.Chain.uniform(2, "fixed"), "stiffness", link=1), "only to pivot='tilt'"),
+        (lambda: sweep.derivative(pp.Chain.uniform(2, "tilt"), "cart_mass"), "only to pivot='cart'"),
+        (lambda: sweep.sensitivity("chain"), "chain must be a pendpaper.Chain"),
+        (lambda: sweep.sensitivity(pp.Chain.uniform(2, "fixed"))["k_r1"], "parameter must be one of"),
+    ],
+)
+def test_bad_input_names_the_argument(call, message):
+    with pytest.raises(ValueError, match=re.escape(message)):
+        call()
