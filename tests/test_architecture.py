@@ -20,7 +20,8 @@ LAYERS = {  # top-level part of pendpaper -> rank; a module may import from its 
     "paper": 4,
     "figures": 5, "symbolic": 5, "prose": 5, "cli": 5, "__main__": 5, "__init__": 5,
 }
-PUBLIC = ["model", "modal", "sweep", "veering", "continuum", "response", "nonlinear", "published", "errata", "claims"]
+PUBLIC = ["model", "modal", "sweep", "design", "veering", "continuum", "response", "nonlinear", "published", "errata",
+          "claims"]
 
 
 def modules() -> list[Path]:

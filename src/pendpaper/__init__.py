@@ -12,7 +12,7 @@ The package is layered; each layer uses only the ones above it in this list:
 * :mod:`pendpaper.modal` -- :func:`~pendpaper.modal.natural_frequencies` and :func:`~pendpaper.modal.modes`, by
   structured solvers built on private numerical kernels (``pendpaper._linalg``);
 * the studies -- :mod:`pendpaper.sweep`, :mod:`pendpaper.veering`,
-  :mod:`pendpaper.continuum`, :mod:`pendpaper.response` -- and the nonlinear
+  :mod:`pendpaper.continuum`, :mod:`pendpaper.response`, :mod:`pendpaper.design` -- and the nonlinear
   chain, :mod:`pendpaper.nonlinear`;
 * the paper's bookkeeping -- :mod:`pendpaper.published`, :mod:`pendpaper.errata`,
   :mod:`pendpaper.claims`;
@@ -33,12 +33,12 @@ from . import modal, model, nonlinear
 from .modal import Modes, modes, natural_frequencies
 from .model import Chain
 from .paper import claims, errata, published
-from .studies import continuum, response, sweep, veering
+from .studies import continuum, design, response, sweep, veering
 
 # The studies and the paper's bookkeeping are public as pendpaper.sweep, pendpaper.published, ...: importable
 # under those names too (``from pendpaper.sweep import vary``), which is also the ``__module__`` of what they
 # export (pendpaper._namespace).
-for _module in (sweep, veering, continuum, response, published, errata, claims):
+for _module in (sweep, design, veering, continuum, response, published, errata, claims):
     sys.modules[f"{__name__}.{_module.__name__.rsplit('.', 1)[-1]}"] = _module
 del _module
 
@@ -50,6 +50,7 @@ __all__ = [
     "Modes",
     "claims",
     "continuum",
+    "design",
     "errata",
     "figures",
     "modal",
