@@ -22,6 +22,7 @@ parts:
       - file: book/nonlinear
       - file: book/mode-shapes
       - file: book/veering
+      - file: book/sensitivity
       - file: book/continuum
       - file: book/isolation
       - file: book/performance

@@ -297,7 +297,7 @@ def chain_for(
     cart_mass : float, optional
         Required for, and only for, ``pivot="cart"``.
     g : float, default 9.81
-        Gravitational acceleration, m/s^2 (the default of :class:`~pendpaper.Chain`).
+        Gravitational acceleration, m/s^2 (the default of :class:`~pendpaper.model.Chain`).
 
     Returns
     -------

@@ -173,14 +173,14 @@ class Sensitivity:
 
     Attributes
     ----------
-    values : ndarray, shape (modes, parameters)
-        Row ``k`` is mode ``modes[k]``, column ``j`` parameter ``parameters[j]``.
+    values : ndarray, shape (k, p)
+        ``k`` modes by ``p`` parameters: row ``i`` is mode ``modes[i]``, column ``j`` parameter ``parameters[j]``.
     parameters : tuple of str
         The paper's names: ``"m_1" ... "m_n"``, ``"l_1" ... "l_n"``, ``"k_r1" ... "k_rn"``
         (tilt), ``"m_0"`` (cart), ``"g"``.
-    modes : ndarray of int, shape (modes,)
-        Mode numbers, 1 = the lowest non-zero frequency.
-    frequencies : ndarray, shape (modes,)
+    modes : ndarray, shape (k,)
+        Mode numbers (integers), 1 = the lowest non-zero frequency.
+    frequencies : ndarray, shape (k,)
         Those modes' frequencies, rad/s.
     """
 
@@ -214,7 +214,7 @@ class Sensitivity:
                 f"<tbody>{rows}</tbody></table>")
 
     def plot(self, ax: Axes | None = None) -> Axes:
-        """A heat map of :attr:`values` (modes down, parameters across), on ``ax`` or a new figure; returns the axes."""
+        """A heat map of ``values`` (modes down, parameters across), on ``ax`` or a new figure; returns the axes."""
         import matplotlib.pyplot as plt
 
         if ax is None:
@@ -224,6 +224,7 @@ class Sensitivity:
         ax.set_xticks(range(len(self.parameters)), [_tex(p) for p in self.parameters])
         ax.set_yticks(range(len(self.modes)), [str(k) for k in self.modes])
         ax.set_ylabel("mode")
+        ax.grid(False)
         ax.figure.colorbar(image, ax=ax, label=r"$\partial \ln\omega / \partial \ln p$")
         return ax
 

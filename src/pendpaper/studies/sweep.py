@@ -30,8 +30,14 @@ from .._namespace import publish
 from .._validation import integer, one_of, positive
 from ..modal import METHODS, batch_frequencies, natural_frequencies
 from ..model import Chain, ChainArrays
-from ._parameters import PARAMETERS
-from .sensitivity import CLUSTER_RTOL, Sensitivity, derivative, sensitivity
+from ._parameters import PARAMETERS as _PARAMETERS
+from .sensitivity import CLUSTER_RTOL as _CLUSTER_RTOL
+from .sensitivity import Sensitivity, derivative, sensitivity
+
+PARAMETERS = _PARAMETERS
+"""What :func:`vary` can sweep: a link's mass, length or hinge stiffness, the cart's mass, every mass at once, g."""
+CLUSTER_RTOL = _CLUSTER_RTOL
+"""Frequencies closer than this (relative) form a cluster: :func:`derivative` treats it as one repeated eigenvalue."""
 
 _PER_LINK = {"mass": "mass", "length": "length", "stiffness": "stiffness"}
 _FIELDS = {"mass": "masses", "length": "lengths", "stiffness": "stiffness"}  # the ChainArrays rows they set
