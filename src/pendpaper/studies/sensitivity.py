@@ -40,7 +40,7 @@ from numpy.typing import NDArray
 from .._validation import chain as check_chain
 from .._validation import integer, one_of
 from ..modal import Modes, modes
-from ..model import Chain, hinge_difference, horizontal_displacements
+from ..model import Chain, horizontal_displacements
 from ._parameters import PARAMETERS, PER_LINK
 
 if TYPE_CHECKING:
@@ -69,16 +69,25 @@ def _forms(chain: Chain, a: Array, b: Array, parameter: str) -> tuple[Array, Arr
         return g * (hanging * lengths * tt).sum(axis=0, keepdims=True), (weights[:, None] * xx).sum(0, keepdims=True)
     if parameter == "g":
         return (hanging * lengths * tt).sum(axis=0, keepdims=True), zero
-    d = hinge_difference(n)
     if parameter == "stiffness":
-        return (d @ ta) * (d @ tb), np.zeros_like(tt)
+        return _bend(ta) * _bend(tb), np.zeros_like(tt)
     # length
     dk = -g * hanging * tt
     if chain.stiffness is not None:
         k = chain.stiffness[:, None]
-        ha, hb = d.T @ (k * (d @ ta)), d.T @ (k * (d @ tb))
+        ha, hb = _bend_transposed(k * _bend(ta)), _bend_transposed(k * _bend(tb))
         dk = dk - (ta * hb + tb * ha) / lengths
     return dk, np.zeros_like(tt)
+
+
+def _bend(theta: Array) -> Array:
+    """``D theta`` (:func:`pendpaper.model.hinge_difference`): ``theta_j - theta_{j-1}``, ``theta_0 = 0``, in O(n)."""
+    return np.diff(theta, axis=0, prepend=0.0)
+
+
+def _bend_transposed(v: Array) -> Array:
+    """``D^T v``: ``v_j - v_{j+1}``, ``v_{n+1} = 0``."""
+    return v - np.concatenate((v[1:], np.zeros_like(v[:1])))
 
 
 def _clusters(omega: Array) -> list[tuple[int, int]]:
