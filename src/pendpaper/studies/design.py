@@ -42,11 +42,16 @@ Newton's method in ``ln d`` (Jacobian ``d ln omega_i^2 / d ln d_j = y_ij^2``, fr
 ``y`` of ``D^{1/2} H D^{1/2}``); of the real positive ones, :func:`chain_for` returns the most nearly
 uniform (least ``max l / min l``; of two equally uniform, the one with the longer top link) and
 :func:`solutions` all, in that order.  Targets with no real positive solution among the ``n!`` are
-proven unrealizable (to the accuracy of the paths; the message says if any path was lost).  Beyond
-``PERMUTED_MAX_LINKS`` links the ``n!`` paths are too many: a real continuation in the couplings,
-``H(t) = diag(H) + t offdiag(H)``, from the identity assignment (the top stage the softest) and then
-from its reverse, returns the first path that reaches ``t = 1``; one that meets a fold ends there,
-so a failure then proves nothing.
+proven unrealizable (to the accuracy of the paths; the message says if any path was lost).
+
+Beyond ``PERMUTED_MAX_LINKS`` links the ``n!`` paths are too many.  Newton's method is then
+continued along the straight line in ``ln omega^2`` from the spectrum of a start to the targets,
+and where that meets a fold Levenberg-Marquardt is run from the same start, for each start in turn:
+equal links, the decoupled stages in order (top stage softest), reversed, then ``SHUFFLED_STARTS``
+shuffles (a fixed seed).  The first root found is returned.  That is a search, not a proof.  Measured
+on ten chains per case, masses, lengths and cart masses drawn log-uniformly from 0.2-5 (so a solution
+exists: the targets are those chains'), it finds one for 10 of 10 fixed and 10 of 10 cart chains at
+6 links, 6 and 10 at 8, 0 and 5 at 12, 0 and 2 at 16.
 """
 
 from __future__ import annotations
