@@ -75,6 +75,7 @@ def _trajectory():
         lambda two: pp.natural_frequencies(pp.Chain.uniform(3, "cart"), k=two),
         lambda two: pp.modes(pp.Chain.uniform(3, "tilt"), k=two).shapes,
         lambda two: sweep.vary(pp.Chain.uniform(3, "fixed"), "mass", [1.0, 2.0], link=two),
+        lambda two: sweep.derivative(pp.Chain.uniform(3, "tilt"), "stiffness", link=two),
         lambda two: sweep.grow(pp.Chain.uniform(2, "fixed"), [two, 0]),
         lambda two: continuum.hanging_chain_frequencies(two, 1.0),
         lambda two: continuum.uniform_chain(two, 1.0, 1.0).masses,
