@@ -25,6 +25,7 @@ parts:
       - file: book/sensitivity
       - file: book/continuum
       - file: book/isolation
+      - file: book/peers
       - file: book/performance
       - file: book/errata
   - caption: Reference
