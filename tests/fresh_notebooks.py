@@ -5,8 +5,9 @@ the committed outputs.  This plugin takes the outputs of that same execution and
 
 * compares every cell with the committed one, exactly, in the stored canonical form (``tools/canonical.py``:
   streams merged, no outputs for ``wall-clock`` cells).  A cell whose fresh outputs differ -- a number, a table,
-  a line of text, a figure -- fails, naming the notebook and the cell and saying to run ``make notebooks``.  A PNG
-  whose bytes differ but whose pixels are the same counts as the same (what it shows);
+  a line of text, a figure -- fails, naming the notebook and the cell and saying to run ``make notebooks``.  Where
+  the bytes are the machine's rather than the code's, what they show is compared: a PNG by its pixels, a glued
+  number (stored at full precision, shown at a few digits) to a relative 1e-9;
 * writes the executed notebook, wall-clock outputs included, to ``_build/fresh/`` (:data:`FRESH`);
 * at the end of the run (once, in the controlling process) stores those notebooks in the book's execution cache
   (``_build/.jupyter_cache``, the one ``make book`` uses), so the build that follows -- the browser tests', and a
@@ -23,6 +24,7 @@ import difflib
 import hashlib
 import io
 import json
+import math
 from pathlib import Path
 
 import nbformat
@@ -82,8 +84,23 @@ def _pixels(b64: str) -> bytes:
         return image.size.__repr__().encode() + image.convert("RGBA").tobytes()
 
 
-def _same_picture(fresh: dict, committed: dict) -> bool:
-    """True if the outputs differ only in PNG bytes that decode to the same pixels."""
+GLUE = "application/papermill.record/text/plain"
+GLUE_RTOL = 1e-9
+"""A glued number is kept at full precision, and its last digits follow the machine's BLAS kernel; the page shows
+it at a few digits (which the guard cell checks exactly).  Fresh and committed count as the same within this."""
+
+
+def _same_number(a: str, b: str) -> bool:
+    try:
+        x, y = float(a), float(b)
+    except ValueError:
+        return False
+    return math.isclose(x, y, rel_tol=GLUE_RTOL, abs_tol=1e-300)
+
+
+def _same_showing(fresh: dict, committed: dict) -> bool:
+    """True if the outputs differ only where the bytes are the machine's, not what they show: PNG bytes that decode
+    to the same pixels, glued numbers equal to GLUE_RTOL."""
     if len(fresh.outputs) != len(committed.outputs):
         return False
     for a, b in zip(fresh.outputs, committed.outputs, strict=True):
@@ -93,6 +110,9 @@ def _same_picture(fresh: dict, committed: dict) -> bool:
             return False
         if pa is not None and pa != pb and _pixels(pa) != _pixels(pb):
             return False
+        ga, gb = da.pop(GLUE, None), db.pop(GLUE, None)
+        if (ga is None) != (gb is None) or (ga is not None and ga != gb and not _same_number(ga, gb)):
+            return False
         if {**a, "data": da} != {**b, "data": db}:
             return False
     return True
@@ -100,7 +120,7 @@ def _same_picture(fresh: dict, committed: dict) -> bool:
 
 def _difference(item: IPyNbCell, fresh: dict) -> str | None:
     """How the fresh cell differs from the committed one (a unified diff), or None if it does not."""
-    if _stored(fresh) == _stored(item.cell) or _same_picture(fresh, item.cell):
+    if _stored(fresh) == _stored(item.cell) or _same_showing(fresh, item.cell):
         return None
     committed, executed = _stored(item.cell, digest=True), _stored(fresh, digest=True)
     diff = difflib.unified_diff(committed, executed, "committed", "fresh execution", n=1, lineterm="")

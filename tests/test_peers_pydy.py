@@ -47,7 +47,8 @@ def values(chain: pp.Chain) -> list[float]:
 
 def random_cart_chain(n: int, seed: int) -> pp.Chain:
     rng = np.random.default_rng(seed)
-    return pp.Chain.cart(rng.uniform(0.2, 5.0, n), rng.uniform(0.2, 3.0, n), rng.uniform(0.2, 5.0), g=rng.uniform(1, 20))
+    masses, lengths = rng.uniform(0.2, 5.0, n), rng.uniform(0.2, 3.0, n)
+    return pp.Chain.cart(masses, lengths, rng.uniform(0.2, 5.0), g=rng.uniform(1, 20))
 
 
 @pytest.mark.parametrize("n", [1, 2, 3, 4])

@@ -10,6 +10,7 @@ import numpy as np
 import pytest
 
 import pendpaper as pp
+import pendpaper._memory
 import pendpaper.modal._hinged
 
 
@@ -70,8 +71,6 @@ def test_a_chain_beyond_the_memory_is_refused_before_anything_is_allocated():
 
 
 def test_a_solve_beyond_the_memory_names_what_it_would_need(monkeypatch):
-    import pendpaper._memory
-
     monkeypatch.setattr(pendpaper._memory, "available", lambda: 10**9)  # a machine with 1 GB free
     chain = pp.Chain.uniform(10**7, "fixed")  # 500 MB: fits
     with pytest.raises(MemoryError, match=r"natural frequencies of a chain of 10,000,000 links .* about 3\.2 GB"):
