@@ -15,6 +15,7 @@ MAX_LINES = 400
 LAYERS = {  # top-level part of pendpaper -> rank; a module may import from its own rank or lower ones only
     "_namespace": 0,
     "_linalg": 1, "model": 1, "_validation": 1,  # the argument checks know the Chain (``chain(name, value)``)
+    "_frequency": 1,  # the frequency unit, rad/s or Hz
     "modal": 2,
     "studies": 3, "nonlinear": 3,
     "paper": 4,

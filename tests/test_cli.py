@@ -6,6 +6,7 @@ import re
 import subprocess
 import sys
 
+import numpy as np
 import pytest
 
 import pendpaper
@@ -275,3 +276,15 @@ def test_the_module_reports_faults_in_one_line_from_a_subprocess(tmp_path):
         assert done.returncode == 2 and done.stdout == ""
         assert done.stderr.count("\n") == 1
         one_error_line(done.stderr, command)
+
+
+def test_freq_hz_prints_ordinary_frequencies(capsys):
+    code, out, _ = run(capsys, "freq", "--pivot", "fixed", "--masses", "1,1", "--lengths", "1,1", "--hz",
+                       "--digits", "6")
+    assert code == 0
+    assert out.splitlines()[0].endswith("natural frequencies (Hz)")
+    values = [float(line.split()[2]) for line in out.splitlines()[1:]]
+    # fixed double pendulum, unit masses and lengths: omega^2 = g (2 -+ sqrt 2), f = omega / (2 pi)
+    expected = [(9.81 * (2 - 2**0.5)) ** 0.5 / (2 * np.pi), (9.81 * (2 + 2**0.5)) ** 0.5 / (2 * np.pi)]
+    assert values == pytest.approx(expected, abs=1e-6)
+    assert "rad/s" not in out

@@ -4,7 +4,7 @@
 
     pendpaper figures --out DIR [--only fig12,fig13] [--format png|pdf|svg] [--dpi N] [--jobs N] [--data]
     pendpaper check [--section 6.1] [--figure 12]
-    pendpaper freq --pivot cart --masses 1,1 --lengths 1,1 [--cart-mass 1] [--stiffness 1] [--g 9.81] [--modes]
+    pendpaper freq --pivot cart --masses 1,1 --lengths 1,1 [--cart-mass 1] [--stiffness 1] [--g 9.81] [--modes] [--hz]
 
 Importing this module is light (numpy and scipy only): matplotlib and the figure modules load inside
 the ``figures`` subcommand.
@@ -166,14 +166,14 @@ def format_numbers(values: np.ndarray, digits: int) -> list[str]:
     return [f"{v:.{digits}f}" for v in np.round(values, digits) + 0.0]
 
 
-def format_frequencies(chain: Chain, digits: int, with_modes: bool) -> str:
-    """The text ``pendpaper freq`` prints: one line per mode, then the mode shapes if asked."""
+def format_frequencies(chain: Chain, digits: int, with_modes: bool, unit: str = "rad/s") -> str:
+    """The text ``pendpaper freq`` prints: one line per mode (in ``unit``, rad/s or Hz), then the shapes if asked."""
     rigid = chain.pivot == "cart"
     if with_modes:
-        omega, shapes = modes(chain)
+        omega, shapes = modes(chain, unit=unit)
     else:
-        omega, shapes = natural_frequencies(chain), None
-    lines = [f"{chain.pivot} pivot, n = {chain.n}: natural frequencies (rad/s)"]
+        omega, shapes = natural_frequencies(chain, unit=unit), None
+    lines = [f"{chain.pivot} pivot, n = {chain.n}: natural frequencies ({unit})"]
     for j, w in enumerate(format_numbers(omega, digits)):
         note = "  (rigid-body translation of the cart)" if rigid and j == 0 else ""
         lines.append(f"  mode {j + (not rigid):>3d}  {w}{note}")
@@ -189,7 +189,7 @@ def format_frequencies(chain: Chain, digits: int, with_modes: bool) -> str:
 
 def run_freq(args: argparse.Namespace) -> int:
     """``pendpaper freq``: natural frequencies (and mode shapes) of one chain."""
-    print(format_frequencies(chain_from_args(args), args.digits, args.modes))
+    print(format_frequencies(chain_from_args(args), args.digits, args.modes, "Hz" if args.hz else "rad/s"))
     return 0
 
 
@@ -250,6 +250,8 @@ def build_parser() -> argparse.ArgumentParser:
                      "(tilt pivot; default 1)")
     frq.add_argument("--g", type=_finite_float, default=STANDARD_GRAVITY, help="gravity in m/s^2 (default: 9.81)")
     frq.add_argument("--modes", action="store_true", help="also print the mode shapes")
+    frq.add_argument("--hz", action="store_true", help="print ordinary frequencies f = omega / (2 pi) in Hz "
+                     "instead of angular frequencies in rad/s")
     frq.add_argument("--digits", type=int, choices=range(0, 16), default=3, metavar="D",
                      help="decimals printed (default: 3)")
     frq.set_defaults(run=run_freq)

@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import NDArray
 
+from .._frequency import check_unit, from_angular
 from .._validation import chain as check_chain
 from .._validation import integer, one_of
 from ..model import Chain, ChainArrays
@@ -19,9 +20,10 @@ METHODS = ("auto", "structured", "dense")
 """The ``method`` of :func:`natural_frequencies` and :func:`modes`: the structured solvers, or the paper's dense one."""
 
 
-def _check(chain: Chain, k: int | None, method: str) -> int:
+def _check(chain: Chain, k: int | None, method: str, unit: str = "rad/s") -> int:
     check_chain("chain", chain)
     one_of("method", method, METHODS)
+    check_unit(unit)
     if k is None:
         return chain.ndof
     return integer("k", k, low=1, high=chain.ndof)
@@ -118,8 +120,8 @@ def _solve(chain: Chain, count: int, method: str, vectors: bool) -> Modes:
     return Modes(omega, _signed(shapes))
 
 
-def natural_frequencies(chain: Chain, k: int | None = None, method: str = "auto") -> Array:
-    """Natural (angular) frequencies of a chain, in rad/s, ascending.
+def natural_frequencies(chain: Chain, k: int | None = None, method: str = "auto", *, unit: str = "rad/s") -> Array:
+    """Natural frequencies of a chain, ascending: angular frequencies in rad/s, or in Hz with ``unit="Hz"``.
 
     Parameters
     ----------
@@ -132,11 +134,14 @@ def natural_frequencies(chain: Chain, k: int | None = None, method: str = "auto"
         ``"auto"`` and ``"structured"`` use the structured solvers described in
         :mod:`pendpaper.modal` (high relative accuracy; ``O(n^2)`` for every
         frequency, ``O(n k)`` for the ``k`` lowest of a long chain).
+    unit : {"rad/s", "Hz"}
+        The unit of the result: angular frequency ``omega`` (the default) or
+        ordinary frequency ``f = omega / (2 pi)``.
 
     Returns
     -------
     ndarray, shape (k,) or (ndof,)
-        For the cart pivot the first entry is the rigid-body mode, exactly 0.
+        In ``unit``.  For the cart pivot the first entry is the rigid-body mode, exactly 0.
 
     Raises
     ------
@@ -148,7 +153,7 @@ def natural_frequencies(chain: Chain, k: int | None = None, method: str = "auto"
         stiffness (relative to ``m g l``) beyond ``1e+-307``, squared frequencies
         overflowing in the reduced units, or a frequency in rad/s beyond the double
         range.  ``method="dense"`` may also refuse a chain whose paper matrices are
-        not numerically positive definite.
+        not numerically positive definite; a ``unit`` other than ``"rad/s"`` or ``"Hz"``.
 
     Notes
     -----
@@ -162,14 +167,18 @@ def natural_frequencies(chain: Chain, k: int | None = None, method: str = "auto"
     >>> import pendpaper as pp
     >>> pp.natural_frequencies(pp.Chain.uniform(2, "cart")).round(3)
     array([0.   , 3.527, 6.813])
+    >>> pp.natural_frequencies(pp.Chain.uniform(2, "cart"), unit="Hz").round(4)
+    array([0.    , 0.5613, 1.0843])
     """
-    return _solve(chain, _check(chain, k, method), method, vectors=False).frequencies
+    count = _check(chain, k, method, unit)
+    return from_angular(_solve(chain, count, method, vectors=False).frequencies, unit)
 
 
-def modes(chain: Chain, k: int | None = None, method: str = "auto") -> Modes:
+def modes(chain: Chain, k: int | None = None, method: str = "auto", *, unit: str = "rad/s") -> Modes:
     """Natural frequencies and M-orthonormal mode shapes; see :class:`Modes`.
 
-    Parameters are those of :func:`natural_frequencies`.
+    Parameters are those of :func:`natural_frequencies`; ``unit`` (``"rad/s"``, the
+    default, or ``"Hz"``) is the unit of ``Modes.frequencies``, the shapes do not depend on it.
 
     Notes
     -----
@@ -177,4 +186,5 @@ def modes(chain: Chain, k: int | None = None, method: str = "auto") -> Modes:
     tilt chain, where the banded eigensolver's reduction to tridiagonal form keeps
     an ``n x n`` matrix (``method="dense"`` needs ``O(n^2)`` always).
     """
-    return _solve(chain, _check(chain, k, method), method, vectors=True)
+    found = _solve(chain, _check(chain, k, method, unit), method, vectors=True)
+    return Modes(from_angular(found.frequencies, unit), found.shapes)

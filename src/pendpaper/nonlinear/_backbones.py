@@ -13,6 +13,7 @@ import scipy.optimize
 import scipy.special
 from numpy.typing import ArrayLike, NDArray
 
+from .._frequency import check_unit, from_angular
 from .._validation import angles, integer, positive
 from .._validation import chain as check_chain
 from ..modal import modes as linear_modes
@@ -48,6 +49,7 @@ class Backbone(NamedTuple):
     amplitude: NDArray[np.float64]
     """Amplitude in rad: the largest link angle, or the chosen link's angle."""
     frequency: NDArray[np.float64]
+    """The nonlinear mode's frequency, in the ``unit`` asked of :func:`backbone` (rad/s by default)."""
     q0: NDArray[np.float64]
     """Shape (points, ndof): turning points (centre of mass at ``x = 0``); at ``T/2`` exactly ``-q0``."""
     multipliers: NDArray[np.complex128]
@@ -59,7 +61,7 @@ class Backbone(NamedTuple):
 
 def backbone(
     chain: Chain, mode: int, amplitudes: ArrayLike, *, link: int | None = None, rtol: float = 1e-11,
-    atol: float = 1e-13,
+    atol: float = 1e-13, unit: str = "rad/s",
 ) -> Backbone:
     """Backbone curve of mode ``mode``: frequency, Floquet multipliers and stability against amplitude.
 
@@ -79,13 +81,15 @@ def backbone(
         Link whose angle at the turning point is the amplitude (1-based); default the largest.
     rtol, atol : float
         Integrator tolerances (> 0).
+    unit : {"rad/s", "Hz"}
+        The unit of ``Backbone.frequency``: angular (the default) or ordinary, ``omega / (2 pi)``.
 
     Returns
     -------
     Backbone
         In the order of ``amplitudes``; a ``RuntimeError`` if the family ends or folds back in amplitude.
     """
-    chain = check_chain("chain", chain)
+    chain, unit = check_chain("chain", chain), check_unit(unit)
     column, link = _mode_index(chain, mode), None if link is None else integer("link", link, low=1, high=chain.n)
     amps = np.atleast_1d(np.asarray(amplitudes, dtype=float))
     if amps.ndim != 1 or not (np.isfinite(amps).all() and (amps >= 0).all() and (amps < np.pi).all()):
@@ -152,6 +156,6 @@ def backbone(
         result[float(target)] = points[-1]
     rows = [result[float(a)] if a > 0 else points[0] for a in amps]
     lam = np.array([r[3] for r in rows])
-    return Backbone(amps, np.array([omega / r[2] for r in rows]),
+    return Backbone(amps, from_angular(np.array([omega / r[2] for r in rows]), unit),
                     np.array([_place_cart(chain, a * r[1]) for a, r in zip(amps, rows, strict=True)]), lam,
                     np.abs(lam).max(axis=1, initial=0.0) <= 1 + STABILITY_TOL, tuple(crossings))

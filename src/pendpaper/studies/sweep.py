@@ -20,6 +20,7 @@ from typing import NamedTuple
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from .._frequency import check_unit, from_angular
 from .._namespace import publish
 from .._validation import integer, one_of, positive
 from ..modal import METHODS, batch_frequencies, natural_frequencies
@@ -70,7 +71,8 @@ def _sweep_arrays(chain: Chain, parameter: str, values: NDArray[np.float64], lin
 
 
 def vary(
-    chain: Chain, parameter: str, values: ArrayLike, *, link: int | None = None, method: str = "auto"
+    chain: Chain, parameter: str, values: ArrayLike, *, link: int | None = None, method: str = "auto",
+    unit: str = "rad/s",
 ) -> NDArray[np.float64]:
     """Natural frequencies along a one-parameter sweep.
 
@@ -100,11 +102,13 @@ def vary(
         required): the link swept, 1-based from the top as in the paper, ``1 <= link <= chain.n``.
     method : {"auto", "structured", "dense"}
         The solver (see above); all three give the same frequencies to rounding.
+    unit : {"rad/s", "Hz"}
+        The unit of the frequencies returned: angular (the default) or ordinary, ``omega / (2 pi)``.
 
     Returns
     -------
     ndarray, shape (len(values), chain.ndof)
-        Row ``i`` holds the ascending frequencies (rad/s) at ``values[i]``.
+        Row ``i`` holds the ascending frequencies (in ``unit``) at ``values[i]``.
 
     Raises
     ------
@@ -122,13 +126,14 @@ def vary(
            [0.   , 2.496, 5.83 ]])
     """
     one_of("method", method, METHODS)
+    check_unit(unit)
     vals = np.asarray(values, dtype=float)
     if vals.ndim != 1:
         raise ValueError(f"values must be one-dimensional, got shape {vals.shape}")
     if method == "dense":
-        return np.array([natural_frequencies(chain_at(chain, parameter, float(v), link), method=method)
+        return np.array([natural_frequencies(chain_at(chain, parameter, float(v), link), method=method, unit=unit)
                          for v in vals]).reshape(vals.size, chain.ndof)
-    return batch_frequencies(_sweep_arrays(chain, parameter, vals, link))
+    return from_angular(batch_frequencies(_sweep_arrays(chain, parameter, vals, link)), unit)
 
 
 def grow(chain: Chain, counts: Sequence[int], where: str = "below") -> list[NDArray[np.float64]]:

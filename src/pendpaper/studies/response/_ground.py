@@ -8,6 +8,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 from scipy.linalg import solve_banded
 
+from ..._frequency import check_unit, to_angular
 from ..._validation import chain as check_chain
 from ..._validation import integer, positive
 from ...modal import Units, reduced_chain
@@ -60,12 +61,16 @@ DAMPING_MODELS = (ViscousLinks, Structural)
 """The damping models, for ``isinstance`` checks."""
 
 
-def _frequencies(omega: ArrayLike, *, positive: bool) -> NDArray[np.float64]:
-    """``omega`` as a 1-D array of angular frequencies (rad/s), ``> 0`` or ``>= 0``; a ValueError for anything else."""
+def _frequencies(omega: ArrayLike, *, positive: bool, unit: str = "rad/s") -> NDArray[np.float64]:
+    """``omega`` (given in ``unit``) as a 1-D array of angular frequencies in rad/s, ``> 0`` or ``>= 0``.
+
+    A ValueError for anything else, or for a ``unit`` other than ``"rad/s"`` and ``"Hz"``.
+    """
     bound = "> 0" if positive else ">= 0"
-    message = f"omega must be finite angular frequencies {bound} rad/s (scalar or 1-D), got {omega!r}"
+    check_unit(unit)
+    message = f"omega must be finite frequencies {bound} {unit} (scalar or 1-D), got {omega!r}"
     try:
-        w = np.asarray(omega, dtype=float)
+        w = np.asarray(to_angular(omega, unit), dtype=float)
     except (TypeError, ValueError) as exc:
         raise ValueError(message) from exc
     if w.ndim > 1 or not np.all(np.isfinite(w)) or np.any(w < 0) or (positive and np.any(w == 0)):
@@ -125,7 +130,7 @@ def _solve(stiffness: NDArray[np.float64], masses: NDArray[np.float64], factor: 
 
 
 def ground_transmissibility(
-    chain: Chain, omega: ArrayLike, damping: Damping, *, bob: int | None = None
+    chain: Chain, omega: ArrayLike, damping: Damping, *, bob: int | None = None, unit: str = "rad/s"
 ) -> NDArray[np.complex128]:
     """Horizontal motion of a bob per unit horizontal motion of the pivot, ``x_bob / x_pivot``.
 
@@ -139,11 +144,13 @@ def ground_transmissibility(
         A chain with a ``"fixed"`` or ``"tilt"`` pivot (a cart is not tied to the
         ground: use :func:`cart_force_response`).
     omega : float or array_like
-        Angular frequencies in rad/s, >= 0.
+        Frequencies, >= 0, in ``unit``.
     damping : ViscousLinks or Structural
         The damping model.
     bob : int, optional
         Which bob, 1-based (top = 1); default the bottom one, ``n``.
+    unit : {"rad/s", "Hz"}
+        The unit of ``omega``: angular frequency (the default) or ordinary frequency, ``omega / (2 pi)``.
 
     Returns
     -------
@@ -158,7 +165,7 @@ def ground_transmissibility(
     ['1', '0.000982']
     """
     b = _driven(chain, damping, bob, ("fixed", "tilt"), "a ground transmissibility")
-    w = _frequencies(omega, positive=False)
+    w = _frequencies(omega, positive=False, unit=unit)
     pm, w_reduced, _ = _reduced(chain, w)
     with np.errstate(over="ignore", invalid="ignore"):
         s = damping.factor(w)
@@ -167,7 +174,9 @@ def ground_transmissibility(
     return _finite(_solve(pm.stiffness[1:, 1:], pm.masses[1:], s, w_reduced, rhs)[:, b - 1], w)
 
 
-def cart_force_response(chain: Chain, omega: ArrayLike, damping: Damping) -> NDArray[np.complex128]:
+def cart_force_response(
+    chain: Chain, omega: ArrayLike, damping: Damping, *, unit: str = "rad/s"
+) -> NDArray[np.complex128]:
     """Horizontal displacement of the cart and of every bob per unit horizontal force on the cart (m/N).
 
     Parameters
@@ -175,9 +184,11 @@ def cart_force_response(chain: Chain, omega: ArrayLike, damping: Damping) -> NDA
     chain : Chain
         A chain with pivot ``"cart"``.
     omega : float or array_like
-        Angular frequencies in rad/s, > 0 (at 0 the free cart drifts away).
+        Frequencies in ``unit``, > 0 (at 0 the free cart drifts away).
     damping : ViscousLinks or Structural
         The damping model.
+    unit : {"rad/s", "Hz"}
+        The unit of ``omega`` (default rad/s).
 
     Returns
     -------
@@ -190,7 +201,7 @@ def cart_force_response(chain: Chain, omega: ArrayLike, damping: Damping) -> NDA
     _check(chain, damping)
     if chain.pivot != "cart":
         raise ValueError(f"chain must have pivot='cart' for a force on the cart, got pivot={chain.pivot!r}")
-    w = _frequencies(omega, positive=True)
+    w = _frequencies(omega, positive=True, unit=unit)
     pm, w_reduced, units = _reduced(chain, w)
     force = np.zeros(chain.ndof, dtype=complex)
     force[0] = 1.0
@@ -201,9 +212,12 @@ def cart_force_response(chain: Chain, omega: ArrayLike, damping: Damping) -> NDA
     return _finite(u, w)
 
 
-def loglog_slope(omega: ArrayLike, response: ArrayLike) -> float:
-    """Least-squares slope of ``log |response|`` against ``log omega``: the roll-off exponent over a band."""
-    w = _frequencies(omega, positive=True)
+def loglog_slope(omega: ArrayLike, response: ArrayLike, *, unit: str = "rad/s") -> float:
+    """Least-squares slope of ``log |response|`` against ``log omega``: the roll-off exponent over a band.
+
+    ``omega`` in ``unit`` (``"rad/s"`` or ``"Hz"``); the slope does not depend on it.
+    """
+    w = _frequencies(omega, positive=True, unit=unit)
     h = np.abs(np.asarray(response))
     if h.shape != w.shape or w.size < 2 or np.any(h == 0):
         raise ValueError(f"response must be non-zero with one value per omega ({w.size}), got shape {h.shape}")
@@ -211,7 +225,7 @@ def loglog_slope(omega: ArrayLike, response: ArrayLike) -> float:
 
 
 def inertial_sensor_response(
-    chain: Chain, omega: ArrayLike, damping: Damping, *, bob: int | None = None
+    chain: Chain, omega: ArrayLike, damping: Damping, *, bob: int | None = None, unit: str = "rad/s"
 ) -> NDArray[np.complex128]:
     """The inertial sensor's reading per unit ground acceleration, ``(x_0 - x_b) / a_0`` in s^2 (m per m/s^2).
 
@@ -225,9 +239,9 @@ def inertial_sensor_response(
 
     Parameters
     ----------
-    chain, omega, damping, bob
-        The chain (a ``"fixed"`` or ``"tilt"`` pivot), the frequencies, the damping and the bob, as for
-        :func:`ground_transmissibility`.
+    chain, omega, damping, bob, unit
+        The chain (a ``"fixed"`` or ``"tilt"`` pivot), the frequencies (in ``unit``, default rad/s), the
+        damping and the bob, as for :func:`ground_transmissibility`.
 
     Returns
     -------
@@ -237,7 +251,7 @@ def inertial_sensor_response(
         the sensor reads displacement, ``x_0 - x_b = x_0``.
     """
     b = _driven(chain, damping, bob, ("fixed", "tilt"), "an inertial sensor")
-    w = _frequencies(omega, positive=False)
+    w = _frequencies(omega, positive=False, unit=unit)
     pm, w_reduced, units = _reduced(chain, w)
     with np.errstate(over="ignore", under="ignore", invalid="ignore"):
         u = _solve(pm.stiffness[1:, 1:], pm.masses[1:], damping.factor(w), w_reduced, pm.masses[1:].astype(complex))

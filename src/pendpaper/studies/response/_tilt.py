@@ -115,7 +115,7 @@ def _tilt_response(chain: Chain, omega: ArrayLike, damping: Damping, bob: int) -
 
 
 def tilt_transmissibility(
-    chain: Chain, omega: ArrayLike, damping: Damping, *, bob: int | None = None
+    chain: Chain, omega: ArrayLike, damping: Damping, *, bob: int | None = None, unit: str = "rad/s"
 ) -> NDArray[np.complex128]:
     """Horizontal displacement of a bob per radian of platform tilt, ``x_b / alpha`` in m/rad.
 
@@ -130,11 +130,13 @@ def tilt_transmissibility(
     chain : Chain
         A chain with pivot ``"tilt"`` (the other pivots have no tilt).
     omega : float or array_like
-        Angular frequencies in rad/s, >= 0 (scalar or 1-D).
+        Frequencies in ``unit``, >= 0 (scalar or 1-D).
     damping : ViscousLinks or Structural
         The damping model (:mod:`pendpaper.response`).
     bob : int, optional
         Which bob, 1-based (top = 1); default the bottom one, ``n``.
+    unit : {"rad/s", "Hz"}
+        The unit of ``omega``: angular frequency (the default) or ordinary frequency.
 
     Returns
     -------
@@ -158,11 +160,11 @@ def tilt_transmissibility(
     ('0.092507', '0.092507')
     """
     b = _tilt_chain(chain, damping, bob)
-    return _tilt_response(chain, omega, damping, b)
+    return _tilt_response(chain, _frequencies(omega, positive=False, unit=unit), damping, b)
 
 
 def tilt_sensor_reading(
-    chain: Chain, omega: ArrayLike, damping: Damping, *, bob: int | None = None
+    chain: Chain, omega: ArrayLike, damping: Damping, *, bob: int | None = None, unit: str = "rad/s"
 ) -> NDArray[np.complex128]:
     """What a displacement sensor fixed to the tilting platform reads, per radian of tilt (m/rad).
 
@@ -177,7 +179,7 @@ def tilt_sensor_reading(
 
     Parameters
     ----------
-    chain, omega, damping, bob
+    chain, omega, damping, bob, unit
         As for :func:`tilt_transmissibility`.
 
     Returns
@@ -198,13 +200,13 @@ def tilt_sensor_reading(
     ('-2.966519', '-2.966519')
     """
     b = _tilt_chain(chain, damping, bob)
-    w = _frequencies(omega, positive=False)
+    w = _frequencies(omega, positive=False, unit=unit)
     with np.errstate(over="ignore", invalid="ignore"):
         return _finite(_tilt_response(chain, w, damping, b) - _rest_depth(chain, b), w)
 
 
 def tilt_apparent_acceleration(
-    chain: Chain, omega: ArrayLike, damping: Damping, *, bob: int | None = None
+    chain: Chain, omega: ArrayLike, damping: Damping, *, bob: int | None = None, unit: str = "rad/s"
 ) -> NDArray[np.complex128]:
     """The ground acceleration that the platform sensor cannot tell from one radian of tilt, (m/s^2)/rad.
 
@@ -219,9 +221,9 @@ def tilt_apparent_acceleration(
 
     Parameters
     ----------
-    chain, omega, damping, bob
-        The tilt chain, the frequencies (rad/s), the damping model and the bob (1-based, default the bottom
-        one), as for :func:`tilt_transmissibility`.
+    chain, omega, damping, bob, unit
+        The tilt chain, the frequencies (in ``unit``, default rad/s), the damping model and the bob
+        (1-based, default the bottom one), as for :func:`tilt_transmissibility`.
 
     Returns
     -------
@@ -240,7 +242,7 @@ def tilt_apparent_acceleration(
     ['9.810000', '9.810000']
     """
     b = _tilt_chain(chain, damping, bob)
-    w = _frequencies(omega, positive=False)
+    w = _frequencies(omega, positive=False, unit=unit)
     reading = tilt_sensor_reading(chain, w, damping, bob=b)
     sensitivity = inertial_sensor_response(chain, w, damping, bob=b)
     with np.errstate(over="ignore", under="ignore", invalid="ignore", divide="ignore"):
@@ -248,7 +250,8 @@ def tilt_apparent_acceleration(
 
 
 def simulated_tilt_response(
-    chain: Chain, omega: ArrayLike, *, amplitude: float = 1e-4, periods: int = 10, bob: int | None = None
+    chain: Chain, omega: ArrayLike, *, amplitude: float = 1e-4, periods: int = 10, bob: int | None = None,
+    unit: str = "rad/s",
 ) -> tuple[NDArray[np.complex128], NDArray[np.complex128]]:
     """``x_b / alpha`` and ``r_b / alpha`` measured on the nonlinear, undamped simulation.
 
@@ -268,7 +271,7 @@ def simulated_tilt_response(
     chain : Chain
         A tilt chain.
     omega : float or array_like
-        Drive frequencies in rad/s, > 0, away from the natural frequencies (the
+        Drive frequencies in ``unit`` (default rad/s), > 0, away from the natural frequencies (the
         model is undamped).
     amplitude : float
         Tilt amplitude in rad, > 0 (small: the result is the linear one to
@@ -277,6 +280,8 @@ def simulated_tilt_response(
         Drive periods simulated and fitted, >= 1.
     bob : int, optional
         Which bob, 1-based; default the bottom one.
+    unit : {"rad/s", "Hz"}
+        The unit of ``omega``.
 
     Returns
     -------
@@ -285,7 +290,7 @@ def simulated_tilt_response(
     """
 
     b = _tilt_chain(chain, Structural(0.0), bob)
-    w = _frequencies(omega, positive=True)
+    w = _frequencies(omega, positive=True, unit=unit)
     a0 = positive("amplitude", amplitude)
     periods = integer("periods", periods, low=1)
     assert chain.stiffness is not None
