@@ -95,7 +95,7 @@ def test_cart_moves_as_the_whole_system_slowly_and_alone_quickly():
         (lambda: Structural(-0.1), "eta must be >= 0, got -0.1"),
         (lambda: ViscousLinks(float("nan")), "beta must be finite, got nan"),
         (lambda: Structural(True), "eta must be a real number, got True"),
-        (lambda: ground_transmissibility(CHAINS[0], [1.0], 0.01), "damping must be a ViscousLinks or Structural"),
+        (lambda: ground_transmissibility(CHAINS[0], [1.0], 0.01), "damping must be a ViscousLinks, Structural or"),
         (lambda: ground_transmissibility(CHAINS[0], [-1.0], Structural(0.01)), "omega must be finite"),
         (lambda: ground_transmissibility(CHAINS[0], [1.0], Structural(0.01), bob=4),
          "bob must be a bob number in 1..3"),

@@ -40,30 +40,34 @@ that underflows (far above the resonances) is 0.
 """
 
 from ..._namespace import publish
+from ._damping import DAMPING_MODELS, Damping, Dashpots, Structural, ViscousLinks
+from ._force import BOLTZMANN, force_response, thermal_noise
 from ._ground import (
-    DAMPING_MODELS,
-    Damping,
-    Structural,
-    ViscousLinks,
     acceleration_sensitivity,
     cart_force_response,
     ground_transmissibility,
     inertial_sensor_response,
     loglog_slope,
 )
+from ._quality import quality_factors
 from ._tilt import simulated_tilt_response, tilt_apparent_acceleration, tilt_sensor_reading, tilt_transmissibility
 
 __all__ = [
+    "BOLTZMANN",
     "DAMPING_MODELS",
     "Damping",
+    "Dashpots",
     "Structural",
     "ViscousLinks",
     "acceleration_sensitivity",
     "cart_force_response",
+    "force_response",
     "ground_transmissibility",
     "inertial_sensor_response",
     "loglog_slope",
+    "quality_factors",
     "simulated_tilt_response",
+    "thermal_noise",
     "tilt_apparent_acceleration",
     "tilt_sensor_reading",
     "tilt_transmissibility",

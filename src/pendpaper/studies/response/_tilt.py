@@ -73,45 +73,28 @@ from numpy.typing import ArrayLike, NDArray
 
 from ..._validation import integer, positive
 from ...modal import reduced_chain
-from ...model import Chain, mass_spring_line
+from ...model import Chain
 from ...nonlinear import bob_positions, simulate
-from ._ground import (
-    Damping,
-    Structural,
-    _driven,
-    _finite,
-    _frequencies,
-    _solve,
-    inertial_sensor_response,
-)
+from ._damping import Damping, Structural
+from ._dynamics import Dynamics, driven, dynamics, finite, frequencies, scaled, solve
+from ._ground import inertial_sensor_response
 
 
 def _tilt_chain(chain: Chain, damping: object, bob: int | None) -> int:
-    return _driven(chain, damping, bob, ("tilt",), "a platform tilt input")
+    return driven(chain, damping, bob, ("tilt",), "a platform tilt input")
 
 
-def _rest_depth(chain: Chain, bob: int) -> float:
-    """``Lambda_b = l_1 + ... + l_b``: how far below the pivot bob ``b`` hangs at rest (m)."""
-    with np.errstate(over="ignore"):
-        return float(np.sum(chain.lengths[:bob]))
-
-
-def _tilt_response(chain: Chain, omega: ArrayLike, damping: Damping, bob: int) -> NDArray[np.complex128]:
-    """``x_b / alpha`` (m/rad) for a checked tilt chain; ``omega`` not yet checked."""
-    w = _frequencies(omega, positive=False)
-    unit, units = reduced_chain(chain)
-    line = mass_spring_line(unit)
-    assert unit.stiffness is not None
+def _tilt_response(chain: Chain, w: NDArray[np.float64], damping: Damping, bob: int) -> NDArray[np.complex128]:
+    """``x_b / alpha`` (m/rad) for a checked tilt chain at checked angular frequencies ``w`` (rad/s)."""
+    d = dynamics(chain, w, damping)
+    assert d.hinge is not None
+    # the hinge torque b_1 k_r1 (theta_1 - alpha) leaves b_1 k_r1 alpha on theta_1: a force b_1 k_r1 alpha / l_1
+    rhs = np.zeros((w.size, chain.n), dtype=complex)
+    rhs[:, 0] = d.hinge[:, 0] / d.lengths[0]
     with np.errstate(over="ignore", under="ignore", invalid="ignore"):
-        w_reduced = np.ldexp(w, -units.time[0])
-        s = damping.factor(w)
-        # the hinge torque s k_r1 (theta_1 - alpha) leaves s k_r1 alpha on theta_1: a force s k_r1 alpha / l_1 on bob 1
-        rhs = np.zeros((w.size, chain.n), dtype=complex)
-        rhs[:, 0] = s * (unit.stiffness[0] / unit.lengths[0])
-        x = _solve(line.stiffness[1:, 1:], line.masses[1:], s, w_reduced, rhs)[:, bob - 1]
-        # in reduced units the force is 2**-(mass + length + 2 time) and Z 2**-(mass + 2 time) times the given one
-        x = np.ldexp(x.real, int(units.length[0])) + 1j * np.ldexp(x.imag, int(units.length[0]))
-    return _finite(x, w)
+        x = solve(d, rhs)[:, bob - 1]
+    # in reduced units the force is 2**-(mass + length + 2 time) and Z 2**-(mass + 2 time) times the given one
+    return finite(scaled(x, int(d.units.length[0])), w)
 
 
 def tilt_transmissibility(
@@ -160,7 +143,7 @@ def tilt_transmissibility(
     ('0.092507', '0.092507')
     """
     b = _tilt_chain(chain, damping, bob)
-    return _tilt_response(chain, _frequencies(omega, positive=False, unit=unit), damping, b)
+    return _tilt_response(chain, frequencies(omega, positive=False, unit=unit), damping, b)
 
 
 def tilt_sensor_reading(
@@ -200,9 +183,32 @@ def tilt_sensor_reading(
     ('-2.966519', '-2.966519')
     """
     b = _tilt_chain(chain, damping, bob)
-    w = _frequencies(omega, positive=False, unit=unit)
-    with np.errstate(over="ignore", invalid="ignore"):
-        return _finite(_tilt_response(chain, w, damping, b) - _rest_depth(chain, b), w)
+    w = frequencies(omega, positive=False, unit=unit)
+    d, rhs = _tilted_frame(chain, w, damping)
+    return finite(scaled(solve(d, rhs)[:, b - 1], int(d.units.length[0])), w)
+
+
+def _tilted_frame(chain: Chain, w: NDArray[np.float64], damping: Damping
+                  ) -> tuple[Dynamics, NDArray[np.complex128]]:
+    """``Z`` and the forcing of ``v = x - Lambda alpha``, the bobs relative to the tilted frame (reduced units).
+
+    In ``x = Lambda alpha`` the chain is turned rigidly with the platform: its hinges are
+    unbent (the first one's forcing cancels exactly), link ``j``'s spring is stretched by
+    ``l_j alpha`` and the bobs accelerate.  So ``Z v = omega^2 M Lambda alpha - g (a_i T_i -
+    a_(i+1) T_(i+1)) alpha``, with ``a_i T_i - a_(i+1) T_(i+1) = a_i m_i + (a_i - a_(i+1)) T_(i+1)``:
+    every term is formed from the elements themselves, so the reading keeps its relative
+    accuracy where ``x_b`` and ``Lambda_b alpha`` nearly cancel (far below the resonances).
+    """
+    d = dynamics(chain, w, damping)
+    unit, _ = reduced_chain(chain)
+    with np.errstate(over="ignore", under="ignore", invalid="ignore"):
+        a = d.factor
+        loss = np.concatenate((a - 1, np.zeros((w.size, 1))), axis=1)
+        hanging = np.concatenate((np.cumsum(unit.masses[::-1])[::-1], [0.0]))
+        gravity = unit.g * (a * unit.masses[None, :] + (loss[:, :-1] - loss[:, 1:]) * hanging[None, 1:])
+        depth = np.cumsum(unit.lengths)
+        rhs = (np.ldexp(w, -int(d.units.time[0])) ** 2)[:, None] * (unit.masses * depth)[None, :] - gravity
+    return d, rhs
 
 
 def tilt_apparent_acceleration(
@@ -242,11 +248,11 @@ def tilt_apparent_acceleration(
     ['9.810000', '9.810000']
     """
     b = _tilt_chain(chain, damping, bob)
-    w = _frequencies(omega, positive=False, unit=unit)
+    w = frequencies(omega, positive=False, unit=unit)
     reading = tilt_sensor_reading(chain, w, damping, bob=b)
     sensitivity = inertial_sensor_response(chain, w, damping, bob=b)
     with np.errstate(over="ignore", under="ignore", invalid="ignore", divide="ignore"):
-        return _finite(-reading / sensitivity, w)
+        return finite(-reading / sensitivity, w)
 
 
 def simulated_tilt_response(
@@ -290,7 +296,7 @@ def simulated_tilt_response(
     """
 
     b = _tilt_chain(chain, Structural(0.0), bob)
-    w = _frequencies(omega, positive=True, unit=unit)
+    w = frequencies(omega, positive=True, unit=unit)
     a0 = positive("amplitude", amplitude)
     periods = integer("periods", periods, low=1)
     assert chain.stiffness is not None

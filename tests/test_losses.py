@@ -1,0 +1,137 @@
+"""Losses per stage: per-link Structural and ViscousLinks, physical Dashpots, and every mode's quality factor."""
+
+import mpmath
+import numpy as np
+import pytest
+from mp_dynamics import dynamic_stiffness
+
+import pendpaper as pp
+from pendpaper.response import Dashpots, Structural, ViscousLinks, ground_transmissibility, quality_factors
+
+QUAD = pp.Chain.fixed([22.1, 21.8, 39.6, 39.6], [0.416, 0.277, 0.341, 0.59], g=9.80665)
+TILT = pp.Chain.tilt([1.0, 2.0, 0.5], [0.7, 1.0, 1.3], stiffness=[3.0, 0.5, 2.0])
+
+
+def test_a_top_stage_damper_is_accepted_per_link():
+    d = ViscousLinks([0.1, 0, 0, 0])
+    assert d.beta.tolist() == [0.1, 0.0, 0.0, 0.0]
+    h = ground_transmissibility(QUAD, [0.5, 5.0], d)
+    assert np.all(np.isfinite(h))
+
+
+@pytest.mark.parametrize("model", [Structural, ViscousLinks, Dashpots])
+@pytest.mark.parametrize(("value", "match"), [
+    ([0.1, -1.0], r"must be >= 0, got -1.0 at index 1"),
+    ([0.1, np.nan], r"must be finite, got nan at index 1"),
+    (-0.5, r"must be >= 0, got -0.5"),
+    ("x", r"must be a real number|must be a sequence"),
+    ([], r"must be a scalar or one value per link"),
+    ([[0.1]], r"must be one-dimensional"),
+])
+def test_bad_loss_parameters_are_refused_naming_them(model, value, match):
+    name = {Structural: "eta", ViscousLinks: "beta", Dashpots: "c"}[model]
+    with pytest.raises(ValueError, match=f"{name} {match}"):
+        model(value)
+
+
+@pytest.mark.parametrize("model", [Structural, ViscousLinks, Dashpots])
+def test_the_length_must_be_one_per_link(model):
+    name = {Structural: "eta", ViscousLinks: "beta", Dashpots: "c"}[model]
+    with pytest.raises(ValueError, match=rf"{name} must be a scalar or hold one value per link \(4\), got 3"):
+        ground_transmissibility(QUAD, [1.0], model([0.1, 0.2, 0.3]))
+
+
+def test_a_per_link_value_that_repeats_is_the_scalar():
+    w = np.geomspace(0.1, 100, 30)
+    for chain in (QUAD, TILT):
+        for model, v in [(Structural, 1e-3), (ViscousLinks, 1e-3)]:
+            a = ground_transmissibility(chain, w, model(v))
+            b = ground_transmissibility(chain, w, model([v] * chain.n))
+            assert np.allclose(a, b, rtol=1e-15, atol=0)
+
+
+def test_dashpots_act_on_the_relative_motion_of_each_links_ends():
+    """A dashpot c on link j adds i omega c (e_j e_j^T) to Z: against the 40-digit assembly from the definition."""
+    w = 3.0
+    c = [0.0, 2.0, 0.0, 7.0]
+    z = dynamic_stiffness(QUAD, w, Dashpots(c))
+    z0 = dynamic_stiffness(QUAD, w, Structural(0.0))
+    for j in range(1, 5):
+        assert complex(z[j - 1, j] - z0[j - 1, j]) == pytest.approx(-1j * w * c[j - 1], rel=1e-15)
+    # the top stage's dashpot ties bob 1 to the pivot frame: it damps the ground's motion into the chain
+    h = ground_transmissibility(QUAD, [0.0], Dashpots([5.0, 0, 0, 0]))
+    assert h[0] == 1.0
+
+
+# ---------------------------------------------------------------------------- quality factors
+@pytest.mark.parametrize("eta", [1e-9, 1e-3, 0.25])
+@pytest.mark.parametrize("chain", [QUAD, TILT], ids=lambda c: c.pivot)
+def test_a_single_eta_gives_q_one_over_eta_exactly(chain, eta):
+    assert np.array_equal(quality_factors(chain, Structural(eta)), np.full(chain.n, 1 / eta))
+    assert np.array_equal(quality_factors(chain, Structural([eta] * chain.n)), np.full(chain.n, 1 / eta))
+    assert np.all(quality_factors(chain, Structural(0.0)) == np.inf)
+
+
+@pytest.mark.parametrize("chain", [QUAD, TILT], ids=lambda c: c.pivot)
+def test_a_single_beta_gives_the_damping_ratio_beta_omega_over_two(chain):
+    beta = 2e-3
+    zeta = beta * pp.natural_frequencies(chain) / 2
+    assert np.allclose(quality_factors(chain, ViscousLinks(beta)), np.sqrt(1 - zeta**2) / (2 * zeta), rtol=1e-9)
+
+
+def test_a_single_pendulum_with_a_dashpot():
+    one = pp.Chain.fixed([3.0], [0.8])
+    m, k, c = 3.0, 3.0 * 9.81 / 0.8, 0.4
+    assert quality_factors(one, Dashpots(c))[0] == pytest.approx(np.sqrt(4 * m * k - c**2) / (2 * c), rel=1e-12)
+
+
+def _mp_quality(chain, damping):
+    """Q from mpmath's eigenvalues of the 40-digit matrices (the first-order system for viscous damping)."""
+    with mpmath.workdps(40):
+        n = chain.n
+        z0 = dynamic_stiffness(chain, 0.0, damping)
+        m = [mpmath.mpf(float(x)) for x in chain.masses]
+        if isinstance(damping, Structural):
+            a = mpmath.matrix(n, n)
+            for i in range(n):
+                for j in range(n):
+                    a[i, j] = z0[i + 1, j + 1] / m[i]
+            lam = sorted(mpmath.eig(a, left=False, right=False), key=lambda x: x.real)
+            return np.array([float(x.real / x.imag) for x in lam])
+        z1 = dynamic_stiffness(chain, 1.0, damping)
+        a = mpmath.matrix(2 * n, 2 * n)
+        for i in range(n):
+            a[i, n + i] = 1
+            for j in range(n):
+                k = z0[i + 1, j + 1].real
+                c = (z1[i + 1, j + 1] - z0[i + 1, j + 1] + (1 if i == j else 0) * m[i]).imag
+                a[n + i, j], a[n + i, n + j] = -k / m[i], -c / m[i]
+        lam = sorted((x for x in mpmath.eig(a, left=False, right=False) if x.imag > 0), key=abs)
+        return np.array([float(abs(x.imag) / (2 * abs(x.real))) for x in lam])
+
+
+@pytest.mark.parametrize("damping", [Structural([1e-3, 4e-3, 2e-2, 1e-4]), ViscousLinks([0.05, 0, 1e-3, 0]),
+                                     Dashpots([20.0, 0.0, 0.0, 0.5])], ids=repr)
+@pytest.mark.parametrize("chain", [QUAD, pp.Chain.tilt([1.0, 2.0, 0.5, 1.0], [0.7, 1.0, 1.3, 0.2],
+                                                       stiffness=[3.0, 0.5, 2.0, 0.0])], ids=lambda c: c.pivot)
+def test_quality_factors_against_mpmath(chain, damping):
+    assert np.allclose(quality_factors(chain, damping), _mp_quality(chain, damping), rtol=1e-9, atol=0)
+
+
+def test_loss_on_one_stage_spares_the_modes_that_do_not_stretch_it():
+    """The weighted mean: a mode's Q under loss on link j alone is 1 / (eta times link j's share of its energy)."""
+    eta = np.array([0.0, 0.0, 0.0, 1e-3])
+    md = pp.modes(QUAD)
+    q = quality_factors(QUAD, Structural(eta))
+    x = pp.model.horizontal_displacements(QUAD, md.shapes)
+    k = QUAD.g * np.cumsum(QUAD.masses[::-1])[::-1] / QUAD.lengths
+    stretch = np.diff(np.vstack((np.zeros(4), x)), axis=0)
+    share = k[3] * stretch[3] ** 2 / md.frequencies**2  # M-normalized: the mode's energy is omega^2
+    assert np.allclose(q, 1 / (1e-3 * share), rtol=1e-5)  # first order in eta
+
+
+def test_quality_factors_refuse_a_cart_and_overdamping():
+    with pytest.raises(ValueError, match="chain must have pivot in"):
+        quality_factors(pp.Chain.uniform(2, "cart"), Structural(1e-3))
+    with pytest.raises(ValueError, match="damping must leave every mode underdamped"):
+        quality_factors(pp.Chain.fixed([1.0], [1.0]), Dashpots(100.0))
