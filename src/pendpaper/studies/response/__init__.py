@@ -41,6 +41,7 @@ that underflows (far above the resonances) is 0.
 
 from ..._namespace import publish
 from ._damping import DAMPING_MODELS, Damping, Dashpots, Structural, ViscousLinks
+from ._dilution import diluted_loss, dilution_factors
 from ._force import BOLTZMANN, force_response, thermal_noise
 from ._ground import (
     acceleration_sensitivity,
@@ -49,19 +50,24 @@ from ._ground import (
     inertial_sensor_response,
     loglog_slope,
 )
+from ._gwinc import GWINC_G, from_gwinc
 from ._quality import quality_factors
 from ._tilt import simulated_tilt_response, tilt_apparent_acceleration, tilt_sensor_reading, tilt_transmissibility
 
 __all__ = [
     "BOLTZMANN",
     "DAMPING_MODELS",
+    "GWINC_G",
     "Damping",
     "Dashpots",
     "Structural",
     "ViscousLinks",
     "acceleration_sensitivity",
     "cart_force_response",
+    "diluted_loss",
+    "dilution_factors",
     "force_response",
+    "from_gwinc",
     "ground_transmissibility",
     "inertial_sensor_response",
     "loglog_slope",
