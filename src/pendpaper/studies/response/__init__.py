@@ -50,6 +50,7 @@ from ._ground import (
     inertial_sensor_response,
     loglog_slope,
 )
+from ._ground_tilt import ground_tilt_apparent_acceleration, ground_tilt_response, ground_tilt_sensor_reading
 from ._gwinc import GWINC_G, from_gwinc
 from ._quality import quality_factors
 from ._tilt import simulated_tilt_response, tilt_apparent_acceleration, tilt_sensor_reading, tilt_transmissibility
@@ -68,6 +69,9 @@ __all__ = [
     "dilution_factors",
     "force_response",
     "from_gwinc",
+    "ground_tilt_apparent_acceleration",
+    "ground_tilt_response",
+    "ground_tilt_sensor_reading",
     "ground_transmissibility",
     "inertial_sensor_response",
     "loglog_slope",
