@@ -7,7 +7,21 @@ from numpy.typing import ArrayLike, NDArray
 
 from ...model import Chain
 from ._damping import Damping, Structural
-from ._dynamics import check, column, driven, dynamics, finite, frequencies, scaled, solve
+from ._dynamics import Dynamics, check, column, driven, dynamics, finite, frequencies, scaled, solve
+from ._ladder import LADDER_MAX_LINKS, follows, ladder
+
+
+def _ladder_applies(chain: Chain) -> bool:
+    return chain.stiffness is None and chain.n <= LADDER_MAX_LINKS
+
+
+def _masses(chain: Chain, d: Dynamics) -> NDArray[np.float64]:
+    return np.ldexp(chain.masses, -int(d.units.mass[0]))
+
+
+def _reduced_w(w: NDArray[np.float64], d: Dynamics) -> NDArray[np.float64]:
+    with np.errstate(over="ignore", under="ignore"):
+        return np.ldexp(w, -int(d.units.time[0]))
 
 
 def ground_transmissibility(
@@ -49,6 +63,8 @@ def ground_transmissibility(
     b = driven(chain, damping, bob, ("fixed", "tilt"), "a ground transmissibility")
     w = frequencies(omega, positive=False, unit=unit)
     d = dynamics(chain, w, damping)
+    if _ladder_applies(chain):
+        return finite(follows(*ladder(d, _masses(chain, d), _reduced_w(w, d)), w, b)[0], w)
     with np.errstate(over="ignore", invalid="ignore"):
         # bobs free, pivot prescribed: Z_ff u = -Z_f0 x_0
         return finite(solve(d, -column(d, 0))[:, b - 1], w)
@@ -76,16 +92,27 @@ def cart_force_response(
         Column 0 the cart (the driving-point receptance), column ``i`` bob ``i``.
         At low frequency the whole system moves as one free mass,
         ``-1 / ((m_0 + sum m) omega^2)``; at high frequency the cart alone does,
-        ``-1 / (m_0 omega^2)``.
+        ``-1 / (m_0 omega^2)``.  Formed as ``x_j = H_j x_0`` (the bobs following the cart as
+        a chain follows a moving pivot) and ``F = -omega^2 (m_0 + sum m_j H_j) x_0`` (the momentum of the whole
+        system), which keeps the free-body limit's digits.
     """
     check(chain, damping)
     if chain.pivot != "cart":
         raise ValueError(f"chain must have pivot='cart' for a force on the cart, got pivot={chain.pivot!r}")
     w = frequencies(omega, positive=True, unit=unit)
     d = dynamics(chain, w, damping)
-    force = np.zeros((w.size, chain.ndof), dtype=complex)
-    force[:, 0] = 1.0
-    u = solve(d, force, slice(None))
+    # the bobs follow the cart as a chain follows a moving pivot, x_j = H_j u_0, and the momentum balance of the
+    # whole system gives the cart, F = -omega^2 (m_0 u_0 + sum m_j H_j u_0): no free-body cancellation at low omega
+    unit_masses = np.ldexp(np.concatenate(([chain.cart_mass], chain.masses)), -int(d.units.mass[0]))
+    with np.errstate(over="ignore", under="ignore", invalid="ignore", divide="ignore"):
+        w_reduced = _reduced_w(w, d)
+        if _ladder_applies(chain):
+            rho = ladder(d, unit_masses[1:], w_reduced)[0]
+            follow = np.concatenate((np.ones((w.size, 1)), np.cumprod(rho, axis=1)), axis=1)
+        else:
+            follow = np.concatenate((np.ones((w.size, 1)), solve(d, -column(d, 0))), axis=1)
+        cart = -1 / (w_reduced**2 * (follow @ unit_masses))
+        u = follow * cart[:, None]
     return finite(scaled(u, -int(d.units.mass[0] + 2 * d.units.time[0])), w)  # Z^-1: back from reduced units
 
 
@@ -130,8 +157,11 @@ def inertial_sensor_response(
     b = driven(chain, damping, bob, ("fixed", "tilt"), "an inertial sensor")
     w = frequencies(omega, positive=False, unit=unit)
     d = dynamics(chain, w, damping)
-    masses = np.ldexp(chain.masses, -int(d.units.mass[0])).astype(complex)
-    u = solve(d, np.broadcast_to(masses, (w.size, chain.n)).copy())[:, b - 1]
+    masses = _masses(chain, d)
+    if _ladder_applies(chain):
+        u = -follows(*ladder(d, masses, _reduced_w(w, d)), w, b)[1]  # (x_0 - x_b) / a_0 = -(1 - H_b) / omega^2
+    else:
+        u = solve(d, np.broadcast_to(masses.astype(complex), (w.size, chain.n)).copy())[:, b - 1]
     return finite(scaled(u, -2 * int(d.units.time[0])), w)  # Z^-1 M is a time squared
 
 

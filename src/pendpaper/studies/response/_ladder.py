@@ -1,0 +1,54 @@
+"""The chain without hinges as a ladder: the continued fraction of its dynamic stiffness, relatively accurate.
+
+On a fixed pivot or a cart (no hinges) ``Z`` is tridiagonal: link ``j`` is the complex
+spring ``a_j k_j`` between ``u_{j-1}`` and ``u_j``.  Seen from bob ``j``, everything
+below it is one complex spring; eliminating from the bottom up, with ``E_j = omega^2 e_j``,
+
+    e_n = -m_n,   e_j = a k e_(j+1) / (a k + omega^2 e_(j+1)) - m_j   (a k of link j + 1),
+
+and bob ``j`` follows the one above it as ``x_j = rho_j x_(j-1)``,
+
+    rho_j = a_j k_j / (a_j k_j + omega^2 e_j),   1 - rho_j = omega^2 e_j / (a_j k_j + omega^2 e_j).
+
+Below the first resonance every ``e_j`` is negative and every denominator positive,
+far above the last one the ``-m`` terms dominate: in neither is anything cancelled, so
+``H_b = rho_1 ... rho_b`` and ``1 - H_b = sum_(i<=b) (1 - rho_i) rho_1 ... rho_(i-1)``
+keep their relative accuracy -- the second without subtracting ``H_b`` from 1.  Against a
+40-digit solve this is about 50 times closer than the banded LU in the sensor's
+``1 - H`` between the resonances.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numpy.typing import NDArray
+
+from ._dynamics import Dynamics
+
+LADDER_MAX_LINKS = 4096
+"""Chains without hinges up to this many links use the continued fraction (a loop over the links); longer ones
+the banded LU (a loop over the frequencies)."""
+
+
+def ladder(d: Dynamics, masses: NDArray[np.float64], w: NDArray[np.float64]
+           ) -> tuple[NDArray[np.complex128], NDArray[np.complex128]]:
+    """``rho`` and ``(1 - rho) / omega^2``, shape ``(len(w), n)``, for reduced ``masses`` and angular ``w``."""
+    spring = d.spring  # a_j k_j, (omega, n)
+    n = spring.shape[1]
+    w2 = (w**2)[:, None]
+    e = np.empty(spring.shape, dtype=complex)
+    e[:, -1] = -masses[-1]
+    with np.errstate(over="ignore", under="ignore", invalid="ignore", divide="ignore"):
+        for j in range(n - 2, -1, -1):
+            below = spring[:, j + 1]
+            e[:, j] = below * e[:, j + 1] / (below + w2[:, 0] * e[:, j + 1]) - masses[j]
+        denominator = spring + w2 * e
+        return spring / denominator, e / denominator
+
+
+def follows(rho: NDArray[np.complex128], lag: NDArray[np.complex128], w: NDArray[np.float64], bob: int
+            ) -> tuple[NDArray[np.complex128], NDArray[np.complex128]]:
+    """``H_b = x_b / x_0`` and ``(1 - H_b) / omega^2`` from the ladder, for bob ``b`` (1-based)."""
+    partial = np.cumprod(rho[:, :bob], axis=1)
+    before = np.concatenate((np.ones((rho.shape[0], 1)), partial[:, :-1]), axis=1)
+    return partial[:, -1], np.sum(lag[:, :bob] * before, axis=1)

@@ -1,0 +1,93 @@
+"""Every transfer function keeps its relative accuracy however small it gets: against a 40-digit solve.
+
+Random chains (hypothesis, derandomized under the ``ci`` profile), fixed, tilting and cart pivots, with per-link
+losses of every model, at frequencies from a thousandth of the lowest mode to 100 times the highest, where the
+deepest roll-off is ``(omega_1 / omega)^(2 n)`` and the tilt's is the hinges' skipping of stages.  The reference
+(``mp_dynamics``) rebuilds the damped dynamic stiffness from the chain's energies in mpmath and solves it densely.
+
+Hinges far stiffer than gravity are the limit of the bob coordinates: a hinge of stiffness ``k_r`` enters the
+positions' stiffness as ``k_r / l^2`` times combinations that cancel for a rigidly turning chain, and rounding
+in them leaks ``eps k_r / (g T l)`` into the soft, gravity-held motion.  The hinges drawn here go up to ten times
+the link's gravity stiffness ``g T_j l_j``; at ``10^4`` times it the error reaches about ``3e-12``.
+"""
+
+import numpy as np
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from mp_dynamics import reference
+from profiles import examples
+
+import pendpaper as pp
+from pendpaper import response
+from pendpaper.response import BOLTZMANN, Dashpots, Structural, ViscousLinks
+
+TOLERANCE = 1e-12
+POINTS = 12
+
+
+@st.composite
+def cases(draw):
+    n = draw(st.integers(1, 5))
+    real = lambda lo, hi: st.floats(lo, hi, allow_nan=False)  # noqa: E731
+    masses = [10 ** draw(real(-1.5, 1.5)) for _ in range(n)]
+    lengths = [10 ** draw(real(-1.5, 0.5)) for _ in range(n)]
+    pivot = draw(st.sampled_from(["fixed", "tilt", "cart"]))
+    if pivot == "fixed":
+        chain = pp.Chain.fixed(masses, lengths)
+    elif pivot == "cart":
+        chain = pp.Chain.cart(masses, lengths, cart_mass=10 ** draw(real(-1, 1)))
+    else:
+        # hinges up to ten times the link's gravity stiffness g T_j l_j (see the module docstring)
+        gravity = 9.81 * np.cumsum(masses[::-1])[::-1] * np.array(lengths)
+        stiffness = [draw(st.sampled_from([0.0, 1.0])) * 10 ** draw(real(-2, 1)) * gravity[j] for j in range(n)]
+        stiffness[0] = 10 ** draw(real(-2, 1)) * gravity[0]  # the tilt enters through the first hinge
+        chain = pp.Chain.tilt(masses, lengths, stiffness=stiffness)
+    w = pp.natural_frequencies(chain)
+    w = w[w > 0]
+    kind = draw(st.sampled_from(["structural", "viscous", "dashpots"]))
+    loss = [10 ** draw(real(-4, -1)) for _ in range(n)]
+    if kind == "structural":
+        damping = Structural(loss)
+    elif kind == "viscous":
+        damping = ViscousLinks(np.array(loss) / w[-1])
+    else:
+        springs = chain.g * np.cumsum(chain.masses[::-1])[::-1] / chain.lengths
+        damping = Dashpots(np.array(loss) * springs / w[-1])
+    omega = np.geomspace(1e-3 * w[0], 100 * w[-1], POINTS) * (1 + draw(real(0, 0.1)))
+    bob = draw(st.integers(1, n))
+    at = draw(st.integers(1, n))
+    return chain, damping, omega, bob, at
+
+
+def _check(name, ours, ref):
+    error = np.max(np.abs(ours - ref) / np.abs(ref))
+    assert error <= TOLERANCE, (name, error)
+    return error
+
+
+@settings(max_examples=examples(60))
+@given(cases())
+def test_every_transfer_function_against_40_digits(case):
+    chain, damping, omega, bob, at = case
+    ref = lambda kind, **kw: np.array([reference(kind, chain, w, damping, bob, **kw) for w in omega])  # noqa: E731
+    if chain.pivot == "cart":
+        got = response.cart_force_response(chain, omega, damping)
+        _check("cart", got[:, 0], np.array([reference("cart", chain, w, damping, 0) for w in omega]))
+        _check("cart bob", got[:, bob], ref("cart"))
+        return
+    _check("ground", response.ground_transmissibility(chain, omega, damping, bob=bob), ref("ground"))
+    _check("sensor", response.inertial_sensor_response(chain, omega, damping, bob=bob), ref("sensor"))
+    force = ref("force", at=at)
+    _check("force", response.force_response(chain, omega, damping, at=at, bob=bob), force)
+    same = ref("force", at=bob)
+    noise = np.sqrt(4 * BOLTZMANN * 293.15 * np.abs(same.imag) / omega)
+    _check("thermal noise", response.thermal_noise(chain, omega, damping, bob=bob), noise)
+    if chain.pivot == "fixed":
+        _check("ground tilt reading", response.ground_tilt_sensor_reading(chain, omega, damping, height=0.7, bob=bob),
+               ref("ground_tilt_reading", height=0.7))
+    else:
+        _check("tilt", response.tilt_transmissibility(chain, omega, damping, bob=bob), ref("tilt"))
+        reading = ref("tilt_reading")
+        _check("tilt reading", response.tilt_sensor_reading(chain, omega, damping, bob=bob), reading)
+        _check("tilt apparent acceleration", response.tilt_apparent_acceleration(chain, omega, damping, bob=bob),
+               -reading / ref("sensor"))
