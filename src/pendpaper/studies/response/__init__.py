@@ -1,42 +1,55 @@
-"""Forced response with light damping: to ground motion, to a force on the cart, to the platform's tilt.
+"""Forced response with light damping: ground motion, a force on a bob or on the cart, platform and ground tilt,
+quality factors and thermal noise.
 
 Everything is written in horizontal positions (:mod:`pendpaper.model`): the
-mass matrix is diagonal, the stiffness ``K`` couples neighbours only (link ``j`` a
-spring ``g T_j / l_j``; the hinges of a tilting pivot add a second band).  At an
-angular frequency ``omega`` (rad/s) the dynamic stiffness is
+mass matrix is diagonal, link ``j`` is a spring ``k_j = g T_j / l_j`` between its two
+ends, and the hinges of a tilting pivot add a second band.  At an angular frequency
+``omega`` (rad/s; every function takes ``unit="Hz"`` for ordinary frequencies) the
+dynamic stiffness is assembled element by element,
 
-    Z(omega) = s(omega) K - omega^2 M,
+    Z(omega) = sum_j a_j(omega) k_j e_j e_j^T + sum_j b_j(omega) k_rj h_j h_j^T - omega^2 M,
 
-where the damping model gives the complex factor ``s``:
+with the damping model's complex factors (``_damping``), one value per link or one
+for all:
 
-* :class:`ViscousLinks` -- a dashpot across every link and hinge, ``c = beta k``,
-  i.e. ``C = beta K``: ``s = 1 + i omega beta``.  Damping acts on relative
-  motion only, as a real suspension's does; mode ``r`` has damping ratio
-  ``beta omega_r / 2``.
-* :class:`Structural` -- hysteretic (loss-factor) damping, ``K (1 + i eta)``:
-  ``s = 1 + i eta``; every mode has quality factor ``1 / eta``.
+* :class:`ViscousLinks` -- a dashpot ``beta_j k`` across every link and hinge; a
+  single ``beta`` gives ``C = beta K`` and the damping ratio ``beta omega_r / 2``;
+* :class:`Structural` -- hysteretic loss ``k_j (1 + i eta_j)``; a single ``eta`` gives
+  ``Q = 1 / eta`` for every mode; the wires' dissipation dilution
+  (:func:`dilution_factors`, :func:`diluted_loss`, :func:`from_gwinc`) is this model with
+  ``eta_j = phi_j / D_j``;
+* :class:`Dashpots` -- physical dashpots ``c_j`` (N s/m) on the relative horizontal
+  motion of each link's two ends (link 1: the top bob against the pivot's frame).
 
-Neither couples a bob to the ground directly, so above the resonances a chain of
-``n`` links on a fixed pivot isolates as ``omega^(-2n)`` (structural damping), and
-viscous link damping ends that roll-off above ``omega = 1 / beta``.  The hinge
-springs of a tilting platform couple each bob to the one two links up as well, and
-its chain rolls off only as ``omega^(-2 ceil(n/2))``.
+None couples a bob to inertial space, so above the resonances a chain of ``n`` links
+on a fixed pivot isolates as ``omega^(-2n)`` (structural damping), and viscous damping
+ends that roll-off above ``omega = 1 / beta``.  :func:`quality_factors` gives every
+mode's ``Q`` from the complex eigenvalues of the damped chain.
 
-The inertial sensor (:func:`inertial_sensor_response`) reads the frame's motion
-relative to a bob; far below the resonances it reads ``omega^2 L / g`` times the
-ground's displacement, exactly, for any chain on a fixed pivot
-(:func:`acceleration_sensitivity`).  The tilting platform as an input -- the
-platform turning about the fixed pivot, acting through the first hinge -- is in
-:func:`tilt_transmissibility`, :func:`tilt_sensor_reading` and
-:func:`tilt_apparent_acceleration` (see ``_tilt`` for the conventions and the exact
-low-frequency limits), and :func:`simulated_tilt_response` measures the same on the
-nonlinear simulation.
+The inputs: ground translation (:func:`ground_transmissibility`; the frame-mounted
+inertial sensor, :func:`inertial_sensor_response`, :func:`acceleration_sensitivity`), a
+force on a bob (:func:`force_response`) and the thermal noise it implies by the
+fluctuation-dissipation theorem (:func:`thermal_noise`), a force on the cart
+(:func:`cart_force_response`), the hinged platform's tilt (:func:`tilt_transmissibility`,
+:func:`tilt_sensor_reading`, :func:`tilt_apparent_acceleration`,
+:func:`simulated_tilt_response`) and the ground's tilt about an axis below a wire-hung
+chain (:func:`ground_tilt_response`, :func:`ground_tilt_sensor_reading`,
+:func:`ground_tilt_apparent_acceleration`).
 
-The dynamic stiffness is assembled in the reduced units of
+Every transfer function keeps its relative accuracy however small it gets: the
+hinge-less chain is solved as a ladder (a continued fraction, ``_ladder``), the others
+by banded LU on the element-wise ``Z``; sensor readings are solved for directly,
+relative to the frame, never as a difference of two responses.  The tests hold them
+to ``1e-12`` of a 40-digit solve from a thousandth of the lowest mode to 100 times
+the highest.  Everything is assembled in the reduced units of
 :func:`pendpaper.modal.reduced_chain` (powers of two: exact), so extreme masses,
-lengths or ``g`` do not overflow; a chain beyond the double range, or an ``omega``
-at which the response itself overflows, raises a :class:`ValueError`.  A response
-that underflows (far above the resonances) is 0.
+lengths or ``g`` do not overflow; a chain beyond the double range, or an ``omega`` at
+which the response itself overflows, raises a :class:`ValueError`.  A response that
+underflows (far above the resonances) is 0.
+
+What the model has: planar point masses on massless links, horizontal motion, hinge
+springs.  What it does not: the vertical, pitch, yaw and roll degrees of freedom,
+rigid bodies, violin modes of the wires -- for those, pygwinc (``gwinc.suspension``).
 """
 
 from ..._namespace import publish
