@@ -35,15 +35,21 @@ def ladder(d: Dynamics, masses: NDArray[np.float64], w: NDArray[np.float64]
     """``rho`` and ``(1 - rho) / omega^2``, shape ``(len(w), n)``, for reduced ``masses`` and angular ``w``."""
     spring = d.spring  # a_j k_j, (omega, n)
     n = spring.shape[1]
-    w2 = (w**2)[:, None]
-    e = np.empty(spring.shape, dtype=complex)
-    e[:, -1] = -masses[-1]
     with np.errstate(over="ignore", under="ignore", invalid="ignore", divide="ignore"):
+        w2 = w**2
+        # above omega = 1 (reduced units) the same fractions divided through by omega^2, so that nothing
+        # overflows far above the resonances (where omega^2 itself may): k -> a k / omega^2, omega^2 -> 1
+        big = (w2 > 1)[:, None]
+        inverse = np.where(big, 1 / np.where(big[:, 0], w2, 1.0)[:, None], 1.0)
+        springs = np.where(big, spring.real * inverse + 1j * (spring.imag * inverse), spring)
+        w2s = np.where(big, 1.0, w2[:, None])
+        e = np.empty(spring.shape, dtype=complex)
+        e[:, -1] = -masses[-1]
         for j in range(n - 2, -1, -1):
-            below = spring[:, j + 1]
-            e[:, j] = below * e[:, j + 1] / (below + w2[:, 0] * e[:, j + 1]) - masses[j]
-        denominator = spring + w2 * e
-        return spring / denominator, e / denominator
+            below = springs[:, j + 1]
+            e[:, j] = below * e[:, j + 1] / (below + w2s[:, 0] * e[:, j + 1]) - masses[j]
+        denominator = springs + w2s * e
+        return springs / denominator, e * inverse / denominator
 
 
 def follows(rho: NDArray[np.complex128], lag: NDArray[np.complex128], w: NDArray[np.float64], bob: int
