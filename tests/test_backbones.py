@@ -15,7 +15,7 @@ import scipy.optimize
 import pendpaper as pp
 from pendpaper import nonlinear as bb
 from pendpaper import nonlinear as sm
-from pendpaper.nonlinear._floquet import _Orbits
+from pendpaper.nonlinear._floquet import MIN_STEP, _Orbits
 
 CART2 = pp.Chain.uniform(2, "cart")
 EDGES_DEG = (32.5502, 34.2631)
@@ -225,13 +225,84 @@ def test_fixed_pivot_double_pendulum_backbones_are_stable_to_60_degrees(mode):
     np.testing.assert_allclose(np.abs(b.multipliers), 1.0, atol=1e-9)
 
 
-def test_cart_double_pendulum_mode_2_loses_stability_at_42_degrees():
-    b = bb.backbone(CART2, 2, np.radians([40.0, 45.0, 60.0]))
-    assert [(p.kind, p.family) for p in b.branch_points] == [(1, "brake")]
+@pytest.fixture(scope="module")
+def mode2():
+    """The mode-2 backbone of the cart double pendulum past its branch point at 42.36 degrees."""
+    return bb.backbone(CART2, 2, np.radians([40.0, 45.0, 60.0]))
+
+
+def test_cart_double_pendulum_mode_2_loses_stability_at_42_degrees(mode2):
+    b = mode2
+    assert [(p.kind, p.family) for p in b.branch_points] == [(1, "non-reversible")]
     assert np.degrees(b.branch_points[0].amplitude) == pytest.approx(42.358, abs=1e-3)
     assert list(b.stable) == [True, False, False]
     np.testing.assert_allclose(b.multipliers[1:, 0].real, [2.511, 11.18], rtol=1e-3)
     np.testing.assert_allclose(b.multipliers[1:].prod(axis=1).real, 1.0, atol=1e-8)
+
+
+def half_period_map_near_plus_one(chain, q0, frequency, h=1e-6):
+    """How many eigenvalues of the half-period map -Phi(T/2) (central differences of half-period integrations,
+    no symmetry used) lie within 1e-3 of +1 and of -1."""
+    y0, half = np.r_[q0, np.zeros(chain.ndof)], np.pi / frequency
+    phi = np.column_stack([(orbit(chain, y0 + h * e, half) - orbit(chain, y0 - h * e, half)) / (2 * h)
+                           for e in np.eye(y0.size)])
+    mu = np.linalg.eigvals(-phi)
+    return int(np.sum(np.abs(mu - 1) < 1e-3)), int(np.sum(np.abs(mu + 1) < 1e-3))
+
+
+def test_branch_points_are_classified_by_the_half_period_map(mode1, mode2):
+    """Cart: the time shift and energy give two eigenvalues +1 of -Phi(T/2), the translation and momentum two at -1.
+    The critical pair adds two at -1 at the mode-1 band edges (the branch breaks q(t + T/2) = -q(t)) but two at +1
+    at the mode-2 branch point (the branch keeps it)."""
+    for p, want in ((mode1.branch_points[0], (2, 4)), (mode1.branch_points[1], (2, 4)),
+                    (mode2.branch_points[0], (4, 2))):
+        assert half_period_map_near_plus_one(CART2, p.q0, p.frequency) == want
+
+
+def test_the_non_reversible_family_keeps_the_half_period_symmetry_and_breaks_both_reversals(mode2):
+    point = mode2.branch_points[0]
+    fam = bb.branching_family(CART2, point, step=0.04, max_points=4)
+    assert fam.amplitude[0] == pytest.approx(point.amplitude, abs=1e-6)
+    assert fam.asymmetry[0] < 1e-6 < 1e-2 < fam.asymmetry[-1] and np.all(np.diff(fam.amplitude) > 0)
+    assert fam.stable[1:].all()  # [0] is the branch point; the family takes over the stability (supercritical)
+    y0, period = fam.y0[-1], 2 * np.pi / fam.frequency[-1]
+    np.testing.assert_allclose(orbit(CART2, y0, period)[[1, 2, 4, 5]], y0[[1, 2, 4, 5]], atol=1e-8)  # periodic
+    np.testing.assert_allclose(orbit(CART2, y0, period / 2)[[1, 2, 4, 5]], -y0[[1, 2, 4, 5]], atol=1e-8)  # S kept
+    run = sm.simulate(CART2, y0[:3], y0[3:], t_end=period, samples=2001, rtol=1e-12, atol=1e-13)
+    # a reversible motion has an instant at rest (brake) or in the hanging configuration (odd); this one has neither
+    assert np.abs(run.qdot[:, 1:]).max(axis=1).min() > 0.05 and np.abs(run.q[:, 1:]).max(axis=1).min() > 0.05
+    fd = finite_difference_general(CART2, y0, period)
+    np.testing.assert_allclose(np.sort_complex(fam.multipliers[-1]), np.sort_complex(fd), atol=1e-5)
+
+
+def finite_difference_general(chain, y0, period, h=1e-6):
+    """Nontrivial multipliers from central differences of whole-period integrations from any state: the 2 (n - 1)
+    eigenvalues farthest from 1."""
+    mono = np.column_stack([(orbit(chain, y0 + h * e, period) - orbit(chain, y0 - h * e, period)) / (2 * h)
+                            for e in np.eye(y0.size)])
+    lam = np.linalg.eigvals(mono)
+    return lam[np.argsort(-np.abs(lam - 1))][: 2 * (chain.n - 1)]
+
+
+def test_a_band_narrower_than_the_smallest_step_is_not_stepped_over():
+    """The fixed triple's mode 1 is unstable in a band 0.013 degrees wide near 32.65 degrees, narrower than
+    MIN_STEP: asked only for 40 degrees, the continuation finds it; the whole-period multipliers confirm it."""
+    fixed3 = pp.Chain.uniform(3, "fixed")
+    b = bb.backbone(fixed3, 1, [np.radians(40.0)])
+    assert [(p.kind, p.family) for p in b.branch_points] == [(1, "odd"), (1, "brake")]
+    lo, hi = (p.amplitude for p in b.branch_points)
+    assert 0 < hi - lo < MIN_STEP and np.degrees(lo) == pytest.approx(32.646, abs=1e-3)
+    inside = bb.backbone(fixed3, 1, [0.5 * (lo + hi), lo - 1e-3, hi + 1e-3])
+    assert list(inside.stable) == [False, True, True]
+    lam = bb.floquet_multipliers(fixed3, inside.q0[0], inside.frequency[0])
+    assert np.abs(lam).max() > 1 + 1e-5 and abs(lam[0].imag) < 1e-9  # a real pair: unstable
+
+
+def test_fixed_double_pendulum_mode_2_loses_stability_at_61_95_degrees():
+    b = bb.backbone(pp.Chain.uniform(2, "fixed"), 2, np.radians([61.9, 62.0]))
+    assert [(p.kind, p.family) for p in b.branch_points] == [(1, "non-reversible")]
+    assert np.degrees(b.branch_points[0].amplitude) == pytest.approx(61.9457, abs=1e-4)
+    assert list(b.stable) == [True, False]
 
 
 # ---------------------------------------------------------------- bad input
@@ -249,6 +320,8 @@ def test_cart_double_pendulum_mode_2_loses_stability_at_42_degrees():
         (lambda: bb.branching_family(CART2, "point"), r"point must be a BranchPoint .* got 'point'"),
         (lambda: bb.branching_family(CART2, bb.BranchPoint(1, 0.6, 3.3, np.zeros(3), -1, "period-doubling")),
          r"point must be a crossing of \+1 \(kind = 1\), got kind = -1"),
+        (lambda: bb.branching_family(CART2, bb.BranchPoint(1, 0.6, 3.3, np.zeros(3), 0, "Krein")),
+         r"point must be a crossing of \+1 \(kind = 1\), got kind = 0"),
         (lambda: bb.branching_family(CART2, bb.BranchPoint(1, 0.6, 3.3, np.zeros(3), 1, "odd"), step=-1),
          r"step must be > 0, got -1"),
         (lambda: bb.branching_family(CART2, bb.BranchPoint(1, 0.6, 3.3, np.zeros(3), 1, "odd"), max_amplitude=0),

@@ -31,14 +31,16 @@ At ``q = 0`` the matrix ``M(q)`` and the Hessian of ``V`` are the paper's linear
 The modules behind it: ``_model`` (the equations of motion and energies),
 ``_integration`` (:func:`simulate`, :func:`excite_modes`), ``_spectra``
 (:func:`spectrum`, :func:`peak_frequencies`), ``_backbones`` (:func:`backbone`: frequency and stability
-against amplitude) and ``_floquet`` (:func:`floquet_multipliers`, the branch points where a multiplier pair
-passes +1, :func:`branching_family`).
+against amplitude), ``_floquet`` (:func:`floquet_multipliers`, the branch points where a multiplier pair
+passes +1, classified by the half-period map, :func:`branching_family`) and ``_krein``
+(:func:`krein_signatures`: which multipliers on the unit circle can collide and leave it).
 """
 
 from .._namespace import publish
 from ._backbones import Backbone, backbone, simple_pendulum_ratio
 from ._floquet import FAMILIES, MAX_STEP, STABILITY_TOL, Branch, BranchPoint, branching_family, floquet_multipliers
 from ._integration import INTEGRATORS, Trajectory, excite_modes, simulate
+from ._krein import KREIN_TOL, krein_signatures
 from ._model import (
     Alpha,
     bob_positions,
@@ -55,6 +57,7 @@ __all__ = [
     "FAMILIES",
     "INTEGRATORS",
     "KAISER_BETA",
+    "KREIN_TOL",
     "MAIN_LOBE",
     "MAX_STEP",
     "STABILITY_TOL",
@@ -71,6 +74,7 @@ __all__ = [
     "equations_of_motion",
     "excite_modes",
     "floquet_multipliers",
+    "krein_signatures",
     "mass_matrix_at",
     "peak_frequencies",
     "potential_energy",

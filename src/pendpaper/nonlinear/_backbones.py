@@ -30,6 +30,7 @@ from ._floquet import (
     _place_cart,
 )
 from ._integration import _mode_index
+from ._krein import KREIN_TOL, _half_period_spectrum
 
 
 def simple_pendulum_ratio(amplitude: ArrayLike) -> NDArray[np.float64]:
@@ -54,7 +55,11 @@ class Backbone(NamedTuple):
     """Shape (points, 2 (n - 1)): the nontrivial Floquet multipliers, largest modulus first."""
     stable: NDArray[np.bool_]
     branch_points: tuple[BranchPoint, ...]
-    """The multiplier crossings of +1 and -1 between 0 and the largest requested amplitude."""
+    """The multiplier crossings of +1 and -1, and the Krein collisions, between 0 and the largest requested
+    amplitude."""
+    signatures: NDArray[np.int8]
+    """Shape (points, 2 (n - 1)): the Krein signature of each multiplier, +1 or -1 on the unit circle, 0 off it
+    (:func:`krein_signatures`)."""
 
 
 def backbone(
@@ -65,8 +70,9 @@ def backbone(
 
     Supersedes ``pendpaper.simulate.backbone`` (same signature and first three fields).  The family
     is followed from ``A = 0`` at zero tilt (module text) in steps of at most :data:`MAX_STEP` rad, at most
-    a quarter of the way to where a multiplier would reach +1 or -1; each crossing is located to about
-    1e-10 rad and its branching family classified.
+    a quarter of the way to where a multiplier would reach +1 or -1, or two multipliers of opposite Krein
+    signature would meet; each crossing and each Krein collision is located to about 1e-10 rad, and the
+    family branching at each crossing of +1 classified by the half-period map (:data:`FAMILIES`).
 
     Parameters
     ----------
@@ -99,32 +105,72 @@ def backbone(
     ratios = 2j * np.pi * np.delete(lin.frequencies[cart:], column - cart) / omega  # linear: exp(+-2 pi i w_j / w)
 
     def solve(a: float, u: NDArray[np.float64], tau: float) -> tuple | None:
-        """The orbit of amplitude ``a`` near ``(u, tau)``: ``(a, u, tau, multipliers, y(T/4))``."""
+        """The orbit of amplitude ``a`` near ``(u, tau)``: ``(a, u, tau, multipliers, y(T/4), Phi(T/2), signatures,
+        y(0), Krein gap)``."""
         found = orbits.symmetric(a, int(np.argmax(np.abs(u))) if link is None else link - 1, u, tau)
         if found is not None and link is None and np.abs(found[0]).max() > 1 + 1e-9:  # another link outgrew it
             found = orbits.symmetric(a, int(np.argmax(np.abs(found[0]))), found[0], found[1])
-        return None if found is None else (a, found[0], found[1], orbits.multipliers(
-            orbits.start("brake", np.r_[a * found[0], 0])[0], found[3] @ found[3]), found[2])
+        if found is None:
+            return None
+        y0 = orbits.start("brake", np.r_[a * found[0], 0])[0]
+        lam, sig, gap = _half_period_spectrum(orbits.quotient(y0), found[3], found[3] @ found[3], orbits.form(y0))
+        return a, found[0], found[1], lam, found[2], found[3], sig, y0, gap
 
-    points: list[tuple] = [(0.0, phi / np.abs(phi if link is None else phi[link - 1]).max(), 1.0,
-                            np.sort_complex(np.exp(np.r_[ratios, -ratios]))[::-1], None)]
+    lam0 = np.exp(np.r_[ratios, -ratios])  # +1 at exp(+2 pi i w_j / w): the chain's modes have positive energy
+    order = np.lexsort((-lam0.imag, -np.round(np.abs(lam0), 12)))
+    sig0 = np.where(np.abs(lam0.imag) > KREIN_TOL, np.repeat([1, -1], ratios.size), 0)[order].astype(np.int8)
+    points: list[tuple] = [(0.0, phi / np.abs(phi if link is None else phi[link - 1]).max(), 1.0, lam0[order], None,
+                            None, sig0, None, np.inf)]
     crossings: list[BranchPoint] = []
 
-    def locate(p0: tuple, p1: tuple, kind: int) -> None:
-        def at(a: float) -> tuple:
-            s = (a - p0[0]) / (p1[0] - p0[0])
-            found = solve(a, (1 - s) * p0[1] + s * p1[1], (1 - s) * p0[2] + s * p1[2])
-            if found is None:
-                raise RuntimeError(f"backbone of mode {mode}: cannot locate the multiplier crossing near {a:.6g} rad")
-            return found
+    def at(p0: tuple, p1: tuple, a: float) -> tuple:
+        """The orbit of amplitude ``a`` between the points ``p0`` and ``p1``."""
+        s = (a - p0[0]) / (p1[0] - p0[0])
+        found = solve(a, (1 - s) * p0[1] + s * p1[1], (1 - s) * p0[2] + s * p1[2])
+        if found is None:
+            raise RuntimeError(f"backbone of mode {mode}: cannot locate the multiplier crossing near {a:.6g} rad")
+        return found
 
-        root = scipy.optimize.brentq(lambda a: _crossing(at(a)[3], kind), p0[0], p1[0], xtol=1e-10, rtol=1e-12)
-        (a, u, tau, _, quarter), family = at(root), "period-doubling"
-        if kind == 1:  # the reversible shooting problem that is singular there: that family branches off
-            starts = {"brake": np.r_[a * u, tau], "odd": np.r_[quarter[orbits.nd + cart :] / omega, tau]}
-            sv = {f: np.linalg.svd(orbits.half(f, x)[1], compute_uv=False) for f, x in starts.items()}
-            family = min(sv, key=lambda f: sv[f][-1] / sv[f][0])
+    def watched(p: tuple, kind: int, ref: tuple) -> float:
+        """Positive as at ``ref``, negative where a pair has passed +1 (kind 1), -1 (kind -1) or left the circle off
+        +-1 (kind 0: minus its excess modulus; else the Krein gap of the half-period map)."""
+        if kind:
+            return _crossing(p[3], kind) * np.sign(_crossing(ref[3], kind))
+        lam, k = p[3], _outside(ref[3])
+        if _outside(lam) > k:
+            return float(1 + KREIN_TOL - np.sort(np.abs(lam[np.abs(lam.imag) > KREIN_TOL]))[::-1][k])
+        return p[8]
+
+    def locate(p0: tuple, p1: tuple, kind: int) -> None:
+        if kind == 0:  # a Krein collision: the k-th largest complex multiplier leaves (or rejoins) the circle
+            k = min(_outside(p0[3]), _outside(p1[3]))
+
+            def gap(a: float) -> float:
+                lam = at(p0, p1, a)[3]
+                return float(np.sort(np.abs(lam[np.abs(lam.imag) > KREIN_TOL]))[::-1][k] - 1 - KREIN_TOL)
+
+            root = scipy.optimize.brentq(gap, p0[0], p1[0], xtol=1e-10, rtol=1e-12)
+        else:
+            root = scipy.optimize.brentq(lambda a: _crossing(at(p0, p1, a)[3], kind), p0[0], p1[0], xtol=1e-10,
+                                         rtol=1e-12)
+        a, u, tau, _, _, half_map, _, y0, _ = at(p0, p1, root)
+        family = {-1: "period-doubling", 0: "Krein"}.get(kind) or orbits.classify(y0, half_map)
         crossings.append(BranchPoint(int(mode), a, omega / tau, _place_cart(chain, a * u), kind, family))
+
+    def narrow(p0: tuple, p1: tuple, p2: tuple, kind: int) -> None:
+        """A band narrower than the steps: where a watched function has a sampled minimum, minimize it; if it
+        goes negative, a band lies there, and both its edges are located."""
+        f = [watched(p, kind, p1) for p in (p0, p1, p2)]
+        if not (np.isfinite(f).all() and 0 < f[1] < min(f[0], f[2], 0.5 * max(f[0], f[2]))) or any(
+                c.kind == kind and p0[0] <= c.amplitude <= p2[0] for c in crossings):
+            return
+        best = scipy.optimize.minimize_scalar(lambda a: watched(at(p0, p2, a), kind, p1), bounds=(p0[0], p2[0]),
+                                              method="bounded", options={"xatol": 1e-10})
+        if best.fun < 0:
+            inside = at(p0, p2, best.x)
+            left, right = (p0, p1) if best.x < p1[0] else (p1, p2)
+            locate(left, inside, kind)
+            locate(inside, right, kind)
 
     step, result = MAX_STEP, {}
     for target in np.unique(amps[amps > 0]):
@@ -146,12 +192,31 @@ def backbone(
             for kind in (1, -1):
                 if np.sign(_crossing(p1[3], kind)) != np.sign(_crossing(new[3], kind)):
                     locate(p1, new, kind)
+            if _outside(p1[3]) != _outside(new[3]):
+                locate(p1, new, 0)
+            if len(points) > 1:
+                for kind in (1, -1, 0):
+                    narrow(p0, p1, new, kind)
             points.append(new)
             d1, d2 = (np.abs(np.abs(p[3].real) + 1j * p[3].imag - 1).min(initial=9) for p in (p1, new))  # to +-1
-            step = min(MAX_STEP, 2 * (a - p1[0]), max(MIN_STEP, 0.25 * d2 * (a - p1[0]) / max(d1 - d2, 1e-300)))
+            step = min(MAX_STEP, 2 * (a - p1[0]), _allowed(d1, d2, a - p1[0]), _allowed(p1[8], new[8], a - p1[0]))
         result[float(target)] = points[-1]
     rows = [result[float(a)] if a > 0 else points[0] for a in amps]
     lam = np.array([r[3] for r in rows])
     return Backbone(amps, np.array([omega / r[2] for r in rows]),
                     np.array([_place_cart(chain, a * r[1]) for a, r in zip(amps, rows, strict=True)]), lam,
-                    np.abs(lam).max(axis=1, initial=0.0) <= 1 + STABILITY_TOL, tuple(crossings))
+                    np.abs(lam).max(axis=1, initial=0.0) <= 1 + STABILITY_TOL,
+                    tuple(sorted(crossings, key=lambda c: c.amplitude)),
+                    np.array([r[6] for r in rows], dtype=np.int8))
+
+
+def _outside(lam: NDArray[np.complex128]) -> int:
+    """How many multipliers lie off the real axis outside the unit circle (two per Krein quadruple)."""
+    return int(np.count_nonzero((np.abs(lam) > 1 + KREIN_TOL) & (np.abs(lam.imag) > KREIN_TOL)))
+
+
+def _allowed(d1: float, d2: float, last: float) -> float:
+    """The step after one of ``last`` that took a distance from ``d1`` to ``d2``: a quarter of the way to zero."""
+    if not (np.isfinite(d1) and np.isfinite(d2)) or d1 <= d2:
+        return MAX_STEP
+    return max(MIN_STEP, 0.25 * d2 * last / (d1 - d2))

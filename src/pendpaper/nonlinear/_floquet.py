@@ -1,13 +1,21 @@
 """Floquet multipliers of periodic motions, branch points and the families that branch off a backbone.
 
-A mode's family has the chain's symmetry ``q(t + T/2) = -q(t)``; with time reversal every angle is zero
-at ``T/4``.  :func:`backbone` shoots over that quarter period, so it stays on the family by construction:
-where a multiplier pair passes +1 (an internal resonance) the families that branch off break the
-symmetry.  Steps whose shape, period or MAC jump are also rejected, and steps shorten as a multiplier
-nears +1 or -1, so that no unstable band is stepped over.  The monodromy matrix comes from the
-variational equations (analytic Jacobian).  The trivial multipliers at 1 (time shift, energy; for the
-cart also translation, momentum) are removed exactly: the matrix acts on the states of unchanged energy
-(and momentum) modulo the orbit's tangent (and the translation).  ``2 (n - 1)`` multipliers are left.
+A mode's family has the chain's symmetry ``S: q(t + T/2) = -q(t)`` and two time reversals: the brake
+reversor ``R_b`` (at rest at ``t = 0``: ``q(-t) = q(t)``) and the odd one ``R_o`` (every angle zero at
+``T/4``).  :func:`backbone` shoots over that quarter period, so it stays on the family by construction.
+The monodromy matrix is the square of the *half-period map* ``H = -Phi(T/2)``; where a multiplier pair of
+the monodromy passes +1 the pair of ``H`` passes +1 or -1, and the critical vector ``xi`` is even or odd
+under ``R_b``.  That decides the family that branches off (:data:`FAMILIES`): ``H`` at -1 (``xi`` has half
+the period: the branch breaks ``S``) with ``xi`` even under ``R_b``: "brake"; odd under ``R_b`` (so even
+under ``R_o``): "odd"; ``H`` at +1 (the branch keeps ``S``) with ``xi`` odd under both reversors:
+"non-reversible".  Two multipliers on the unit circle of opposite Krein signature
+(:mod:`pendpaper.nonlinear._krein`) can also meet off +-1 and leave the circle: a Krein collision.
+Steps whose shape, period or MAC jump are rejected, and steps shorten as a multiplier nears +1 or -1 or
+two multipliers of opposite signature near each other, so that no unstable band wider than
+:data:`MIN_STEP` is stepped over.  The monodromy matrix comes from the variational equations (analytic
+Jacobian).  The trivial multipliers at 1 (time shift, energy; for the cart also translation, momentum)
+are removed exactly: the matrix acts on the states of unchanged energy (and momentum) modulo the orbit's
+tangent (and the translation).  ``2 (n - 1)`` multipliers are left.
 """
 
 from __future__ import annotations
@@ -26,6 +34,7 @@ from .._validation import integer, positive, vector
 from ..modal import modes as linear_modes
 from ..model import Chain, hinge_difference
 from ._integration import _mode_index
+from ._krein import KREIN_TOL, _signed
 from ._model import _Model, bob_positions
 
 STABILITY_TOL = 1e-6
@@ -33,15 +42,19 @@ STABILITY_TOL = 1e-6
 RESIDUAL_TOL = 1e-10
 """Largest shooting residual (relative) of an accepted periodic motion."""
 MAX_STEP, MIN_STEP = 0.1, 1e-3
-"""Largest amplitude step (rad); smallest step the approach of a multiplier to +1 or -1 asks for."""
+"""Largest amplitude step (rad); smallest step the approach of a multiplier to +-1 (or a Krein collision) asks for."""
 SHAPE_JUMP, TAU_JUMP, MAC_MIN = 0.05, 0.02, 0.999
 """Step rejected: shape (angles / amplitude) or ``T / T_linear`` this far off the prediction, or MAC below."""
-FAMILIES = ("brake", "odd", "period-doubling")
-"""Branching at +1: "brake" (at rest at ``t = 0, T/2``) or "odd" (``q(0) = q(T/2) = 0``, ``q(-t) = -q(t)``)."""
+FAMILIES = ("brake", "odd", "non-reversible", "period-doubling", "Krein")
+"""What branches off at a branch point.  At +1: "brake" (at rest at ``t = 0, T/2``; ``S`` broken), "odd"
+(``q(0) = q(T/2) = 0``, ``q(-t) = -q(t)``; ``S`` broken) or "non-reversible" (``q(t + T/2) = -q(t)`` kept,
+both time reversals broken); at -1: "period-doubling"; off +-1: "Krein" (a complex quadruple)."""
 
 
 class BranchPoint(NamedTuple):
-    """A multiplier pair passing +1 (``kind = 1``) or -1 (``kind = -1``); ``family`` in :data:`FAMILIES`."""
+    """A multiplier pair passing +1 (``kind = 1``) or -1 (``kind = -1``), or two pairs of opposite Krein signature
+    meeting on the unit circle and leaving it (or returning to it) off +-1 (``kind = 0``); ``family`` in
+    :data:`FAMILIES`."""
 
     mode: int
     amplitude: float
@@ -60,12 +73,14 @@ class Branch(NamedTuple):
     frequency: NDArray[np.float64]
     """Angular frequency of the periodic motion, rad/s."""
     y0: NDArray[np.float64]
-    """Shape (points, 2 ndof): the state at ``t = 0``, at rest (brake) or in the hanging configuration (odd)."""
+    """Shape (points, 2 ndof): the state at ``t = 0``: at rest (brake), in the hanging configuration (odd), or
+    the largest link at its turning point (non-reversible)."""
     multipliers: NDArray[np.complex128]
     """The nontrivial Floquet multipliers, largest modulus first."""
     stable: NDArray[np.bool_]
     asymmetry: NDArray[np.float64]
-    """Largest link angle of ``(q(t) + q(t + T/2)) / 2``, rad: zero on the backbone."""
+    """Largest link angle of the broken symmetry, rad, zero on the backbone: ``(q(t) + q(t + T/2)) / 2`` (brake,
+    odd), ``(q(t) - q(-t)) / 2`` (non-reversible)."""
 
 
 class _Orbits:
@@ -86,19 +101,19 @@ class _Orbits:
         chol, a, info = dposv(m, f)
         if info:
             raise RuntimeError(f"mass matrix not positive definite at q = {y[:nd]!r}")
-        at, diag = a[c:], np.diag_indices(th.size)
-        (dfq, dfv, dma), block = np.zeros((3, nd, nd)), co * w**2
+        at, diag, df = a[c:], np.diag_indices(th.size), np.zeros((nd, 2 * nd))  # df: d(f - dM/dq qddot)/d(q, qdot)
+        block = co * w**2
         block[diag] -= co @ w**2 + mdl.weight * np.cos(th)
-        dfq[c:, c:] = block if self.hinge is None else block - self.hinge
-        dfv[c:, c:] = -2.0 * s * w
         g = s * at  # (dM/dq_m qddot)_i
         g[diag] -= s @ at
         if c:
-            dfq[0, 1:], dfv[0, 1:] = mu * np.cos(th) * w**2, 2.0 * mu * np.sin(th) * w
-            dma[0, 1:] = -mu * np.sin(th) * at
+            df[0, 1:nd], df[0, nd + 1 :] = mu * np.cos(th) * w**2 + mu * np.sin(th) * at, 2.0 * mu * np.sin(th) * w
             g[diag] -= mu * np.sin(th) * a[0]
-        dma[c:, c:] = g
-        jac = np.block([[np.zeros((nd, nd)), np.eye(nd)], [dpotrs(chol, np.hstack((dfq - dma, dfv)))[0]]])
+        df[c:, c:nd] = block - g if self.hinge is None else block - self.hinge - g
+        df[c:, nd + c :] = -2.0 * s * w
+        jac = np.zeros((2 * nd, 2 * nd))
+        jac[:nd, nd:] = np.eye(nd)
+        jac[nd:] = dpotrs(chol, df)[0]
         return np.concatenate((y[nd:], a)), jac
 
     def flow(self, y0: NDArray[np.float64], t_end: float, dense: bool = False) -> tuple:
@@ -106,8 +121,10 @@ class _Orbits:
         size = y0.size
 
         def rhs(t: float, z: NDArray[np.float64]) -> NDArray[np.float64]:
-            ydot, jac = self.jacobian(z[:size])
-            return np.concatenate((ydot, (jac @ z[size:].reshape(size, size)).ravel()))
+            out, (ydot, jac) = np.empty_like(z), self.jacobian(z[:size])
+            var, phi = out[size:].reshape(size, size), z[size:].reshape(size, size)
+            out[:size], var[: self.nd], var[self.nd :] = ydot, phi[self.nd :], jac[self.nd :] @ phi  # d(Phi)/dt = J Phi
+            return out
 
         sol = scipy.integrate.solve_ivp(rhs, (0.0, t_end), np.concatenate((y0, np.eye(size).ravel())),
                                         method="DOP853", rtol=self.rtol, atol=self.atol, dense_output=dense)
@@ -115,24 +132,37 @@ class _Orbits:
             raise RuntimeError(f"integration failed: {sol.message}")
         return sol.y[:size, -1], sol.y[size:, -1].reshape(size, size), sol.sol
 
-    def start(self, family: str, x: NDArray[np.float64]) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
-        """State at ``t = 0`` from ``x[:-1]`` (brake: the angles; odd: angle rates / omega), and its derivative."""
-        nd, c, eye = self.nd, self.cart, np.eye(self.chain.n)
-        lift = np.zeros((2 * nd, self.chain.n))
+    def start(self, family: str, x: NDArray[np.float64], pin: int = 0) -> tuple[NDArray[np.float64], NDArray]:
+        """State at ``t = 0`` from ``x[:-1]`` and its derivative: brake: the angles; odd: angle rates / omega;
+        non-reversible: the angles, then the rates / omega but that of link ``pin`` (zero)."""
+        nd, c, n, w = self.nd, self.cart, self.chain.n, self.omega
+        lift = np.zeros((2 * nd, x.size - 1))
         if family == "brake":
-            lift[c:nd] = eye
+            lift[c:nd] = np.eye(n)
+        elif family == "odd":
+            lift[nd + c :] = w * np.eye(n)
         else:
-            lift[nd + c :] = self.omega * eye
-            if c:  # zero momentum fixes the cart's rate
-                lift[nd] = -self.omega * self.model.moment / self.model.total
-        return lift @ x[:-1], lift
+            lift[c:nd, :n], lift[nd + c :, n:] = np.eye(n), w * np.delete(np.eye(n), pin, axis=1)
+        y0 = lift @ x[:-1]
+        if c and family != "brake":  # zero momentum fixes the cart's rate
+            th, rate, mu = y0[c:nd], y0[nd + c :], self.model.moment / self.model.total
+            y0[nd] = -(mu * np.cos(th)) @ rate
+            lift[nd] = -(mu * np.cos(th)) @ lift[nd + c :] + (mu * np.sin(th) * rate) @ lift[c:nd]
+        return y0, lift
 
-    def half(self, family: str, x: NDArray[np.float64], dense: bool = False) -> tuple:
-        """Residual and Jacobian of ``y(T/2)`` reaching the reversal's fixed set; ``y0``, ``y(T/2)``, Phi, solution."""
-        (nd, c, w), (y0, lift) = (self.nd, self.cart, self.omega), self.start(family, x)
+    def half(self, family: str, x: NDArray[np.float64], dense: bool = False, pin: int = 0) -> tuple:
+        """Residual and Jacobian of ``y(T/2)`` reaching the reversal's fixed set (brake, odd) or ``-y(0)``
+        (non-reversible); ``y0``, ``y(T/2)``, Phi, solution."""
+        (nd, c, w), (y0, lift) = (self.nd, self.cart, self.omega), self.start(family, x, pin)
         y, phi, sol = self.flow(y0, x[-1] * np.pi / w, dense)
+        rate = self.jacobian(y)[0] * np.pi / w
+        if family == "non-reversible":
+            scale = np.r_[np.ones(self.chain.n), np.full(self.chain.n, 1 / w)]
+            rows = np.r_[c:nd, nd + c : 2 * nd]
+            jac = np.column_stack(((phi[rows] + np.eye(2 * nd)[rows]) @ lift, rate[rows])) * scale[:, None]
+            return (y[rows] + y0[rows]) * scale, jac, y0, y, phi, sol
         rows, scale = (slice(nd + c, None), 1 / w) if family == "brake" else (slice(c, nd), 1.0)
-        jac = np.column_stack((phi[rows] @ lift, self.jacobian(y)[0][rows] * np.pi / w)) * scale
+        jac = np.column_stack((phi[rows] @ lift, rate[rows])) * scale
         return y[rows] * scale, jac, y0, y, phi, sol
 
     def symmetric(self, a: float, pin: int, u: NDArray[np.float64], tau: float) -> tuple | None:
@@ -152,16 +182,57 @@ class _Orbits:
                 return None
         return None
 
-    def multipliers(self, y0: NDArray[np.float64], monodromy: NDArray[np.float64]) -> NDArray[np.complex128]:
-        """Nontrivial multipliers of the orbit through ``y0`` (at rest, or in the hanging configuration)."""
-        nd, c, (q, v) = self.nd, self.cart, (y0[: self.nd], y0[self.nd :])
-        (m, f), f_rest = self.model.dynamics(q, v, 0.0), self.model.dynamics(q, 0 * v, 0.0)[1]
-        rows = [np.r_[-f_rest, m @ v], np.r_[v, np.linalg.solve(m, f)]]  # grad E; the orbit's tangent
+    def momentum_jacobian(self, y0: NDArray[np.float64]) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+        """``M(q)`` and ``d(M(q) qdot) / dq`` at ``y0``: the momenta's derivatives."""
+        nd, c, mdl = self.nd, self.cart, self.model
+        (q, v), th = (y0[:nd], y0[nd:]), y0[self.cart : nd]
+        rate, grad = v[c:], np.zeros((nd, nd))
+        s = mdl.inertia * np.sin(th[:, None] - th)
+        grad[c:, c:] = s * rate
+        grad[c:, c:][np.diag_indices(th.size)] -= s @ rate
         if c:
-            rows += [np.r_[np.zeros(nd), m[0]], np.eye(2 * nd)[0]]  # grad momentum; the cart's translation
-        basis = scipy.linalg.null_space(np.array([r / np.linalg.norm(r) for r in rows]))
-        lam = np.linalg.eigvals(basis.T @ monodromy @ basis)
-        return lam[np.lexsort((-lam.imag, -np.round(np.abs(lam), 12)))]
+            grad[0, 1:] = -mdl.moment * np.sin(th) * rate
+            grad[1:, 1:][np.diag_indices(th.size)] -= mdl.moment * np.sin(th) * v[0]
+        return mdl.dynamics(q, v, 0.0)[0], grad
+
+    def quotient(self, y0: NDArray[np.float64]) -> NDArray[np.float64]:
+        """Orthonormal basis of the states of unchanged energy (and momentum) modulo the orbit's tangent (and the
+        translation) at ``y0``: it carries the ``2 (n - 1)`` nontrivial multipliers."""
+        nd, c, (q, v) = self.nd, self.cart, (y0[: self.nd], y0[self.nd :])
+        (m, f), (_, dp) = self.model.dynamics(q, v, 0.0), self.momentum_jacobian(y0)
+        rest = self.model.dynamics(q, 0.0 * v, 0.0)[1]  # -dV/dq
+        rows = [np.r_[0.5 * v @ dp - rest, m @ v], np.r_[v, np.linalg.solve(m, f)]]  # grad E; the orbit's tangent
+        if c:
+            rows += [np.r_[dp[0], m[0]], np.eye(2 * nd)[0]]  # grad momentum; the cart's translation
+        return scipy.linalg.null_space(np.array([r / np.linalg.norm(r) for r in rows]))
+
+    def form(self, y0: NDArray[np.float64]) -> NDArray[np.float64]:
+        """The symplectic form in the coordinates ``(q, qdot)`` at ``y0``: ``P^T J P``, ``P = d(q, p)/d(q, qdot)``."""
+        m, dp = self.momentum_jacobian(y0)
+        return np.block([[dp - dp.T, m], [-m, np.zeros_like(m)]])
+
+    def multipliers(self, y0: NDArray[np.float64], monodromy: NDArray[np.float64], signed: bool = False) -> tuple:
+        """Nontrivial multipliers of the orbit through ``y0``, largest modulus first (``signed``: and their Krein
+        signatures, :func:`pendpaper.nonlinear.krein_signatures`)."""
+        basis = self.quotient(y0)
+        lam, vec = np.linalg.eig(basis.T @ monodromy @ basis)
+        lam, sig = _signed(lam, vec, basis.T @ self.form(y0) @ basis, KREIN_TOL)
+        return (lam, sig) if signed else lam
+
+    def classify(self, y0: NDArray[np.float64], half_map: NDArray[np.float64]) -> str:
+        """The family branching where a multiplier pair passes +1, from the half-period map ``H = -Phi(T/2)`` of
+        the backbone orbit at rest in ``y0``: its eigenvalue nearest +-1 and the parity of that eigenvector
+        under the brake reversor (module text)."""
+        basis = self.quotient(y0)
+        mu, vec = np.linalg.eig(-basis.T @ half_map @ basis)
+        k = int(np.argmin(np.minimum(np.abs(mu - 1), np.abs(mu + 1))))
+        xi, rev = vec[:, k], basis.T @ (self.reverse["brake"][:, None] * basis)
+        even = (xi.conj() @ rev @ xi).real / (xi.conj() @ xi).real > 0
+        if mu[k].real < 0:
+            return "brake" if even else "odd"
+        if even:
+            raise RuntimeError("the backbone's own shooting problem is singular there (it folds)")
+        return "non-reversible"
 
 
 def _crossing(lam: NDArray[np.complex128], kind: int) -> float:
@@ -215,11 +286,13 @@ def branching_family(
 ) -> Branch:
     """The family of periodic motions that branches off a backbone where a multiplier pair passes +1.
 
-    Its motions are reversible but lack the symmetry ``q(t + T/2) = -q(t)`` (:data:`FAMILIES`).  It is
-    followed by pseudo-arclength continuation of the half-period shooting problem, from the null
-    direction of its Jacobian orthogonal to the backbone, until it meets a symmetric motion again,
-    passes ``max_amplitude`` or has ``max_points`` points.  (The mirror-image half of the family is
-    ``-q(t + T/2)``.)
+    A "brake" or "odd" family is reversible but lacks the symmetry ``q(t + T/2) = -q(t)``; a
+    "non-reversible" one keeps that symmetry and breaks both time reversals (:data:`FAMILIES`).  It is
+    followed by pseudo-arclength continuation of the half-period shooting problem (for the
+    non-reversible family ``y(T/2) = -y(0)``, with the largest link at its turning point at ``t = 0``),
+    from the null direction of its Jacobian orthogonal to the backbone, until it meets a symmetric
+    motion again, passes ``max_amplitude`` or has ``max_points`` points.  (The mirror-image half of the
+    family is ``-q(t + T/2)``, or ``q(-t)`` for the non-reversible one.)
 
     Parameters
     ----------
@@ -243,45 +316,54 @@ def branching_family(
     chain = check_chain("chain", chain)
     if not isinstance(point, BranchPoint) or np.shape(point.q0) != (chain.ndof,):
         raise ValueError(f"point must be a BranchPoint of this chain (from backbone().branch_points), got {point!r}")
-    if point.kind != 1 or point.family not in FAMILIES[:2]:
+    if point.kind != 1 or point.family not in FAMILIES[:3]:
         raise ValueError(f"point must be a crossing of +1 (kind = 1), got kind = {point.kind!r}")
     ds = largest = positive("step", step)
     top, most = positive("max_amplitude", max_amplitude), integer("max_points", max_points, low=2)
-    cart, nd, family = int(chain.pivot == "cart"), chain.ndof, point.family
+    cart, nd, family, n = int(chain.pivot == "cart"), chain.ndof, point.family, chain.n
     omega = linear_modes(chain).frequencies[_mode_index(chain, point.mode)]
     orbits = _Orbits(chain, omega, positive("rtol", rtol), positive("atol", atol))
     (angles, pin), ends = (point.q0[cart:], int(np.argmax(np.abs(point.q0[cart:])))), []  # ends: the backbone
     for a in point.amplitude * (1 + np.array([-1e-5, 1e-5])):
         u, tau, quarter, _ = orbits.symmetric(a, pin, angles / point.amplitude, omega / point.frequency)  # either side
-        ends.append(np.r_[a * u, tau] if family == "brake" else np.r_[quarter[nd + cart :] / omega, tau])
+        ends.append({"brake": np.r_[a * u, tau], "odd": np.r_[quarter[nd + cart :] / omega, tau],
+                     "non-reversible": np.r_[a * u, np.zeros(n - 1), tau]}[family])
     x = 0.5 * (ends[0] + ends[1])
-    kernel = np.linalg.svd(orbits.half(family, x)[1])[2][-2:]  # null space (2-dimensional at the branch point)
+
+    def half(z: NDArray, dense: bool = False) -> tuple:
+        return orbits.half(family, z, dense, pin)
+
+    kernel = np.linalg.svd(half(x)[1])[2][-2:]  # null space (2-dimensional at the branch point)
     along = kernel @ (ends[1] - ends[0])
     t, rows = kernel.T @ np.array([-along[1], along[0]]), []
     t /= np.linalg.norm(t)
 
     def record(x: NDArray, y0: NDArray, y: NDArray, phi: NDArray, sol: object) -> None:
         q = sol(np.linspace(0.0, sol.t_max, 257))[cart:nd]  # type: ignore[attr-defined]
-        even = 0.5 * (q + (q[:, ::-1] if family == "brake" else -q[:, ::-1]))  # (q(t) + q(t + T/2)) / 2
-        rev = orbits.reverse[family][:, None]  # reversible about t = 0: M = R Phi^-1 R Phi
-        rows.append((np.abs(q).max(), omega / x[-1], y0, orbits.multipliers(y0, rev * np.linalg.solve(phi, rev * phi)),
-                     np.abs(even).max()))
+        even = 0.5 * (q + (-q[:, ::-1] if family == "odd" else q[:, ::-1]))  # the broken symmetry (Branch)
+        if family == "non-reversible":
+            mono = phi @ phi  # Phi(T) = Phi(T/2)^2: the flow is odd, its Jacobian even
+        else:
+            rev = orbits.reverse[family][:, None]  # reversible about t = 0: M = R Phi^-1 R Phi
+            mono = rev * np.linalg.solve(phi, rev * phi)
+        rows.append((np.abs(q).max(), omega / x[-1], y0,
+                     orbits.multipliers(y0, mono), np.abs(even).max()))
 
-    record(x, *orbits.half(family, x, dense=True)[2:])
+    record(x, *half(x, dense=True)[2:])
     while len(rows) < most:
         x_pred, z, found = x + ds * t, x + ds * t, None
         for _ in range(10):
-            r, jac, *rest = orbits.half(family, z, dense=True)
+            r, jac, *rest = half(z, dense=True)
             if np.abs(r).max() < RESIDUAL_TOL:
                 found = z
                 break
-            z = z + np.linalg.solve(np.vstack((jac, t)), -np.r_[r, t @ (z - x_pred)])
+            z = z + np.linalg.lstsq(np.vstack((jac, t)), -np.r_[r, t @ (z - x_pred)])[0]
         if found is None or np.abs(found - x_pred).max() > 0.5 * ds:
             ds /= 2
             if ds < 1e-6:
                 raise RuntimeError(f"the branching family cannot be continued beyond {rows[-1][0]:.6g} rad")
             continue
-        t, x = np.linalg.solve(np.vstack((jac, t)), np.eye(chain.n + 1)[-1]), found
+        t, x = np.linalg.lstsq(np.vstack((jac, t)), np.eye(jac.shape[0] + 1)[-1])[0], found
         t /= np.linalg.norm(t)
         record(x, *rest)
         if rows[-1][0] > top or (len(rows) > 2 and rows[-1][4] < 1e-3 * max(r[4] for r in rows)):

@@ -1,0 +1,108 @@
+"""Krein signatures: which multipliers on the unit circle can collide and leave it.
+
+The reference is a closed form.  Two oscillators, ``H = w1 (q1^2 + p1^2) / 2 + s w2 (q2^2 + p2^2) / 2 + e q1 q2``
+(``s = +1``: both of positive energy; ``s = -1``: the second of negative energy), have the characteristic
+equation ``(x + w1^2)(x + w2^2) - s e^2 w1 w2 = 0`` in ``x = (d/dt)^2``.  For ``s = -1`` the roots are complex,
+and the motion unstable, exactly when ``(w1^2 - w2^2)^2 < 4 e^2 w1 w2``: a Krein collision as ``w1`` sweeps
+past ``w2``.  For ``s = +1`` they stay real: the multipliers pass through each other.
+"""
+
+import numpy as np
+import pytest
+import scipy.linalg
+import scipy.optimize
+
+import pendpaper as pp
+from pendpaper import nonlinear as nl
+from pendpaper.nonlinear._floquet import _Orbits
+from pendpaper.nonlinear._krein import krein_gap
+
+J = np.block([[np.zeros((2, 2)), np.eye(2)], [-np.eye(2), np.zeros((2, 2))]])
+W2, COUPLING, PERIOD = 2.0, 0.05, 1.3
+
+
+def monodromy(w1, sign, coupling=COUPLING):
+    """The flow of the two coupled oscillators over PERIOD, in (q1, q2, p1, p2)."""
+    h = np.array([[w1, coupling, 0, 0], [coupling, sign * W2, 0, 0], [0, 0, w1, 0], [0, 0, 0, sign * W2]])
+    return scipy.linalg.expm(PERIOD * J @ h)
+
+
+def unstable_closed_form(w1, sign):
+    return sign < 0 and (w1**2 - W2**2) ** 2 < 4 * COUPLING**2 * w1 * W2
+
+
+def test_signature_of_a_single_oscillator_follows_its_energy():
+    for w, sign in ((1.0, 1), (1.0, -1), (2.5, 1)):
+        h = sign * w * np.eye(2)  # H = sign w (q^2 + p^2) / 2: frequency w, energy of sign `sign`
+        lam, sig = nl.krein_signatures(scipy.linalg.expm(0.7 * np.array([[0, 1], [-1, 0]]) @ h),
+                                       np.array([[0, 1], [-1, 0]]))
+        plus = int(np.argmin(np.abs(lam - np.exp(1j * w * 0.7))))  # the multiplier exp(+i w t)
+        assert sig[plus] == sign and sig[1 - plus] == -sign
+
+
+@pytest.mark.parametrize("sign", [1, -1])
+def test_krein_collision_only_between_opposite_signatures(sign):
+    sweep = np.linspace(1.8, 2.2, 81)
+    for w1 in sweep:
+        lam, sig = nl.krein_signatures(monodromy(w1, sign), J)
+        off = np.abs(np.abs(lam) - 1).max() > 1e-9
+        assert off == unstable_closed_form(w1, sign), w1
+        if off:  # the quadruple lambda, conj, 1/lambda, 1/conj: no signature
+            assert (sig == 0).all() and np.prod(lam).real == pytest.approx(1.0)
+        else:
+            upper = lam.imag > 0
+            assert sorted(sig[upper]) == ([-1, 1] if sign < 0 else [1, 1])
+    inside = [w1 for w1 in sweep if unstable_closed_form(w1, sign)]
+    assert (len(inside) > 3) == (sign < 0)  # the opposite-energy family has a band, the other none
+
+
+def test_krein_gap_shrinks_to_the_collision_and_is_infinite_for_equal_signatures():
+    collision = scipy.optimize.brentq(lambda w1: (w1**2 - W2**2) ** 2 - 4 * COUPLING**2 * w1 * W2, 1.5, W2)
+    gaps = [krein_gap(*nl.krein_signatures(monodromy(collision - d, -1), J)) for d in (0.1, 0.01, 1e-4)]
+    assert gaps[0] > gaps[1] > gaps[2] > 0  # approaching the collision ...
+    assert 0.05 < gaps[2] / gaps[1] < 0.2  # ... and shrinking to it like the square root of the distance
+    assert not unstable_closed_form(collision - 1e-4, -1) and unstable_closed_form(collision + 1e-4, -1)
+    for w1 in (1.8, 2.0, 2.2):
+        assert krein_gap(*nl.krein_signatures(monodromy(w1, 1), J)) == np.inf
+
+
+def test_signatures_of_a_backbone_agree_with_the_linear_modes():
+    """Near rest a perturbation of the fixed triple's mode 1 is a linear mode j: positive energy, so signature +1 at
+    the multiplier exp(+2 pi i w_j / w_1) (and the backbone's form is symplectic for its monodromy)."""
+    chain = pp.Chain.uniform(3, "fixed")
+    w = pp.natural_frequencies(chain)
+    b = nl.backbone(chain, 1, [1e-3])
+    for j in (1, 2):
+        k = int(np.argmin(np.abs(b.multipliers[0] - np.exp(2j * np.pi * w[j] / w[0]))))
+        assert abs(b.multipliers[0, k] - np.exp(2j * np.pi * w[j] / w[0])) < 1e-4
+        assert b.signatures[0, k] == 1
+
+
+def test_the_form_is_preserved_by_the_monodromy_of_a_moving_cart_orbit():
+    """The symplectic form in (q, qdot) at a state that is not at rest (cart triple), against the monodromy
+    integrated from there: Phi^T Omega(y(T)) Phi = Omega(y(0)) along any motion, here over 0.7 s."""
+    chain = pp.Chain.cart([1.0, 0.7, 1.2], [0.8, 1.0, 0.6], cart_mass=0.9)
+    orbits = _Orbits(chain, 1.0, 1e-12, 1e-14)
+    y0 = np.r_[0.1, 0.3, -0.2, 0.4, 0.2, 0.5, -0.3, 0.1]
+    y, phi, _ = orbits.flow(y0, 0.7)
+    np.testing.assert_allclose(phi.T @ orbits.form(y) @ phi, orbits.form(y0), atol=1e-8)
+
+
+@pytest.mark.parametrize(
+    ("args", "match"),
+    [
+        ((np.eye(3), np.eye(3)), r"monodromy must be a real square matrix of even size, got shape \(3, 3\)"),
+        ((np.eye(2), np.eye(2)), r"form must be antisymmetric and invertible"),
+        ((np.eye(2), np.eye(4)), r"form must have the shape of monodromy \(2, 2\), got \(4, 4\)"),
+        ((np.diag([2.0, 1.0]), np.array([[0.0, 1.0], [-1.0, 0.0]])), r"monodromy must preserve form"),
+        ((np.array([[np.nan, 0], [0, 1]]), np.array([[0.0, 1.0], [-1.0, 0.0]])), r"monodromy must be finite"),
+    ],
+)
+def test_bad_input(args, match):
+    with pytest.raises(ValueError, match=match):
+        nl.krein_signatures(*args)
+
+
+def test_bad_tolerance():
+    with pytest.raises(ValueError, match=r"tol must be > 0, got 0"):
+        nl.krein_signatures(np.eye(2), np.array([[0.0, 1.0], [-1.0, 0.0]]), tol=0)
