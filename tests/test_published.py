@@ -12,7 +12,9 @@ KNOWN_DISCREPANCIES = {
     "6.1.2-fig11-bottom",
     "6.1.2-fig12-20kg-top",
     "6.1.2-fig12-20kg-bottom",
+    "6.2.4-fig46-top-k10",
     "6.2.4-fig46-middle-k10",
+    "6.2.4-fig46-bottom-k10",
 }
 
 
@@ -150,10 +152,32 @@ def test_an_unstated_sweep_end_is_solved_for_and_the_group_judged_together():
     for r in (top, middle, bottom):  # each computed k_r1 gives the printed value, to rounding
         chain = r.chain().with_link(1, stiffness=r.computed)
         assert pp.natural_frequencies(chain)[r.mode - 1] == pytest.approx(r.value, abs=1e-9)
-    assert (top.status, middle.status, bottom.status) == ("reproduced", "discrepancy", "reproduced")
+    # no k_r1 gives two of them to their printed digits: every one is a discrepancy
+    assert (top.status, middle.status, bottom.status) == ("discrepancy", "discrepancy", "discrepancy")
     assert top.computed_at_printed_digits == "k_r1 = 9.93"
     # judged as a group: selecting one record alone gives it the same status
-    assert pub.reproduce(ids=["6.2.4-fig46-middle-k10"])[0].status == "discrepancy"
+    assert pub.reproduce(ids=["6.2.4-fig46-top-k10"])[0].status == "discrepancy"
+
+
+def test_the_interval_of_a_parameter_record_is_where_its_printed_digits_hold():
+    """Independently: on a fine grid of k_r1, the modes within one unit of the last printed digit."""
+    import numpy as np
+
+    top, middle, bottom = pub.records(ids=[f"6.2.4-fig46-{m}-k10" for m in ("top", "middle", "bottom")])
+    grid = np.linspace(6.4, 10.1, 37001)  # steps of 1e-4 N m/rad
+    base = top.chain()
+    w = np.array([pp.natural_frequencies(base.with_link(1, stiffness=k)) for k in grid])
+    for r in (top, middle, bottom):
+        lo, hi = r.interval()
+        inside = grid[np.abs(w[:, r.mode - 1] - r.value) <= r.tolerance]
+        assert lo == pytest.approx(inside.min(), abs=1.1e-4) and hi == pytest.approx(inside.max(), abs=1.1e-4)
+    (t_lo, t_hi), (b_lo, b_hi) = top.interval(), bottom.interval()
+    assert t_hi < b_lo  # disjoint: 9.913-9.941 and 10.003-10.007
+    assert (round(t_lo, 3), round(t_hi, 3), round(b_lo, 3), round(b_hi, 3)) == (9.913, 9.941, 10.003, 10.007)
+    at10 = pp.natural_frequencies(base.with_link(1, stiffness=10.0))
+    assert abs(at10[0] - top.value) > top.tolerance and abs(at10[2] - bottom.value) > bottom.tolerance
+    with pytest.raises(ValueError, match="interval applies to quantity='parameter' records, got 'frequency'"):
+        pub.records(ids=["6.2.4-fig46-top-k1"])[0].interval()
 
 
 def test_a_parameter_record_needs_a_group_and_a_sweep():

@@ -194,6 +194,26 @@ def test_a_slow_tilt_reads_as_the_acceleration_g_alpha(damping):
                       -TILT.total_length, rtol=1e-15)
 
 
+@pytest.mark.parametrize("seed", range(5))
+def test_only_the_first_hinge_lowers_the_acceleration_sensitivity(seed):
+    """With k_r1 = 0 the chain leans as one in a steady acceleration, the hinges between links stay unstretched, and
+    c_b = Lambda_b / g whatever they are; any k_r1 > 0 lowers it (against K phi = g (l T) solved here)."""
+    rng = np.random.default_rng(seed)
+    n = int(rng.integers(2, 7))
+    masses, lengths, hinges = rng.uniform(0.5, 2.0, n), rng.uniform(0.5, 2.0, n), rng.uniform(0.1, 50.0, n)
+    free = pp.Chain.tilt(masses, lengths, np.r_[0.0, hinges[1:]])
+    for b in range(1, n + 1):
+        assert acceleration_sensitivity(free, bob=b) == pytest.approx(lengths[:b].sum() / free.g, rel=1e-12)
+    previous = free.total_length / free.g
+    for k1 in (0.01, 1.0, 100.0):
+        chain = free.replace(stiffness=np.r_[k1, hinges[1:]])
+        lean = np.linalg.solve(chain.stiffness_matrix(), chain.g * chain.lengths * chain.hanging_mass)
+        c = acceleration_sensitivity(chain)
+        assert c == pytest.approx(chain.lengths @ lean / chain.g, rel=1e-12)
+        assert c < previous  # lowered, the more the stiffer the first hinge
+        previous = c
+
+
 # ---------------------------------------------------------------------------- high frequencies
 @pytest.mark.parametrize("n", [1, 2, 3, 4, 5])
 def test_rolloff_skips_stages_through_the_hinges(n):
@@ -209,6 +229,22 @@ def test_rolloff_skips_stages_through_the_hinges(n):
     assert np.isclose(tilt_sensor_reading(chain, far, Structural(1e-3))[0], -chain.total_length, rtol=1e-5)
     assert np.isclose(tilt_apparent_acceleration(chain, far, Structural(1e-3))[0], -chain.total_length * far[0] ** 2,
                       rtol=1e-5)
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_rolloff_of_every_bob_names_its_input(seed):
+    """The response module's statement, for every bob of an uneven chain: a ground translation reaches bob b
+    through ceil(b / 2) stages, a platform tilt through floor(b / 2) + 1 (the tilt enters on bob 1 only)."""
+    rng = np.random.default_rng(seed)
+    n = int(rng.integers(2, 7))
+    chain = pp.Chain.tilt(rng.uniform(0.5, 2.0, n), rng.uniform(0.5, 2.0, n), rng.uniform(0.5, 5.0, n))
+    top = pp.natural_frequencies(chain)[-1]
+    band = np.geomspace(100 * top, 1000 * top, 30)
+    for b in range(1, n + 1):
+        ground = loglog_slope(band, ground_transmissibility(chain, band, Structural(1e-3), bob=b))
+        tilt = loglog_slope(band, tilt_transmissibility(chain, band, Structural(1e-3), bob=b))
+        assert abs(ground + 2 * -(-b // 2)) < 0.02, (n, b, ground)
+        assert abs(tilt + 2 * (b // 2 + 1)) < 0.02, (n, b, tilt)
 
 
 # ---------------------------------------------------------------------------- the nonlinear simulation

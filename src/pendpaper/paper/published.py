@@ -9,9 +9,11 @@ last printed digit (the paper truncates as often as it rounds), otherwise
 Where the paper prints a frequency but not the parameter value it belongs to
 (the end of a sweep it does not state), the record's quantity is
 ``"parameter"``: the value of that parameter which reproduces the printed
-frequency, found by root finding.  The records read at the same unstated value
-form a ``group``; one is reproduced when its parameter agrees with the group's
-median within :data:`READING_RTOL`, the precision of a value read off a plot.
+frequency, found by root finding.  Alone, any such record would be reproduced
+by its own parameter; the records read at the same unstated value form a
+``group``, and one is reproduced only when a single value of the parameter
+reproduces it and another record of its group, each to its printed digits
+(:meth:`Record.interval`: their intervals overlap).
 
 >>> import pendpaper as pp
 >>> r = pp.published.reproduce(ids=["3.1-eq41-omega1"])[0]
@@ -45,8 +47,6 @@ STATUSES = ("reproduced", "discrepancy")
 QUANTITIES = ("frequency", "argmin", "parameter")
 """What a record prints: a frequency, where along a sweep a frequency is least, or a frequency at an unstated
 parameter."""
-READING_RTOL = 0.02
-"""Records of one ``group`` agree when their parameters lie within 2 % of the group's median (a plot's reading)."""
 _BASELINE = {"masses": 1.0, "lengths": 1.0, "cart_mass": 1.0, "stiffness": 1.0, "g": STANDARD_GRAVITY}
 
 
@@ -176,15 +176,50 @@ class Record:
         assert self.sweep is not None
         sw = self.sweep
         if self.quantity == "parameter":
-            def miss(x: float) -> float:
-                return float(natural_frequencies(chain_at(c, sw["parameter"], x, sw.get("link")))[index]) - self.value
-
-            lo, hi = miss(sw["start"]), miss(sw["stop"])
-            if lo * hi > 0:  # no value in the range gives the printed frequency
-                return float("nan")
-            return float(scipy.optimize.brentq(miss, sw["start"], sw["stop"], xtol=1e-12, rtol=1e-12))
+            return self._parameter_at(self.value)
         grid = np.linspace(sw["start"], sw["stop"], 91)
         return extremum(c, sw["parameter"], grid, index, link=sw.get("link")).at
+
+    def _parameter_at(self, frequency: float) -> float:
+        """The value of the record's swept parameter at which its mode has ``frequency`` (NaN: none in the range)."""
+        c, sw = self.chain(), self.sweep or {}
+        index = self.mode if c.pivot == "cart" else self.mode - 1
+
+        def miss(x: float) -> float:
+            return float(natural_frequencies(chain_at(c, sw["parameter"], x, sw.get("link")))[index]) - frequency
+
+        lo, hi = miss(sw["start"]), miss(sw["stop"])
+        if lo * hi > 0:  # no value in the range gives the frequency
+            return float("nan")
+        return float(scipy.optimize.brentq(miss, sw["start"], sw["stop"], xtol=1e-12, rtol=1e-12))
+
+    def interval(self) -> tuple[float, float]:
+        """For a ``"parameter"`` record: the range of the parameter over which the mode stays within one unit of the
+        last printed digit of the printed value (within the sweep's range; NaNs when no value gives it).
+
+        Raises
+        ------
+        ValueError
+            For a record of another quantity.
+
+        Examples
+        --------
+        >>> import pendpaper as pp
+        >>> top = pp.published.records(ids=["6.2.4-fig46-top-k10"])[0]
+        >>> [round(k, 3) for k in top.interval()]
+        [9.913, 9.941]
+        """
+        if self.quantity != "parameter":
+            raise ValueError(f"interval applies to quantity='parameter' records, got {self.quantity!r} for {self.id!r}")
+        assert self.sweep is not None
+        centre = self._parameter_at(self.value)
+        if np.isnan(centre):
+            return float("nan"), float("nan")
+        ends = [self._parameter_at(self.value + d) for d in (-self.tolerance, self.tolerance)]
+        known = [e for e in ends if not np.isnan(e)]
+        far = self.sweep["stop"] if all(e <= centre for e in known) else self.sweep["start"]  # a bound off the range
+        lo, hi = sorted(far if np.isnan(e) else e for e in ends)
+        return float(lo), float(hi)
 
 
 @dataclass(frozen=True)
@@ -204,7 +239,7 @@ class Reproduction(Record):
         """The computed value formatted with as many decimals as the paper printed.
 
         For a ``"parameter"`` record: the parameter that reproduces the printed
-        value, as ``k_r1 = 9.93`` (two decimals, enough against :data:`READING_RTOL`).
+        value, as ``k_r1 = 9.93`` (two decimals; :meth:`interval` gives the range its printed digits allow).
         """
         if self.quantity == "parameter":
             assert self.sweep is not None
@@ -298,19 +333,20 @@ def reproduce(
     list of Reproduction
         Each with ``printed``, ``computed``, ``status`` and ``note``.  A frequency
         or an argmin is ``"reproduced"`` within one unit of the last printed digit;
-        a ``"parameter"`` record when its parameter lies within
-        :data:`READING_RTOL` of the median of its group (every record of the group
-        is computed, selected or not); otherwise ``"discrepancy"``.
+        a ``"parameter"`` record when one value of its parameter reproduces it and
+        another record of its group to their printed digits (their
+        :meth:`Record.interval` overlap; every record of the group is computed,
+        selected or not); otherwise ``"discrepancy"``.
     """
     selected = _select(section, figure, ids)
     groups = {r.group for r in selected if r.group}
-    members = {r.id: r.compute() for r in _records() if r.group in groups}
-    median = {g: float(np.nanmedian([members[r.id] for r in _records() if r.group == g])) for g in groups}
+    members = {r.id: (r.group, r.compute(), r.interval()) for r in _records() if r.group in groups}
     out = []
     for rec in selected:
         if rec.group:
-            computed = members[rec.id]
-            ok = bool(abs(computed - median[rec.group]) <= READING_RTOL * median[rec.group])
+            _, computed, (lo, hi) = members[rec.id]
+            ok = any(max(lo, other[0]) <= min(hi, other[1]) for rid, (group, _, other) in members.items()
+                     if rid != rec.id and group == rec.group)
         else:
             computed = rec.compute()
             ok = abs(computed - rec.value) <= rec.tolerance * (1 + 1e-9)
@@ -356,7 +392,6 @@ def check(
 
 __all__ = [
     "QUANTITIES",
-    "READING_RTOL",
     "STATUSES",
     "Record",
     "Reproduction",

@@ -11,9 +11,8 @@ first counterexample found, as a :class:`Witness` that anyone can recompute.
 
 Words are read the way the paper uses them: "the frequency of the k-th pendulum"
 is the k-th lowest non-zero natural frequency (mode ``k``); a mass "increase"
-is a tenfold one (1 -> 10 kg, the book's assumption: the paper states no range for
-its mass sweeps; a hundredfold for the translating top-mass claim, see
-:data:`CART_TOP_FACTOR`) and a frequency "increases" when it
+is a tenfold one for every mass claim (1 -> 10 kg, :data:`MASS_FACTOR`: the book's
+assumption, the paper states no range for its mass sweeps) and a frequency "increases" when it
 ends above where it started.  Where the paper says a change of lengths or of
 stiffness moves *every* frequency one way, the sweep (lengths 0.1 ... 3 m,
 stiffness times 1 ... 10) is tested step by step.  A change smaller than
@@ -43,7 +42,7 @@ from typing import Any
 from ..._namespace import publish
 from ..._validation import one_of
 from ...model import Chain
-from ._checks import CART_MASSES, CART_TOP_FACTOR, CHECKS, FACTORS, LENGTHS, POSITION_STIFFNESS, tilt_middle_mass_rule
+from ._checks import CART_MASSES, CHECKS, FACTORS, LENGTHS, MASS_FACTOR, POSITION_STIFFNESS, tilt_middle_mass_rule
 from ._framework import (
     LIMIT_RTOL,
     N_MAX,
@@ -63,11 +62,11 @@ from ._framework import (
 
 __all__ = [
     "CART_MASSES",
-    "CART_TOP_FACTOR",
     "CLAIMS",
     "FACTORS",
     "LENGTHS",
     "LIMIT_RTOL",
+    "MASS_FACTOR",
     "N_MAX",
     "POSITION_STIFFNESS",
     "RANDOM_COUNT",

@@ -98,25 +98,23 @@ def _adding(where: str) -> Callable[[Chain], Witness | None]:
     return check
 
 
-CART_TOP_FACTOR = 100.0
-"""How many times m_1 is raised for the translating top-mass claim.
-
-The bottom mode's dip moves to larger m_1 as n grows (Chapter 7 locates it), so
-a tenfold window (the book's default 1 -> 10 kg; the paper states no range for Figs. 14-16) would cut the
-claimed rise off."""
+MASS_FACTOR = 10.0
+"""How many times a bob's mass is raised for every mass claim: 1 -> 10 kg, the book's one range rule (the paper
+states no range for its mass sweeps).  It cuts off the cart's top-mass claim for the longer chains, whose bottom
+mode is still in its dip at 10 kg (Chapter 7 locates the dip)."""
 
 
 def _cart_top_mass(chain: Chain) -> Witness | None:
-    return _end_to_end(chain, "mass", 1, CART_TOP_FACTOR, {1: "fall", chain.n: "rise"})
+    return _end_to_end(chain, "mass", 1, MASS_FACTOR, {1: "fall", chain.n: "rise"})
 
 
 def _cart_top_mass_others(chain: Chain) -> Witness | None:
-    return _end_to_end(chain, "mass", 1, 10.0, _all_modes(chain, "rise", skip=(1,)))
+    return _end_to_end(chain, "mass", 1, MASS_FACTOR, _all_modes(chain, "rise", skip=(1,)))
 
 
 def _cart_middle_mass(chain: Chain) -> Witness | None:
     n = chain.n
-    return _first(_end_to_end(chain, "mass", k, 10.0, {j: "rise" for j in range(n - k + 1, n + 1)})
+    return _first(_end_to_end(chain, "mass", k, MASS_FACTOR, {j: "rise" for j in range(n - k + 1, n + 1)})
                   for k in range(2, n))
 
 
@@ -125,7 +123,7 @@ def _bottom_mass(chain: Chain) -> Witness | None:
     expect = _all_modes(chain, "rise", skip=(1,) if skip_top else ())
     if skip_top:
         expect = {1: "fall", **expect}
-    return _end_to_end(chain, "mass", chain.n, 10.0, expect)
+    return _end_to_end(chain, "mass", chain.n, MASS_FACTOR, expect)
 
 
 CART_MASSES = np.geomspace(1.0, 1e6, 25)
@@ -141,7 +139,7 @@ def _cart_limit(chain: Chain) -> Witness | None:
 
 
 def _tilt_top_mass(chain: Chain) -> Witness | None:
-    return _end_to_end(chain, "mass", 1, 10.0, {1: "rise", **_all_modes(chain, "fall", skip=(1,))})
+    return _end_to_end(chain, "mass", 1, MASS_FACTOR, {1: "rise", **_all_modes(chain, "fall", skip=(1,))})
 
 
 def tilt_middle_mass_rule(n: int, k: int) -> dict[int, str]:
@@ -160,7 +158,7 @@ def tilt_middle_mass_rule(n: int, k: int) -> dict[int, str]:
 
 def _tilt_middle_mass(chain: Chain) -> Witness | None:
     n = chain.n
-    return _first(_end_to_end(chain, "mass", k, 10.0, tilt_middle_mass_rule(n, k)) for k in range(2, n))
+    return _first(_end_to_end(chain, "mass", k, MASS_FACTOR, tilt_middle_mass_rule(n, k)) for k in range(2, n))
 
 
 def _every_link(sweep: Callable[[Chain, int], Witness | None]) -> Callable[[Chain], Witness | None]:

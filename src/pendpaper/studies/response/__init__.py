@@ -19,8 +19,11 @@ where the damping model gives the complex factor ``s``:
 Neither couples a bob to the ground directly, so above the resonances a chain of
 ``n`` links on a fixed pivot isolates as ``omega^(-2n)`` (structural damping), and
 viscous link damping ends that roll-off above ``omega = 1 / beta``.  The hinge
-springs of a tilting platform couple each bob to the one two links up as well, and
-its chain rolls off only as ``omega^(-2 ceil(n/2))``.
+springs of a tilting platform couple each bob to the one two links up as well, so
+its chain rolls off more slowly, and by input: driven by a ground translation
+(:func:`ground_transmissibility`) the bottom bob falls as ``omega^(-2 ceil(n/2))``,
+driven by the platform's tilt (:func:`tilt_transmissibility`, which acts on bob 1
+only) as ``omega^(-2 (floor(n/2) + 1))``.
 
 The inertial sensor (:func:`inertial_sensor_response`) reads the frame's motion
 relative to a bob; far below the resonances it reads ``omega^2 L / g`` times the

@@ -257,9 +257,12 @@ def acceleration_sensitivity(chain: Chain, *, bob: int | None = None) -> float:
         c_b = (l_1 + ... + l_b) / g,   c_n = L / g (L the chain's total length),
 
     exactly, for any chain: the sensor reads ``omega^2 L / g`` times the ground
-    displacement.  A tilting platform's hinge springs resist the lean: ``c_b = sum_{j<=b}
-    l_j phi_j / g`` with ``K phi = g (l T)`` (``K`` the paper's stiffness in the
-    angles, eq. 77; ``0 < phi_j <= 1``), below ``Lambda_b / g``.
+    displacement.  On a tilting platform ``c_b = sum_{j<=b} l_j phi_j / g`` with
+    ``K phi = g (l T)`` (``K`` the paper's stiffness in the angles, eq. 77;
+    ``0 < phi_j <= 1``).  Only the first hinge spring, ``k_r1`` (platform to link 1),
+    resists the lean: the same lean of every link leaves the hinges between links
+    unstretched, so with ``k_r1 = 0`` ``c_b = Lambda_b / g`` whatever they are, and
+    any ``k_r1 > 0`` lowers it.
 
     Parameters
     ----------
