@@ -11,8 +11,10 @@ under ``R_o``): "odd"; ``H`` at +1 (the branch keeps ``S``) with ``xi`` odd unde
 "non-reversible".  Two multipliers on the unit circle of opposite Krein signature
 (:mod:`pendpaper.nonlinear._krein`) can also meet off +-1 and leave the circle: a Krein collision.
 Steps whose shape, period or MAC jump are rejected, and steps shorten as a multiplier nears +1 or -1 or
-two multipliers of opposite signature near each other, so that no unstable band wider than
-:data:`MIN_STEP` is stepped over.  The monodromy matrix comes from the variational equations (analytic
+two multipliers of the half-period map of opposite signature near each other (down to :data:`MIN_STEP`);
+where such an approach turns back between three samples, the watched quantity is minimised in between, so a
+band narrower than the steps is found too.  (A band is missed only if no sample sees the approach.)
+The monodromy matrix comes from the variational equations (analytic
 Jacobian).  The trivial multipliers at 1 (time shift, energy; for the cart also translation, momentum)
 are removed exactly: the matrix acts on the states of unchanged energy (and momentum) modulo the orbit's
 tangent (and the translation).  ``2 (n - 1)`` multipliers are left.
