@@ -164,10 +164,16 @@ def backbone(
         if not (np.isfinite(f).all() and 0 < f[1] < min(f[0], f[2], 0.5 * max(f[0], f[2]))) or any(
                 c.kind == kind and p0[0] <= c.amplitude <= p2[0] for c in crossings):
             return
-        best = scipy.optimize.minimize_scalar(lambda a: watched(at(p0, p2, a), kind, p1), bounds=(p0[0], p2[0]),
-                                              method="bounded", options={"xatol": 1e-10})
+        def near(a: float) -> tuple:  # the orbit at a, from the two samples around it
+            return at(p0, p1, a) if a < p1[0] else at(p1, p2, a)
+
+        try:
+            best = scipy.optimize.minimize_scalar(lambda a: watched(near(a), kind, p1), bounds=(p0[0], p2[0]),
+                                                  method="bounded", options={"xatol": 1e-10})
+        except RuntimeError:  # the search itself cannot follow the family there: the steps alone decide
+            return
         if best.fun < 0:
-            inside = at(p0, p2, best.x)
+            inside = near(best.x)
             left, right = (p0, p1) if best.x < p1[0] else (p1, p2)
             locate(left, inside, kind)
             locate(inside, right, kind)
