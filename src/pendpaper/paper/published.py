@@ -188,8 +188,7 @@ class Record:
         def miss(x: float) -> float:
             return float(natural_frequencies(chain_at(c, sw["parameter"], x, sw.get("link")))[index]) - frequency
 
-        lo, hi = miss(sw["start"]), miss(sw["stop"])
-        if lo * hi > 0:  # no value in the range gives the frequency
+        if miss(sw["start"]) * miss(sw["stop"]) > 0:  # no value in the range gives the frequency
             return float("nan")
         return float(scipy.optimize.brentq(miss, sw["start"], sw["stop"], xtol=1e-12, rtol=1e-12))
 
@@ -212,14 +211,11 @@ class Record:
         if self.quantity != "parameter":
             raise ValueError(f"interval applies to quantity='parameter' records, got {self.quantity!r} for {self.id!r}")
         assert self.sweep is not None
-        centre = self._parameter_at(self.value)
-        if np.isnan(centre):
-            return float("nan"), float("nan")
-        ends = [self._parameter_at(self.value + d) for d in (-self.tolerance, self.tolerance)]
-        known = [e for e in ends if not np.isnan(e)]
-        far = self.sweep["stop"] if all(e <= centre for e in known) else self.sweep["start"]  # a bound off the range
+        centre, ends = self._parameter_at(self.value), [self._parameter_at(self.value + d) for d in (-self.tolerance,
+                                                                                                    self.tolerance)]
+        far = self.sweep["stop" if all(e <= centre for e in ends if not np.isnan(e)) else "start"]  # bound off range
         lo, hi = sorted(far if np.isnan(e) else e for e in ends)
-        return float(lo), float(hi)
+        return (float("nan"),) * 2 if np.isnan(centre) else (float(lo), float(hi))
 
 
 @dataclass(frozen=True)
