@@ -264,3 +264,29 @@ def test_agrees_with_the_nonlinear_simulation():
     _, r_big = simulated_tilt_response(TILT, drives[:1], amplitude=10 * ALPHA0, periods=4)
     linear = tilt_sensor_reading(TILT, drives[:1], Structural(0.0))
     assert 50 < abs(r_big[0] / linear[0] - 1) / abs(r_sim[0] / linear[0] - 1) < 200
+
+
+def test_a_static_tilt_shifts_the_frequencies_at_second_order_with_both_matrices_at_the_equilibrium():
+    """Chapter 4: about the tilted equilibrium (Newton on the nonlinear potential), with the stiffness and the mass
+    matrix taken there, the baseline double pendulum's largest relative shift is 1.30e-5 at 0.1 rad, and it scales
+    as alpha^2 (the mass matrix at zero tilt would give 2.6e-6)."""
+    import scipy.linalg
+
+    from pendpaper import nonlinear
+
+    chain = pp.Chain.uniform(2, "tilt")
+
+    def shift(alpha, at_equilibrium=True):
+        q = np.zeros(2)
+        for _ in range(30):  # Newton: the hinge torque k_r1 (theta_1 - alpha) against gravity and the second hinge
+            h = 1e-6
+            grad = np.array([(nonlinear.potential_energy(chain, q + h * e, alpha)
+                              - nonlinear.potential_energy(chain, q - h * e, alpha)) / (2 * h) for e in np.eye(2)])
+            q = q - np.linalg.solve(nonlinear.stiffness_matrix_at(chain, q), grad)
+        mass = nonlinear.mass_matrix_at(chain, q) if at_equilibrium else chain.mass_matrix()
+        w = np.sqrt(scipy.linalg.eigh(nonlinear.stiffness_matrix_at(chain, q), mass, eigvals_only=True))
+        return np.abs(w / pp.natural_frequencies(chain) - 1).max()
+
+    assert shift(0.1) == pytest.approx(1.304e-5, rel=1e-3)
+    assert shift(0.1, at_equilibrium=False) == pytest.approx(2.64e-6, rel=1e-2)
+    assert shift(0.1) / shift(0.05) == pytest.approx(4.0, rel=0.02)
