@@ -23,8 +23,13 @@ for all:
 
 None couples a bob to inertial space, so above the resonances a chain of ``n`` links
 on a fixed pivot isolates as ``omega^(-2n)`` (structural damping), and viscous damping
-ends that roll-off above ``omega = 1 / beta``.  :func:`quality_factors` gives every
-mode's ``Q`` from the complex eigenvalues of the damped chain.
+ends that roll-off above ``omega = 1 / beta``.  The hinge springs of a tilting
+platform couple each bob to the one two links up as well, so its chain rolls off more
+slowly, and by input: driven by a ground translation (:func:`ground_transmissibility`)
+the bottom bob falls as ``omega^(-2 ceil(n/2))``, driven by the platform's tilt
+(:func:`tilt_transmissibility`, which acts on bob 1 only) as
+``omega^(-2 (floor(n/2) + 1))``.  :func:`quality_factors` gives every mode's ``Q``
+from the complex eigenvalues of the damped chain.
 
 The inputs: ground translation (:func:`ground_transmissibility`; the frame-mounted
 inertial sensor, :func:`inertial_sensor_response`, :func:`acceleration_sensitivity`), a
