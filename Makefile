@@ -10,7 +10,7 @@ export PATH := $(CURDIR)/$(BIN):$(PATH)
 export MPLBACKEND := Agg
 export PYDEVD_DISABLE_FILE_VALIDATION := 1
 
-.PHONY: setup book draft test fuzz lint notebooks lab figures benchmark clean
+.PHONY: setup book draft test fuzz lint notebooks lab figures benchmark dist clean
 
 setup: $(STAMP)
 
@@ -74,6 +74,13 @@ figures: setup
 
 benchmark: setup
 	$(BIN)/python benchmarks/bench_solvers.py
+
+# The sdist and the wheel into dist/, built with the pinned setuptools of .venv (no isolated build environment, so
+# offline), then checked by twine (the metadata and that the README renders on PyPI).
+dist: setup
+	rm -rf dist
+	$(BIN)/python -m build --no-isolation --outdir dist .
+	$(BIN)/twine check --strict dist/*
 
 clean:
 	rm -rf _build figures-out .pytest_cache test-artifacts
