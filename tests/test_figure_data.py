@@ -207,3 +207,36 @@ def test_statuses_of_the_fifty_figures():
     assert {e.id for e in states[12].errata} >= {"number-6.1.2-fig12-20kg-top", "claim-cart-20kg-fixed"}
     assert states[17].text().startswith("erratum: ") and "fig17-caption-mass (caption)" in states[17].text()
     assert all(s.reproduced for n, s in states.items() if n <= 7)
+
+
+# ---------------------------------------------------------------------------------------------- the paper's marks
+def marks(fig: Figure) -> list[tuple[float, float]]:
+    return [(float(ln.get_xdata()[0]), float(ln.get_ydata()[0])) for ln in fig.axes[0].get_lines()
+            if ln.get_linestyle() == "None"]
+
+
+def test_the_papers_values_are_marked_only_on_the_papers_chain_and_range():
+    """Fig. 35's 1.82474 is mode 2 of the 22-link chain: not a point of a triple pendulum grown by 0-10 links."""
+    paper = marks(figures.fig35())
+    assert (22.0, 1.82474) in paper  # n = 2 + 20 added: the paper's figure marks it
+    fig = figures.fig35(pp.Chain.uniform(3, "tilt"), values=range(11))
+    assert marks(fig) == []
+    assert fig.axes[0].get_xlim()[1] < 14  # the axis ends with the 13 pendulums drawn, not at 22
+    assert marks(figures.fig46(values=np.linspace(1.0, 50.0, 197))) == []  # another range of the paper's chain
+    assert marks(figures.fig28(pp.Chain.uniform(8, "cart"), link=4)) == []  # another link
+    assert len(marks(figures.fig46(values=np.linspace(1.0, 10.0, 10)))) == len(marks(figures.fig46())) > 0
+
+
+def test_a_redrawn_figures_csv_describes_the_figure_drawn():
+    d = figures.figure_data(28, pp.Chain.uniform(6, "cart"), np.linspace(0.5, 2, 61), link=5)
+    head = d.comments()
+    assert not d.is_papers and "not the data of the paper's Fig. 28" in head[0]
+    assert head[1] == ("drawn: every non-zero natural frequency (rad/s) of the 6-pendulum (translating pivot (cart)) "
+                       "against the link length l_5, 0.5 to 2 m")
+    assert not any(line.startswith("paper's caption") for line in head)
+    assert head[2].startswith("for comparison, the paper's Fig. 28")
+    grown = figures.figure_data(35, pp.Chain.uniform(3, "tilt"), range(11)).comments()[1]
+    assert grown == ("drawn: the frequency (rad/s) of the 3rd pendulum (mode 3) as 0-10 unit links are added below "
+                     "the triple pendulum (tilting pivot)")
+    paper = figures.figure_data(28)
+    assert paper.is_papers and paper.comments()[1].startswith("paper's caption: ")

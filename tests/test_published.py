@@ -179,3 +179,33 @@ def test_the_equation_errata_read_in_the_extracted_text_say_so():
     caveats = {e.id: e.caveat for e in pendpaper.errata.collect() if e.caveat}
     assert set(caveats) == {"eq33-missing-plus", "eq52-repeated", "eq73-duplicate"}
     assert all("extract" in text for text in caveats.values())
+
+
+# ---------------------------------------------------------------------------------------------- units (issue 20)
+PARAMETER_UNITS = {"stiffness": "N m/rad", "mass": "kg", "length": "m", "cart_mass": "kg"}  # SI, by hand
+
+
+def test_each_correction_is_given_in_its_own_unit(results):
+    """The Fig. 46 middle value is checked by a hinge stiffness, N m/rad, not a frequency in rad/s."""
+    by_id = {r.id: r for r in results}
+    for e in pendpaper.errata.collect():
+        if e.source != "published":
+            continue
+        r = by_id[e.id.removeprefix("number-")]
+        unit = "rad/s" if r.quantity == "frequency" else PARAMETER_UNITS[r.sweep["parameter"]]
+        assert e.correct.endswith(f" {unit}"), (e.id, e.correct)
+        assert r.computed_at_printed_digits in e.correct
+    middle = next(e for e in pendpaper.errata.collect() if e.id == "number-6.2.4-fig46-middle-k10")
+    assert middle.correct == "the printed value needs k_r1 = 6.52 N m/rad" and "rad/s" not in middle.correct
+
+
+def test_check_says_what_the_computed_column_is_for_an_unstated_parameter(capsys):
+    pub.check(section="6.2.4")
+    lines = capsys.readouterr().out.splitlines()
+    row = next(line for line in lines if line.startswith("6.2.4-fig46-top-k10 "))
+    assert row.split()[1:] == ["2.1134", "Hz", "k_r1", "=", "9.93", "*", "reproduced"]
+    note = " ".join(line.strip() for line in lines if line.startswith(("* ", "  ")))
+    assert note.startswith("* computed: the k_r1 (N m/rad) at which the model has the printed frequency")
+    assert "2%" in note
+    pub.check(section="6.1.2")  # no such record, no note
+    assert "*" not in capsys.readouterr().out

@@ -19,7 +19,7 @@ from ..modal import natural_frequencies
 from ..model import Chain
 from .captions import CAPTIONS
 from .common import PIVOT_NAME, nonzero_modes, tracked_mode
-from .studies import SWEPT, Study, shown_modes, study, system_name
+from .studies import SWEPT, Study, ordinal, shown_modes, study, system_name
 
 
 @dataclass(frozen=True)
@@ -63,15 +63,50 @@ class FigureData:
         """``"figNN"``."""
         return self.study.key
 
+    @property
+    def is_papers(self) -> bool:
+        """True for the paper's figure: the paper's chain and link, and a sweep over the paper's range.
+
+        Only then does the figure mark the values the paper prints for it (a value printed for another
+        system, even one on this sweep, belongs to the paper's figure, not to this one).
+        """
+        s, paper = self.study, self.study.values()
+        return (self.chain == s.chain() and self.link == s.link
+                and bool(np.isclose(self.values.min(), paper.min()) and np.isclose(self.values.max(), paper.max())))
+
+    def description(self) -> str:
+        """What the figure plots, in words: ``"every non-zero natural frequency of the 6-pendulum ..."``."""
+        s, chain, x = self.study, self.chain, self.values
+        system = f"the {system_name(chain.n)} ({PIVOT_NAME[chain.pivot]})"
+        if s.growth:
+            tracked = ("the bottom pendulum (the highest mode)" if s.where == "above"
+                       else f"the {ordinal(chain.n)} pendulum (mode {chain.n})")
+            return (f"the frequency (rad/s) of {tracked} as {int(x.min())}-{int(x.max())} unit links are added "
+                    f"{s.where} {system}")
+        symbol, unit, what = SWEPT[s.parameter]
+        unit = "" if unit == "1" else f" {unit}"
+        return (f"every non-zero natural frequency (rad/s) of {system} against {what} {symbol.format(k=self.link)}, "
+                f"{x.min():.12g} to {x.max():.12g}{unit}")
+
     def comments(self) -> list[str]:
-        """The CSV's comment lines (without ``#``): the figure, its chain, its fixed parameters and units."""
+        """The CSV's comment lines (without ``#``): the figure, its chain, its fixed parameters and units.
+
+        For the paper's figure (:attr:`is_papers`) they open with the paper's caption; for a figure redrawn
+        for other values, with what is drawn, the paper's figure named only for comparison.
+        """
         s, chain = self.study, self.chain
-        lines = [f"pendpaper: the data of Fig. {s.number} of Bondada & Nair (2023), {s.key}",
-                 f"paper's caption: {CAPTIONS[s.number]}",
-                 f"the paper's figure, as the book draws it: {s.summary.replace('``', '')}",
-                 f"chain: {system_name(chain.n)}, {PIVOT_NAME[chain.pivot]}"
-                 + ("" if chain == s.chain() else f" (the paper's: Chain.uniform({s.n}, {s.pivot!r}))"),
-                 *self._fixed()]
+        summary = s.summary.replace("``", "")
+        if self.is_papers:
+            lines = [f"pendpaper: the data of Fig. {s.number} of Bondada & Nair (2023), {s.key}",
+                     f"paper's caption: {CAPTIONS[s.number]}",
+                     f"the paper's figure, as the book draws it: {summary}"]
+        else:
+            lines = [f"pendpaper: {s.key} redrawn for other values; not the data of the paper's Fig. {s.number}",
+                     f"drawn: {self.description()}",
+                     f"for comparison, the paper's Fig. {s.number} (Bondada & Nair 2023): {summary}"]
+        lines += [f"chain: {system_name(chain.n)}, {PIVOT_NAME[chain.pivot]}"
+                  + ("" if chain == s.chain() else f" (the paper's: Chain.uniform({s.n}, {s.pivot!r}))"),
+                  *self._fixed()]
         x, first = self.x, self.columns[0]
         if s.growth:
             mode = "n (the highest mode)" if s.where == "above" else f"{chain.n}"

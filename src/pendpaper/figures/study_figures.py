@@ -33,10 +33,11 @@ def _highlight(s: Study, chain: Chain, highlight: Sequence[int] | None) -> tuple
 def draw(data: FigureData, highlight: Sequence[int] | None = None) -> Figure:
     """The figure of ``data`` (:func:`~pendpaper.figures.figure_data`) in the book's style; ``highlight`` as figNN's."""
     s, chain = data.study, data.chain
+    published = s.number if data.is_papers else None  # the paper's values belong to the paper's figure only
     if s.growth:
         title = s.title.format(system=system_name(chain.n), nth=ordinal(chain.n))
-        return plot_growth(chain, data.values, s.where, data.curves[:, 0], title=title, published=s.number)
-    fig = plot_sweep(chain, s.parameter, data.x, data.curves, link=data.link, published=s.number,
+        return plot_growth(chain, data.values, s.where, data.curves[:, 0], title=title, published=published)
+    fig = plot_sweep(chain, s.parameter, data.x, data.curves, link=data.link, published=published,
                      highlight=_highlight(s, chain, highlight))
     ax = fig.axes[0]
     if s.xlabel and chain == s.chain():
@@ -94,7 +95,8 @@ def docstring(s: Study) -> str:
                   f"    Modes (1-based) drawn thicker.  Default: the paper's ({default}), those the chain has."]
         returns = "Every non-zero natural frequency (rad/s) against the swept values; the values the paper"
     parts += ["", "Returns", "-------", "Figure", f"    {returns}",
-              f"    prints for Fig. {s.number} are marked where the chain and sweep are the paper's.",
+              f"    prints for Fig. {s.number} are marked only for the paper's chain{' and link' if s.link else ''}"
+              " swept over the paper's range.",
               "    :func:`~pendpaper.figures.figure_data` gives the numbers plotted.",
               "", "Raises", "------", "ValueError",
               f"    For a chain that is not a :class:`~pendpaper.model.Chain` with {pivot}"

@@ -19,7 +19,7 @@ from dataclasses import dataclass
 from importlib.resources import files
 
 from .._namespace import publish
-from .published import reproduce
+from .published import Reproduction, reproduce
 
 KINDS = ("number", "equation", "unit", "caption", "claim", "scope", "text")
 """``"scope"``: a claim that holds for the paper's own chains but not in general (not an error in its results)."""
@@ -70,6 +70,13 @@ def published_label(section: str) -> str:
     return "published-check-" + "-".join(section.split(".")[:2])
 
 
+def _correction(r: Reproduction) -> str:
+    """What the model gives for a printed number that it does not reproduce, in the unit of what it gives."""
+    if r.quantity == "parameter":  # a frequency at an unstated parameter: the parameter that gives it
+        return f"the printed value needs {r.computed_at_printed_digits} {r.computed_unit}"
+    return f"{r.computed_at_printed_digits} {r.computed_unit}"
+
+
 def _from_registry() -> list[Erratum]:
     out = []
     for r in reproduce():
@@ -81,7 +88,7 @@ def _from_registry() -> list[Erratum]:
                 kind="number",
                 where=r.where,
                 paper=f"{r.printed} {r.unit}".strip() + f" ({r.quote})",
-                correct=f"{r.computed_at_printed_digits} rad/s",
+                correct=_correction(r),
                 evidence=r.note,
                 label=published_label(r.section),
                 source="published",

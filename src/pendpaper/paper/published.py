@@ -39,6 +39,7 @@ from ..model import STANDARD_GRAVITY, Chain
 from ..studies.sweep import chain_at, extremum
 
 _SYMBOL = {"mass": "m_{}", "length": "l_{}", "stiffness": "k_r{}", "cart_mass": "m_0", "g": "g"}
+_UNIT = {"mass": "kg", "length": "m", "stiffness": "N m/rad", "cart_mass": "kg", "g": "m/s^2"}
 
 STATUSES = ("reproduced", "discrepancy")
 """What the model gives for a printed number: the number again (to its printed digits), or not."""
@@ -207,9 +208,24 @@ class Reproduction(Record):
         value, as ``k_r1 = 9.93`` (two decimals, enough against :data:`READING_RTOL`).
         """
         if self.quantity == "parameter":
-            assert self.sweep is not None
-            return f"{_SYMBOL[self.sweep['parameter']].format(self.sweep.get('link'))} = {self.computed:.2f}"
+            return f"{self.parameter_symbol} = {self.computed:.2f}"
         return f"{self.computed:.{self.decimals}f}"
+
+    @property
+    def computed_unit(self) -> str:
+        """The unit of ``computed``: ``"rad/s"`` for a frequency, else the swept parameter's (``"N m/rad"``)."""
+        if self.quantity == "frequency":
+            return "rad/s"
+        assert self.sweep is not None
+        return _UNIT[self.sweep["parameter"]]
+
+    @property
+    def parameter_symbol(self) -> str:
+        """For a ``"parameter"`` record, the unstated parameter's symbol (``"k_r1"``); else ``""``."""
+        if self.quantity != "parameter":
+            return ""
+        assert self.sweep is not None
+        return _SYMBOL[self.sweep["parameter"]].format(self.sweep.get("link"))
 
     def as_dict(self) -> dict[str, Any]:
         """Every field, plus ``where``, ``tolerance`` and ``difference``."""
@@ -332,6 +348,8 @@ def check(
 
     The computed value is printed with the paper's printed digits, so the output
     is the same on every platform (this is what the book's nbval-checked cells show).
+    For a ``"parameter"`` record the computed column is the parameter that gives the
+    printed frequency, ``k_r1 = 9.93 *``, and a note under the table says so.
 
     Raises
     ------
@@ -345,7 +363,11 @@ def check(
     for r in results:
         printed = f"{r.printed} {r.unit}".strip()
         flag = "" if r.status == r.expected else "   <-- expected " + r.expected
-        print(f"{r.id:<{width}}  {printed:>12}  {r.computed_at_printed_digits:>16}  {r.status}{flag}")
+        computed = r.computed_at_printed_digits + " *" * (r.quantity == "parameter")
+        print(f"{r.id:<{width}}  {printed:>12}  {computed:>16}  {r.status}{flag}")
+    for symbol, unit in dict.fromkeys((r.parameter_symbol, r.computed_unit) for r in results if r.parameter_symbol):
+        print(f"* computed: the {symbol} ({unit}) at which the model has the printed frequency (the paper does not\n"
+              f"  state it); reproduced when the values read at one {symbol} agree within {READING_RTOL:.0%}")
     counts = summary(results)
     print(f"{counts['total']} numbers: {counts['reproduced']} reproduced, {counts['discrepancy']} discrepancies")
     drifted = [r.id for r in results if r.status != r.expected]
