@@ -2,7 +2,8 @@
 
 The wheel is built the way ``make dist`` builds it (``python -m build --no-isolation``: the pinned setuptools of
 the environment, offline), from a copy of the files an sdist takes, so the work tree is left as it was.  It is
-checked by twine and installed into a fresh virtual environment -- no system site packages, so ``pendpaper``
+checked by twine and installed into a fresh virtual environment of each tested Python (this one, and
+Debian's ``/usr/bin/python3`` where it is another version) -- no system site packages, so ``pendpaper``
 there can only be the wheel's -- with its dependencies from uv's cache (``--offline``, the versions
 ``requirements.txt`` pins).  README's "Use the package" block then runs in that environment.
 """
@@ -10,6 +11,7 @@ there can only be the wheel's -- with its dependencies from uv's cache (``--offl
 from __future__ import annotations
 
 import os
+import platform
 import re
 import shutil
 import subprocess
@@ -19,10 +21,9 @@ from pathlib import Path
 
 import pytest
 
-pytestmark = pytest.mark.slow
-
 ROOT = Path(__file__).resolve().parent.parent
 BIN = Path(sys.executable).parent
+DEBIAN_PYTHON = Path("/usr/bin/python3")  # Debian 12's python3 (3.11.2), where the machine has it
 PACKAGE_DATA = ["pendpaper/py.typed", "pendpaper/figures/studies.toml", "pendpaper/paper/data/published.toml",
                 "pendpaper/paper/data/claims.toml"]
 
@@ -52,11 +53,27 @@ def dist(tmp_path_factory: pytest.TempPathFactory) -> Path:
     return out
 
 
-@pytest.fixture(scope="module")
-def venv(dist: Path, tmp_path_factory: pytest.TempPathFactory) -> Path:
-    """A fresh virtual environment with the wheel installed; return its python."""
+def version(python: str | Path) -> str:
+    """``"3.11.7"``: the version of the interpreter ``python``."""
+    return run(python, "-c", "import platform; print(platform.python_version())").stdout.strip()
+
+
+def interpreters() -> list[str]:
+    """The Pythons the wheel is tested with: this one, and Debian's ``/usr/bin/python3`` if it is another version."""
+    out = [sys.executable]
+    if DEBIAN_PYTHON.is_file() and version(DEBIAN_PYTHON) != platform.python_version():
+        out.append(str(DEBIAN_PYTHON))
+    return out
+
+
+INTERPRETERS = interpreters()
+
+
+@pytest.fixture(scope="module", params=INTERPRETERS, ids=[version(p) for p in INTERPRETERS])
+def venv(request: pytest.FixtureRequest, dist: Path, tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """A fresh virtual environment of each tested interpreter with the wheel installed; return its python."""
     home = tmp_path_factory.mktemp("venv")
-    run(sys.executable, "-m", "venv", "--without-pip", home)
+    run(request.param, "-m", "venv", "--without-pip", home)
     python = home / "bin" / "python"
     (wheel,) = dist.glob("*.whl")
     run(BIN / "uv", "pip", "install", "--quiet", "--offline", "--python", python, "-c", ROOT / "requirements.txt",
@@ -64,12 +81,14 @@ def venv(dist: Path, tmp_path_factory: pytest.TempPathFactory) -> Path:
     return python
 
 
+@pytest.mark.slow
 def test_make_dist_builds_an_sdist_and_a_wheel_that_twine_passes(dist: Path) -> None:
     assert sorted(p.name for p in dist.iterdir()) == ["pendpaper-0.1.0-py3-none-any.whl", "pendpaper-0.1.0.tar.gz"]
     done = run(BIN / "twine", "check", "--strict", *sorted(dist.iterdir()))
     assert done.stdout.count("PASSED") == 2
 
 
+@pytest.mark.slow
 def test_the_wheel_holds_the_package_data_and_the_command(dist: Path) -> None:
     (wheel,) = dist.glob("*.whl")
     names = zipfile.ZipFile(wheel).namelist()
@@ -81,6 +100,7 @@ def test_the_wheel_holds_the_package_data_and_the_command(dist: Path) -> None:
     assert "pendpaper = pendpaper.cli:main" in entry
 
 
+@pytest.mark.slow
 def test_readme_use_the_package_runs_in_a_fresh_environment(venv: Path, tmp_path: Path) -> None:
     """README's block, run by the fresh environment's python in an empty folder: the wheel's pendpaper."""
     script = tmp_path / "use.py"
@@ -93,8 +113,17 @@ def test_readme_use_the_package_runs_in_a_fresh_environment(venv: Path, tmp_path
     assert re.search(r"^\d+ numbers: \d+ reproduced, \d+ discrepancies$", done.stdout, flags=re.MULTILINE)
 
 
+@pytest.mark.slow
 def test_the_command_line_of_the_wheel(venv: Path, tmp_path: Path) -> None:
     env = {k: v for k, v in os.environ.items() if k not in ("PYTHONPATH", "PYTHONHOME", "VIRTUAL_ENV")}
     done = run(venv.parent / "pendpaper", "freq", "--pivot", "cart", "--masses", "1,1", "--lengths", "1,1",
                cwd=tmp_path, env=env)
     assert done.stdout.split()[-4:] == ["3.527", "mode", "2", "6.813"]
+
+
+def test_readme_names_the_pythons_that_are_tested() -> None:
+    """README says which Pythons the tests run on: this one (the suite) and those the wheel is tested with."""
+    text = " ".join((ROOT / "README.md").read_text(encoding="utf-8").split())
+    for python in INTERPRETERS:
+        assert f"{version(python)}" in text, f"README does not name the tested Python {version(python)} ({python})"
+    assert "Debian 13's" not in text  # 3.11.2 is Debian 12's python3
