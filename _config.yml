@@ -45,6 +45,7 @@ sphinx:
     api_refs: book/_ext
     figure_data: book/_ext
     image_links: book/_ext
+    navigation: book/_ext
   config:
     # The full list: Jupyter Book's defaults without sphinx_thebe (its inline
     # `const THEBE_JS_URL` is registered after the builder starts and Sphinx 7.4
@@ -67,6 +68,7 @@ sphinx:
       - api_refs                 # book/_ext/api_refs.py: aliases of the package's classes; what autodoc misses
       - figure_data              # book/_ext/figure_data.py: each figure's CSV beside it; the gallery (book/gallery.md)
       - image_links              # book/_ext/image_links.py: each image a link to its full-resolution file
+      - navigation               # book/_ext/navigation.py: the menu and contents buttons open their drawers
     bibtex_reference_style: author_year   # {cite:t} -> "Bondada and Nair (2023)"
     html_static_path: [book/_static]
     html_css_files: [reading.css]  # phone layout, wrapping text outputs, captions (book/_static/reading.css)
