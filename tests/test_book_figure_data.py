@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import base64
 import csv
+import html as html_module
 import io
 import re
 import subprocess
@@ -98,21 +99,44 @@ def html_items(out: Path) -> int:
     return (out / "gallery.html").read_text(encoding="utf-8").count('class="paper-gallery-item')
 
 
-def test_gallery_links_each_thumbnail_to_its_figure_with_its_status(site):
+def test_gallery_links_each_thumbnail_to_its_figure_with_its_verdict(site):
+    from PIL import Image
+
+    from pendpaper.figures.status import statuses
+
     html = (site / "gallery.html").read_text(encoding="utf-8")
     items = re.findall(r'<div class="paper-gallery-item docutils container">(.*?)</div>', html, re.S)
     assert len(items) == 2
     for item, number in zip(items, (12, 35), strict=True):
         assert f'href="chapter.html#paper-fig-{number}"' in item
-        (src,) = re.findall(r'<img[^>]*src="([^"]+)"', item)
-        assert (site / src).is_file()  # the chapter's own image, copied once
-    assert "reproduced" in items[1]
-    assert "number-6.1.2-fig12-20kg-top" in items[0]  # Fig. 12's printed 20 kg values are errata
-    # an erratum links to its target in the book, here one before a paragraph (no such label: plain text)
-    assert '<a class="reference internal" href="chapter.html#erratum-claim-cart-20kg-fixed">claim-cart-20kg-fixed' \
-        in items[0]
-    assert "published-check-6-1" not in items[0]
-    assert len(list((site / "_images").iterdir())) == 1  # one image: the thumbnails are the chapter's
+        (img,) = re.findall(r"<img [^>]*>", item)
+        attributes = dict(re.findall(r'(\w+)="([^"]*)"', img))
+        assert attributes["loading"] == "lazy" and attributes["class"] == "paper-gallery-thumb"
+        assert attributes["src"] == f"_images/gallery/fig{number}.png"  # a thumbnail made for the gallery
+        with Image.open(site / attributes["src"]) as thumb:  # its size, as the page declares it
+            assert (int(attributes["width"]), int(attributes["height"])) == thumb.size
+            assert thumb.width <= 360
+    states = statuses()
+    assert "reproduced" in items[1] and "differs" not in items[1]
+    text = html_module.unescape(re.sub(r"<[^>]+>", "", items[0]))
+    assert f"Fig. 12 — {states[12].verdict()}" in " ".join(text.split())
+    assert states[12].verdict().startswith("differs: printed 2.40, the model 2.50 rad/s; ")
+    # each part links to its evidence in the book, here a target before a paragraph (no such label: plain text)
+    claim = next(e for e in states[12].errors if e.id == "claim-cart-20kg-fixed")
+    link = f'<a class="reference internal" href="chapter.html#erratum-claim-cart-20kg-fixed">{claim.summary}</a>'
+    assert link in html_module.unescape(items[0])
+    assert "number-6.1.2-fig12" not in items[0]  # no erratum ids
+
+
+def test_every_erratum_of_a_figure_says_in_one_line_what_differs():
+    from pendpaper.figures.status import general_errata, statuses
+
+    for state in statuses().values():
+        for e in state.errata:
+            assert e.summary and len(e.summary) <= 110 and ";" not in e.summary, (e.id, e.summary)
+        verdict = state.verdict()
+        assert "\n" not in verdict and verdict.startswith("differs: " if state.errors else "reproduced")
+    assert all(e.summary for e in general_errata())
 
 
 def test_a_paper_figure_missing_from_the_book_is_a_warning(tmp_path):

@@ -205,8 +205,20 @@ def test_statuses_of_the_fifty_figures():
     assert states[13].reproduced and states[13].text() == "reproduced"
     assert [e.id for e in states[28].errata] == ["claim-lengths-lower-frequencies", "fig28-k", "passed-on-energy"]
     assert {e.id for e in states[12].errata} >= {"number-6.1.2-fig12-20kg-top", "claim-cart-20kg-fixed"}
-    assert states[17].text().startswith("erratum: ") and "fig17-caption-mass (caption)" in states[17].text()
     assert all(s.reproduced for n, s in states.items() if n <= 7)
+
+
+def test_a_figures_verdict_in_words():
+    states = status.statuses()
+    caption = next(e for e in states[17].errata if e.id == "fig17-caption-mass")
+    assert caption.summary in states[17].verdict() and states[17].verdict().startswith("differs: ")
+    assert not states[17].reproduced
+    # a claim that holds for the paper's chains only is no error: Fig. 19 is reproduced, with the limit noted
+    assert [e.kind for e in states[19].errata] == ["scope"] and states[19].reproduced
+    assert states[19].verdict() == "reproduced; not in general: " + states[19].errata[0].summary
+    # a printed number the model does not give: the two values, each in its unit
+    assert states[11].verdict() == "differs: printed 20.426, the model 20.425 rad/s"
+    assert states[46].verdict().startswith("differs: printed 5.1196, which needs k_r1 = 6.52 N m/rad; not in general")
 
 
 # ---------------------------------------------------------------------------------------------- the paper's marks

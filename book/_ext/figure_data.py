@@ -6,10 +6,15 @@
   of its caption.
 * **Gallery.**  The directive ``paper-gallery`` (one page, ``book/gallery.md``)
   becomes a grid of every paper figure as a thumbnail, each linking to its place
-  in the book, with its status: "reproduced", or the errata that concern it
-  (:mod:`pendpaper.figures.status`), each linking to where the book shows the
-  evidence.  The thumbnails are the images the book's pages already show (the
-  image under each ``paper-fig-NN`` figure, as read), so nothing is drawn twice.
+  in the book, with its verdict in words (:meth:`pendpaper.figures.status.Status.verdict`):
+  "reproduced", or "differs: " and what differs, each part linking to where the
+  book shows the evidence.  The thumbnails are made at build time from the images
+  the book's pages already show (the image under each ``paper-fig-NN`` figure, as
+  read), scaled to :data:`THUMB_WIDTH` px (twice the width they are shown at, for
+  sharp screens) into ``_images/gallery/``, and loaded lazily (``loading="lazy"``,
+  with their ``width`` and ``height``), so the page does not fetch fifty full-size
+  figures to show a screenful of small ones; the rest are fetched once the page has
+  loaded, when the browser is idle.
 
 Both happen at ``doctree-resolved``, when every page has been read; the gallery
 warns (an error under ``-W``) if a paper figure is missing from the book.  Only
@@ -20,28 +25,43 @@ book.
 from __future__ import annotations
 
 import copy
+import html
 import posixpath
 import re
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from docutils import nodes
 from sphinx.application import Sphinx
 from sphinx.util import logging
 from sphinx.util.docutils import SphinxDirective
 
+if TYPE_CHECKING:
+    from pendpaper.figures.status import Status
+
 logger = logging.getLogger(__name__)
 
 PAPER_FIGURE = re.compile(r"paper-fig-(\d\d)")
 DATA_DIR = "data"
+THUMB_DIR = "_images/gallery"
+THUMB_WIDTH = 360
+"""Pixels: twice the widest a gallery cell shows a thumbnail (about 11-12rem)."""
 STYLE = """<style>
 .paper-gallery { display: grid; grid-template-columns: repeat(auto-fill, minmax(11rem, 1fr)); gap: 1.2rem 1rem; }
 .paper-gallery-item { display: flex; flex-direction: column; }
 .paper-gallery-item img { width: 100%; height: 8.5rem; object-fit: contain; border: 1px solid #ddd;
   border-radius: 4px; background: #fff; }
 .paper-gallery-item p { margin: 0.3rem 0 0; font-size: 0.8rem; line-height: 1.3; }
-.paper-gallery-status { color: #555; }
-</style>"""
+.paper-gallery-verdict { color: #555; }
+html[data-theme="dark"] .paper-gallery-verdict { color: #b8b8b8; }
+</style>
+<script>
+// The thumbnails off the screen load lazily; once the page has loaded, the rest are fetched when the browser is idle
+// (about 0.6 MB for all fifty), so that scrolling shows them at once.
+window.addEventListener("load", () => (window.requestIdleCallback || (f => setTimeout(f, 200)))(() => {
+  document.querySelectorAll('img.paper-gallery-thumb[loading="lazy"]').forEach(img => { img.loading = "eager"; });
+}));
+</script>"""
 
 
 class paper_gallery(nodes.General, nodes.Element):  # docutils node classes are lower case
@@ -95,19 +115,36 @@ def add_data_links(app: Sphinx, doctree: nodes.document, docname: str) -> None:
         captions[0] += [nodes.Text(" "), link]
 
 
-def _thumbnail(app: Sphinx, docname: str, label: str, cache: dict[str, nodes.document]) -> nodes.image | None:
-    """A copy of the first image under the figure ``label`` of page ``docname``, as read."""
+def _source_image(app: Sphinx, docname: str, label: str, cache: dict[str, nodes.document]) -> Path | None:
+    """The file of the first image under the figure ``label`` of page ``docname``, as read."""
     if docname not in cache:
         cache[docname] = app.env.get_doctree(docname)
     for figure in cache[docname].findall(nodes.figure):
         if label in figure["ids"]:
             for image in figure.findall(nodes.image):
-                thumb = copy.deepcopy(image)
-                for attribute in ("width", "height", "scale", "align"):
-                    thumb.attributes.pop(attribute, None)
-                thumb["classes"] = ["paper-gallery-thumb"]
-                return thumb
+                uri = image.get("candidates", {}).get("image/png") or image["uri"]
+                return Path(app.srcdir, uri)
     return None
+
+
+def _thumbnail(app: Sphinx, source: Path, key: str) -> tuple[str, int, int]:
+    """Write the thumbnail of ``source`` as ``THUMB_DIR/key.png``; return its output path, width and height."""
+    from PIL import Image
+
+    target = Path(app.outdir, THUMB_DIR, f"{key}.png")
+    target.parent.mkdir(parents=True, exist_ok=True)
+    with Image.open(source) as image:
+        image = image.convert("RGB")
+        width = min(THUMB_WIDTH, image.width)
+        height = round(image.height * width / image.width)
+        small = image.resize((width, height), Image.Resampling.LANCZOS)
+        small.quantize(colors=128, method=Image.Quantize.MEDIANCUT).save(target, optimize=True)
+    return f"{THUMB_DIR}/{key}.png", width, height
+
+
+def _thumbnail_html(src: str, alt: str, width: int, height: int) -> str:
+    return (f'<img src="{html.escape(src)}" class="paper-gallery-thumb" alt="{html.escape(alt)}" '
+            f'width="{width}" height="{height}" loading="lazy" decoding="async">')
 
 
 def _link(app: Sphinx, fromdoc: str, label: str, text: str) -> nodes.Node:
@@ -121,13 +158,29 @@ def _link(app: Sphinx, fromdoc: str, label: str, text: str) -> nodes.Node:
                            refuri=app.builder.get_relative_uri(fromdoc, docname) + "#" + node_id)
 
 
+def _verdict(app: Sphinx, docname: str, state: Status) -> nodes.inline:
+    """The figure's verdict (``state.verdict()``), each erratum's part a link to its evidence."""
+    from pendpaper.figures.status import summary
+
+    verdict = nodes.inline(classes=["paper-gallery-verdict"])
+    groups = [("differs: ", state.errors)] if state.errors else []
+    verdict += [] if state.errors else [nodes.Text("reproduced")]
+    if state.limits:
+        groups.append(("not in general: ", state.limits))
+    for i, (head, errata) in enumerate(groups):
+        verdict += nodes.Text(("; " if i or not state.errors else "") + head)
+        for j, erratum in enumerate(errata):
+            verdict += [nodes.Text("; ")] * (j > 0) + [_link(app, docname, erratum.label, summary(erratum))]
+    return verdict
+
+
 def build_gallery(app: Sphinx, doctree: nodes.document, docname: str) -> None:
     """Replace each ``paper-gallery`` placeholder of the page by the grid of figures."""
     placeholders = list(doctree.findall(paper_gallery))
     if not placeholders:
         return
     from pendpaper.figures import FIGURES
-    from pendpaper.figures.status import general_errata, statuses
+    from pendpaper.figures.status import general_errata, statuses, summary
 
     states = statuses()
     cache: dict[str, nodes.document] = {}
@@ -135,34 +188,28 @@ def build_gallery(app: Sphinx, doctree: nodes.document, docname: str) -> None:
     for key in app.config.paper_gallery_figures or FIGURES:
         spec = FIGURES[key]
         found = app.env.get_domain("std").labels.get(spec.label)
-        thumb = None if found is None else _thumbnail(app, found[0], found[1], cache)
-        if thumb is None:
+        source = None if found is None else _source_image(app, found[0], found[1], cache)
+        if source is None or not source.is_file():
             logger.warning("paper_gallery: the book has no figure %s with an image", spec.label, location=docname)
             continue
-        thumb["alt"] = f"Fig. {spec.number}: {spec.title}"
+        path, width, height = _thumbnail(app, source, key)
+        state = states[spec.number]
+        thumb = _thumbnail_html(_uri(app, docname, path), f"Fig. {spec.number}: {spec.title}", width, height)
         target = app.builder.get_relative_uri(docname, found[0]) + "#" + found[1]
         item = nodes.container(classes=["paper-gallery-item"])
-        item += nodes.reference("", "", thumb, refuri=target, internal=True)
+        item += nodes.raw("", f'<a class="reference internal" href="{html.escape(target)}">{thumb}</a>', format="html")
         caption = nodes.paragraph()
         caption += nodes.reference("", "", nodes.strong(text=f"Fig. {spec.number}"),
                                    refuri=target, internal=True)
-        status = nodes.inline(classes=["paper-gallery-status"])
-        state = states[spec.number]
-        if state.reproduced:
-            status += nodes.Text("reproduced")
-        else:
-            status += nodes.Text("erratum: " if len(state.errata) == 1 else "errata: ")
-            for i, erratum in enumerate(state.errata):
-                status += [nodes.Text(", ")] * (i > 0) + [_link(app, docname, erratum.label, erratum.id)]
-        caption += [nodes.Text(" — "), status]
+        caption += [nodes.Text(" — "), _verdict(app, docname, state)]
         item += caption
         grid += item
     note = nodes.paragraph()
     general = general_errata()
     if general:
-        note += nodes.Text("Not listed against each figure, as it concerns every data figure (8-50): ")
+        note += nodes.Text("Every data figure (8-50), not repeated above: ")
         for i, erratum in enumerate(general):
-            note += [nodes.Text(", ")] * (i > 0) + [_link(app, docname, erratum.label, erratum.id)]
+            note += [nodes.Text("; ")] * (i > 0) + [_link(app, docname, erratum.label, summary(erratum))]
         note += nodes.Text(".")
     content: list[nodes.Node] = [nodes.raw("", STYLE, format="html"), grid]
     if general:

@@ -1,4 +1,4 @@
-"""Each paper figure's status: reproduced, or the errata that concern it.
+"""Each paper figure's status: reproduced, or what differs, from the errata that concern it.
 
 An erratum (:func:`pendpaper.errata.collect`) concerns figure NN when its
 ``where`` names it -- ``"Fig. 12"``, ``"Figs. 17-18"``, ``"Figs. 26-34, 42-45"`` --
@@ -6,6 +6,11 @@ or its ``label`` does (``erratum-fig17-caption-mass``, ``erratum-text-fig21-24``
 Figs. 21 and 24).  An erratum that names every data figure (the paper's "Hz"
 for rad/s, Figs. 8-50) is *general*: it is listed once, not against each
 figure.
+
+A figure's verdict (:meth:`Status.verdict`) is one line: ``"reproduced"`` when no
+erratum that is an error concerns it, else ``"differs: "`` and each error's
+``summary``; a claim that holds for the paper's chains only (kind ``"scope"``) is
+added as ``"not in general: ..."``.
 """
 
 from __future__ import annotations
@@ -52,15 +57,45 @@ class Status(NamedTuple):
     errata: tuple[Erratum, ...]
 
     @property
+    def errors(self) -> tuple[Erratum, ...]:
+        """The errata that are errors of the paper (every kind but ``"scope"``)."""
+        return tuple(e for e in self.errata if e.kind != "scope")
+
+    @property
+    def limits(self) -> tuple[Erratum, ...]:
+        """The claims about the figure that hold for the paper's chains, not in general (kind ``"scope"``)."""
+        return tuple(e for e in self.errata if e.kind == "scope")
+
+    @property
     def reproduced(self) -> bool:
-        """True when no erratum concerns the figure."""
-        return not self.errata
+        """True when no erratum that is an error concerns the figure."""
+        return not self.errors
+
+    def verdict(self) -> str:
+        """The verdict in one line: ``"reproduced"`` or ``"differs: ..."`` (see the module docstring).
+
+        Examples
+        --------
+        >>> from pendpaper.figures.status import statuses
+        >>> states = statuses()
+        >>> states[13].verdict()
+        'reproduced'
+        >>> states[11].verdict()
+        'differs: printed 20.426, the model 20.425 rad/s'
+        """
+        parts = ["differs: " + "; ".join(map(summary, self.errors))] if self.errors else ["reproduced"]
+        if self.limits:
+            parts.append("not in general: " + "; ".join(map(summary, self.limits)))
+        return "; ".join(parts)
 
     def text(self) -> str:
-        """``"reproduced"``, or ``"erratum: <id> (<kind>), ..."``."""
-        if self.reproduced:
-            return "reproduced"
-        return "erratum: " + ", ".join(f"{e.id} ({e.kind})" for e in self.errata)
+        """The same as :meth:`verdict`."""
+        return self.verdict()
+
+
+def summary(erratum: Erratum) -> str:
+    """An erratum's one-line ``summary``, or, for one that gives none, what is correct."""
+    return erratum.summary or " ".join(erratum.correct.split())
 
 
 def statuses(errata: list[Erratum] | None = None) -> dict[int, Status]:

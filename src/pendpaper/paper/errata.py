@@ -52,6 +52,9 @@ class Erratum:
         How far the evidence goes, where it stops short of the typeset article (``""``: it does not).  The
         book reads the paper in a text extraction (LaTeX), so a slip it finds in an equation may be the
         extraction's.
+    summary : str
+        What differs, in one line (the gallery's verdict on a figure, ``pendpaper check --figure``); ``""``
+        for the errata that concern no figure and give none.
     """
 
     id: str
@@ -63,6 +66,7 @@ class Erratum:
     label: str
     source: str
     caveat: str = ""
+    summary: str = ""
 
 
 def published_label(section: str) -> str:
@@ -92,6 +96,8 @@ def _from_registry() -> list[Erratum]:
                 evidence=r.note,
                 label=published_label(r.section),
                 source="published",
+                summary=f"printed {r.printed}, " + ("which needs " if r.quantity == "parameter" else "the model ")
+                + f"{r.computed_at_printed_digits} {r.computed_unit}",
             )
         )
     return out
@@ -111,8 +117,9 @@ def _from_files() -> list[Erratum]:
             if raw["kind"] not in KINDS:
                 kind = raw["kind"]
                 raise ValueError(f"erratum {raw['id']!r} in {entry.name}: kind must be one of {KINDS}, got {kind!r}")
+            summary = " ".join(str(raw.get("summary", "")).split())
             out.append(Erratum(**{f: str(raw[f]).strip() for f in _FIELDS}, source=stem,
-                               caveat=str(raw.get("caveat", "")).strip()))
+                               caveat=str(raw.get("caveat", "")).strip(), summary=summary))
     return out
 
 
