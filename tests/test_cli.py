@@ -275,3 +275,84 @@ def test_the_module_reports_faults_in_one_line_from_a_subprocess(tmp_path):
         assert done.returncode == 2 and done.stdout == ""
         assert done.stderr.count("\n") == 1
         one_error_line(done.stderr, command)
+
+
+# ------------------------------------------------------------------------------- figures for your own values
+def test_figures_redraws_a_data_figure_for_your_own_chain_sweep_and_link(tmp_path, capsys):
+    import numpy as np
+
+    import pendpaper as pp
+    from pendpaper.figures import figure_data
+
+    code, _, _ = run(capsys, "figures", "--out", str(tmp_path), "--only", "28", "--pivot", "cart", "--masses",
+                       "1,1,1,1,1,2", "--lengths", "1,1,1,1,1,1", "--values", "0.5:2:61", "--link", "5", "--data",
+                       "--jobs", "1", "--dpi", "30")
+    assert code == 0 and sorted(p.name for p in tmp_path.iterdir()) == ["fig28.csv", "fig28.png"]
+    text = (tmp_path / "fig28.csv").read_text()
+    assert "redrawn for other values" in text.splitlines()[0]
+    body = [line for line in text.splitlines() if not line.startswith("#")]
+    assert body[0] == "l_5,omega_1,omega_2,omega_3,omega_4,omega_5,omega_6"
+    table = np.loadtxt(body, delimiter=",", skiprows=1)
+    np.testing.assert_array_equal(table[:, 0], np.linspace(0.5, 2, 61))
+    chain = pp.Chain("cart", [1, 1, 1, 1, 1, 2], [1] * 6, cart_mass=1.0)
+    at = chain.with_link(5, length=1.25)  # an independent solve at one point of the sweep (0.5 + 30 * 0.025)
+    np.testing.assert_allclose(table[30, 1:], pp.natural_frequencies(at)[1:], rtol=1e-12)
+    assert (tmp_path / "fig28.csv").read_text() == figure_data(28, chain, np.linspace(0.5, 2, 61), link=5).to_csv()
+
+
+def test_figures_options_default_to_the_papers(tmp_path, capsys):
+    """Only --values given: the paper's chain; a figure that adds links takes the numbers of links added."""
+    from pendpaper.figures import figure_data
+
+    code, *_ = run(capsys, "figures", "--out", str(tmp_path), "--only", "35,12", "--values", "1:10:10", "--data",
+                   "--jobs", "2", "--dpi", "30")  # in a pool of two: the options travel with the tasks
+    assert code == 0
+    assert (tmp_path / "fig35.csv").read_text() == figure_data(35, values=range(1, 11)).to_csv()
+    assert (tmp_path / "fig12.csv").read_text() == figure_data(12, values=[float(v) for v in range(1, 11)]).to_csv()
+    code, *_ = run(capsys, "figures", "--out", str(tmp_path), "--only", "46", "--stiffness", "2", "--data",
+                   "--jobs", "1", "--dpi", "30")
+    text = (tmp_path / "fig46.csv").read_text()
+    assert code == 0 and "fixed: hinge stiffnesses k_r_1..k_r_3 (N m/rad): swept, 2, 2" in text
+
+
+@pytest.mark.parametrize(("argv", "words"), [
+    (["--only", "3,28", "--values", "0:1:3"], "--values applies to the data figures fig08-fig50 only, and fig03"),
+    (["--values", "1:2"], "--values must be START:STOP:NUM (numpy.linspace) or comma-separated numbers, got '1:2'"),
+    (["--values", "1:2:x"], "--values must be START:STOP:NUM"),
+    (["--only", "28", "--pivot", "tilt"], "pivot"),
+    (["--only", "28", "--masses", "1,1"], "--masses and --lengths go together"),
+    (["--only", "28", "--link", "9"], "link must be a link number in 1..8"),
+    (["--only", "35", "--link", "1"], "link applies only to the per-link sweeps"),
+])
+def test_figures_bad_redraw_options_exit_2_before_drawing(tmp_path, capsys, argv, words):
+    code, _, err = run(capsys, "figures", "--out", str(tmp_path / "out"), *(["--only", "28"] if "--only" not in argv
+                                                                          else []), *argv)
+    assert code == 2 and words in err and len(err.strip().splitlines()) == 1
+    assert not (tmp_path / "out").exists() or not list((tmp_path / "out").iterdir())
+
+
+# ---------------------------------------------------------------------------------------------- check --figure
+def test_check_figure_shows_its_verdict_and_errata_without_numbers(capsys):
+    from pendpaper.figures.status import statuses
+
+    state = statuses()[28]
+    code, out, err = run(capsys, "check", "--figure", "28")
+    assert code == 0 and not err
+    lines = out.splitlines()
+    assert lines[0] == f"Fig. 28: {state.verdict()}" and lines[0].startswith("Fig. 28: differs: ")
+    for e in state.errata:
+        assert f"  erratum {e.id} ({e.kind}; {e.where})" in lines
+    assert "fig28-k" in out and "unit-hz" in out
+    assert lines[-1] == "The paper prints no number for Fig. 28."
+
+
+def test_check_figure_with_numbers_shows_the_verdict_then_the_table(capsys):
+    code, out, _ = run(capsys, "check", "--figure", "13")
+    assert code == 0
+    assert out.startswith("Fig. 13: reproduced\n")
+    assert "6.1.2-fig13-top-1kg" in out and out.rstrip().endswith("4 numbers: 4 reproduced, 0 discrepancies")
+
+
+def test_check_figure_outside_the_paper_exits_2(capsys):
+    code, _, err = run(capsys, "check", "--figure", "51")
+    assert code == 2 and "--figure must be a paper figure number in 1..50, got 51" in err

@@ -3,6 +3,8 @@
 ::
 
     pendpaper figures --out DIR [--only fig12,fig13] [--format png|pdf|svg] [--dpi N] [--jobs N] [--data]
+                      [--pivot P --masses 1,1 --lengths 1,1 --cart-mass M --stiffness K --g G]
+                      [--values START:STOP:NUM] [--link K]     (a data figure redrawn for other values)
     pendpaper check [--section 6.1] [--figure 12]
     pendpaper freq --pivot cart --masses 1,1 --lengths 1,1 [--cart-mass 1] [--stiffness 1] [--g 9.81] [--modes]
 
@@ -54,28 +56,89 @@ def figure_ids(only: str | None) -> list[str]:
     return sorted(set(keys))
 
 
-def write_figure(key: str, out: Path, fmt: str, dpi: float | None, data: bool = False) -> tuple[str, float, Path]:
+def write_figure(key: str, out: Path, fmt: str, dpi: float | None, data: bool = False,
+                 redraw: dict | None = None) -> tuple[str, float, Path]:
     """Draw figure ``key`` and save it as ``out/key.fmt``; return ``(key, seconds, path)``.
 
     With ``data``, a data figure (fig08-fig50) also gets ``out/key.csv``, the numbers it plots
-    (:func:`pendpaper.figures.write_figure_data`).
+    (:func:`pendpaper.figures.write_figure_data`).  ``redraw``: ``chain``, ``values`` and ``link`` for a data
+    figure redrawn for other values (:func:`pendpaper.figures.figure_data`; ``None`` or missing: the paper's).
     """
-    from .figures import FIGURES, write_figure_data
+    from .figures import FIGURES, figure_data
     from .figures.studies import STUDIES
+    from .figures.study_figures import draw
     from .figures.style import paper_style
 
     start = time.perf_counter()
-    fig = FIGURES[key].function()
+    numbers = figure_data(key, **(redraw or {})) if key in STUDIES else None
+    fig = FIGURES[key].function() if numbers is None else draw(numbers)
     path = out / f"{key}.{fmt}"
     with paper_style():
         fig.savefig(path, format=fmt, **({} if dpi is None else {"dpi": dpi}))
-    if data and key in STUDIES:
-        write_figure_data(key, out / f"{key}.csv")
+    if data and numbers is not None:
+        (out / f"{key}.csv").write_text(numbers.to_csv(), encoding="utf-8")
     return key, time.perf_counter() - start, path
 
 
-def _write_task(task: tuple[str, Path, str, float | None, bool]) -> tuple[str, float, Path]:
-    return write_figure(*task)
+def _write_task(task: tuple[str, Path, str, float | None, bool, dict | None]) -> tuple[str, float, Path]:
+    *paper, redraw = task
+    return write_figure(*paper, **({"redraw": redraw} if redraw else {}))
+
+
+REDRAW_OPTIONS = ("pivot", "masses", "lengths", "cart_mass", "stiffness", "g", "values", "link")
+
+
+def parse_values(text: str) -> np.ndarray:
+    """``--values``: ``"0.5:2:61"`` -> ``numpy.linspace(0.5, 2, 61)``, or comma-separated numbers ``"1,5,50"``."""
+    parts = text.split(":")
+    try:
+        if len(parts) == 3:
+            start, stop = (finite("--values", float(p)) for p in parts[:2])
+            return np.linspace(start, stop, integer("--values NUM", int(parts[2]), low=1))
+        if len(parts) == 1:
+            return np.array(parse_numbers("--values", text))
+    except ValueError:
+        pass
+    raise ValueError(f"--values must be START:STOP:NUM (numpy.linspace) or comma-separated numbers, got {text!r}")
+
+
+def redraw_options(args: argparse.Namespace, key: str) -> dict | None:
+    """What ``figures`` redraws data figure ``key`` for: the chain, values and link given, the paper's otherwise.
+
+    The chain is the figure's own (the paper's) with each parameter given replacing the paper's: ``--masses``
+    and ``--lengths`` together (they set the number of links), ``--pivot``, ``--cart-mass``, ``--stiffness``,
+    ``--g``.  ``None`` when no option is given: the paper's figure.
+    """
+    from .figures.studies import STUDIES
+
+    given = [name for name in REDRAW_OPTIONS if getattr(args, name, None) is not None]
+    if not given:
+        return None
+    if key not in STUDIES:
+        options = ", ".join("--" + name.replace("_", "-") for name in given)
+        verb = "applies" if len(given) == 1 else "apply"
+        raise ValueError(f"{options} {verb} to the data figures fig08-fig50 only, and {key} is a schematic")
+    study = STUDIES[key]
+    paper = study.chain()
+    chain = None
+    if any(getattr(args, name) is not None for name in REDRAW_OPTIONS[:6]):
+        if (args.masses is None) != (args.lengths is None):
+            raise ValueError("--masses and --lengths go together (they set the links of the chain)")
+        pivot = args.pivot or paper.pivot
+        masses = paper.masses if args.masses is None else parse_numbers("masses", args.masses)
+        lengths = paper.lengths if args.lengths is None else parse_numbers("lengths", args.lengths)
+        cart_mass = args.cart_mass if args.cart_mass is not None else (paper.cart_mass or 1.0)
+        stiffness: object = 1.0 if paper.stiffness is None or args.masses is not None else paper.stiffness
+        if args.stiffness is not None:
+            numbers = parse_numbers("stiffness", args.stiffness)
+            stiffness = numbers[0] if len(numbers) == 1 else numbers
+        chain = Chain(pivot, masses, lengths, cart_mass=cart_mass if pivot == "cart" else None,  # type: ignore[arg-type]
+                      stiffness=stiffness if pivot == "tilt" else None,  # type: ignore[arg-type]
+                      g=paper.g if args.g is None else args.g)
+    values = None if args.values is None else parse_values(args.values)
+    if values is not None and study.growth and np.all(values == np.round(values)):
+        values = values.astype(int)  # numbers of links added
+    return {"chain": chain, "values": values, "link": args.link}
 
 
 def run_figures(args: argparse.Namespace) -> int:
@@ -87,12 +150,18 @@ def run_figures(args: argparse.Namespace) -> int:
     # warning per figure; the output is unaffected.
     logging.getLogger("fontTools.ttLib.tables._h_e_a_d").setLevel(logging.ERROR)
     keys = figure_ids(args.only)
+    redraw = {key: redraw_options(args, key) for key in keys}
+    if any(redraw.values()):
+        from .figures import figure_data
+
+        for key, options in redraw.items():  # bad values are a usage error before anything is drawn
+            figure_data(key, **(options or {}))
     out = Path(args.out)
     try:
         out.mkdir(parents=True, exist_ok=True)
     except OSError as exc:
         raise ValueError(f"--out {args.out!r} is not a directory that can be created: {exc.strerror}") from None
-    tasks = [(key, out, args.format, args.dpi, args.data) for key in keys]
+    tasks = [(key, out, args.format, args.dpi, args.data, redraw[key]) for key in keys]
     start = time.perf_counter()
     width = len(str(len(tasks)))
     if args.jobs > 1 and len(tasks) > 1:
@@ -114,10 +183,37 @@ def _report(results: Iterable[tuple[str, float, Path]], total: int, width: int) 
 
 
 # ---------------------------------------------------------------------------------------------- check
+def figure_verdict(number: int) -> str:
+    """What ``pendpaper check --figure NN`` prints first: the figure's verdict and the errata that concern it."""
+    from .figures.status import general_errata, statuses, summary
+
+    integer("--figure", number, low=1, high=50, what="a paper figure number")
+    state = statuses()[number]
+    lines = [f"Fig. {number}: {state.verdict()}"]
+    for e in state.errata:
+        lines += [f"  erratum {e.id} ({e.kind}; {e.where})", f"    the paper: {' '.join(e.paper.split())}",
+                  f"    correct:   {' '.join(e.correct.split())}", f"    evidence:  the book's target {e.label}"]
+    if number >= 8:
+        lines += [f"  every data figure (8-50): {summary(e)} (erratum {e.id})" for e in general_errata()]
+    return "\n".join(lines)
+
+
 def run_check(args: argparse.Namespace) -> int:
-    """``pendpaper check``: the table of the paper's printed numbers against ours; 1 if any status drifts."""
+    """``pendpaper check``: the table of the paper's printed numbers against ours; 1 if any status drifts.
+
+    With ``--figure``, the figure's verdict and errata come first, also for a figure the paper prints no number for.
+    """
     from .paper import published
 
+    if args.figure is not None:
+        print(figure_verdict(args.figure))
+        try:
+            published.records(section=args.section, figure=args.figure)
+        except ValueError:
+            where = f" in Sect. {args.section}" if args.section else ""
+            print(f"The paper prints no number for Fig. {args.figure}{where}.")
+            return 0
+        print()
     try:
         published.check(section=args.section, figure=args.figure)
     except AssertionError as exc:
@@ -230,13 +326,26 @@ def build_parser() -> argparse.ArgumentParser:
     fig.add_argument("--jobs", type=_positive_int, default=2, help="worker processes (default: 2)")
     fig.add_argument("--data", action="store_true", help="also write figNN.csv, the numbers each data figure "
                      "(fig08-fig50) plots: the swept parameter, then one column per curve (rad/s)")
+    redraw = fig.add_argument_group("a data figure (fig08-fig50) redrawn for other values",
+                                    "Each option replaces the paper's (the defaults: the figure's own chain, sweep "
+                                    "and link; help(pendpaper.figures.fig28) states them).")
+    redraw.add_argument("--pivot", choices=PIVOTS, help="the chain's pivot (it must be the figure's)")
+    redraw.add_argument("--masses", help="bob masses m_1,...,m_n in kg, top first (with --lengths)")
+    redraw.add_argument("--lengths", help="link lengths l_1,...,l_n in m, top first (with --masses)")
+    redraw.add_argument("--cart-mass", type=_finite_float, help="cart mass m_0 in kg (cart pivot)")
+    redraw.add_argument("--stiffness", help="hinge stiffness k_r in N m/rad, one value or one per link (tilt pivot)")
+    redraw.add_argument("--g", type=_finite_float, help="gravity in m/s^2")
+    redraw.add_argument("--values", metavar="START:STOP:NUM", help="the swept values, numpy.linspace(START, STOP, "
+                        "NUM), or comma-separated; a figure adding links: the numbers of links added, e.g. 0:10:11")
+    redraw.add_argument("--link", type=_positive_int, help="the link swept, 1-based from the top (per-link sweeps)")
     fig.set_defaults(run=run_figures)
 
     chk = sub.add_parser("check", help="compare every number the paper prints with the computed one",
                          description="Print the table 'id | printed | computed | status' of the paper's "
                          "printed numbers; exit 1 if any status differs from the expected one.")
     chk.add_argument("--section", help='restrict to a section, e.g. "6.1" or "6.1.1"')
-    chk.add_argument("--figure", type=_positive_int, help="restrict to the numbers quoted for one figure")
+    chk.add_argument("--figure", type=_positive_int, help="one figure: its verdict and errata, then the numbers "
+                     "the paper quotes for it")
     chk.set_defaults(run=run_check)
 
     frq = sub.add_parser("freq", help="natural frequencies (rad/s) of a pendulum chain",
