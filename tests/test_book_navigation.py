@@ -22,7 +22,7 @@ from collections.abc import Iterator
 from urllib.parse import urlsplit
 
 import pytest
-from book_site import ARTIFACTS, PAGES, PHONE, _context
+from book_site import ARTIFACTS, PAGES, PHONE
 from playwright.sync_api import Browser, BrowserContext, Page
 
 pytestmark = pytest.mark.browser
@@ -72,7 +72,10 @@ DRAWER = """which => {
 
 @pytest.fixture(scope="module")
 def sized(chromium: Browser) -> Iterator[dict[str, BrowserContext]]:
-    contexts = {name: _context(chromium, **options) for name, options in SIZES.items()}
+    contexts = {name: chromium.new_context(**options) for name, options in SIZES.items()}
+    for context in contexts.values():
+        context.set_default_timeout(60_000)
+        context.add_init_script("localStorage.clear(); sessionStorage.clear();")  # every visit a first visit
     yield contexts
     for context in contexts.values():
         context.close()
