@@ -10,7 +10,7 @@ import pytest
 import pendpaper as pp
 
 SRC = Path(pp.__file__).parent
-MAX_LINES = 400
+MAX_LINES = 600  # a module holds one idea, and may grow to about this (project issue 19, item 7)
 
 LAYERS = {  # top-level part of pendpaper -> rank; a module may import from its own rank or lower ones only
     "_namespace": 0, "_memory": 0,

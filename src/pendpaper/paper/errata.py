@@ -19,7 +19,7 @@ from dataclasses import dataclass
 from importlib.resources import files
 
 from .._namespace import publish
-from .published import reproduce
+from .published import Reproduction, reproduce
 
 KINDS = ("number", "equation", "unit", "caption", "claim", "scope", "text")
 """``"scope"``: a claim that holds for the paper's own chains but not in general (not an error in its results)."""
@@ -52,6 +52,9 @@ class Erratum:
         How far the evidence goes, where it stops short of the typeset article (``""``: it does not).  The
         book reads the paper in a text extraction (LaTeX), so a slip it finds in an equation may be the
         extraction's.
+    summary : str
+        What differs, in one line (the gallery's verdict on a figure, ``pendpaper check --figure``); ``""``
+        for the errata that concern no figure and give none.
     """
 
     id: str
@@ -63,11 +66,19 @@ class Erratum:
     label: str
     source: str
     caveat: str = ""
+    summary: str = ""
 
 
 def published_label(section: str) -> str:
     """The MyST target of the checked cell for a paper section: ``"6.1.2"`` -> ``"published-check-6-1"``."""
     return "published-check-" + "-".join(section.split(".")[:2])
+
+
+def _correction(r: Reproduction) -> str:
+    """What the model gives for a printed number that it does not reproduce, in the unit of what it gives."""
+    if r.quantity == "parameter":  # a frequency at an unstated parameter: the parameter that gives it
+        return f"the printed value needs {r.computed_at_printed_digits} {r.computed_unit}"
+    return f"{r.computed_at_printed_digits} {r.computed_unit}"
 
 
 def _from_registry() -> list[Erratum]:
@@ -81,10 +92,12 @@ def _from_registry() -> list[Erratum]:
                 kind="number",
                 where=r.where,
                 paper=f"{r.printed} {r.unit}".strip() + f" ({r.quote})",
-                correct=f"{r.computed_at_printed_digits} rad/s",
+                correct=_correction(r),
                 evidence=r.note,
                 label=published_label(r.section),
                 source="published",
+                summary=f"printed {r.printed}, " + ("which needs " if r.quantity == "parameter" else "the model ")
+                + f"{r.computed_at_printed_digits} {r.computed_unit}",
             )
         )
     return out
@@ -104,8 +117,9 @@ def _from_files() -> list[Erratum]:
             if raw["kind"] not in KINDS:
                 kind = raw["kind"]
                 raise ValueError(f"erratum {raw['id']!r} in {entry.name}: kind must be one of {KINDS}, got {kind!r}")
+            summary = " ".join(str(raw.get("summary", "")).split())
             out.append(Erratum(**{f: str(raw[f]).strip() for f in _FIELDS}, source=stem,
-                               caveat=str(raw.get("caveat", "")).strip()))
+                               caveat=str(raw.get("caveat", "")).strip(), summary=summary))
     return out
 
 
