@@ -101,4 +101,4 @@ dist: setup
 	$(BIN)/twine check --strict dist/*
 
 clean:
-	rm -rf _build figures-out .pytest_cache test-artifacts
+	rm -rf _build figures-out .pytest_cache test-artifacts dist build

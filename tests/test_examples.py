@@ -91,8 +91,8 @@ ENVIRONMENT_LINES = {
 def shell_lines() -> list[str]:
     lines = []
     for block in blocks("bash"):
-        for line in block.splitlines():
-            command = line.split(" #", 1)[0].strip()
+        for line in block.replace("\\\n", " ").splitlines():  # a continued line is one command
+            command = " ".join(line.split(" #", 1)[0].split())
             if command:
                 lines.append(command)
     return lines
@@ -120,7 +120,7 @@ def test_readme_command_line_runs(line: str, tmp_path: Path) -> None:
     argv[0] = str(Path(sys.executable).with_name("pendpaper"))
     done = subprocess.run(argv, cwd=tmp_path, capture_output=True, text=True, timeout=900)
     assert done.returncode == 0, f"{line}\n{done.stdout[-2000:]}\n{done.stderr[-2000:]}"
-    if "figures" in argv and "--data" in argv:  # all fifty figures, and the CSV of each data figure
+    if "figures" in argv and "--data" in argv and "--only" not in argv:  # all fifty, and each data figure's CSV
         out = tmp_path / argv[argv.index("--out") + 1]
         assert sorted(p.stem for p in out.glob("*.png")) == sorted(pendpaper.figures.FIGURES)
         assert len(list(out.glob("*.csv"))) == len(pendpaper.figures.FIGURES) - 7

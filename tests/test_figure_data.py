@@ -218,7 +218,8 @@ def test_a_figures_verdict_in_words():
     assert states[19].verdict() == "reproduced; not in general: " + states[19].errata[0].summary
     # a printed number the model does not give: the two values, each in its unit
     assert states[11].verdict() == "differs: printed 20.426, the model 20.425 rad/s"
-    assert states[46].verdict().startswith("differs: printed 5.1196, which needs k_r1 = 6.52 N m/rad; not in general")
+    assert states[46].verdict().startswith("differs: printed 2.1134, which needs k_r1 = 9.93 N m/rad; printed 5.1196, "
+                                            "which needs k_r1 = 6.52 N m/rad; printed 8.8198, which needs k_r1 = 10.01")
 
 
 # ---------------------------------------------------------------------------------------------- the paper's marks

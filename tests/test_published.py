@@ -227,9 +227,9 @@ def test_check_says_what_the_computed_column_is_for_an_unstated_parameter(capsys
     pub.check(section="6.2.4")
     lines = capsys.readouterr().out.splitlines()
     row = next(line for line in lines if line.startswith("6.2.4-fig46-top-k10 "))
-    assert row.split()[1:] == ["2.1134", "Hz", "k_r1", "=", "9.93", "*", "reproduced"]
+    assert row.split()[1:] == ["2.1134", "Hz", "k_r1", "=", "9.93", "*", "discrepancy"]
     note = " ".join(line.strip() for line in lines if line.startswith(("* ", "  ")))
     assert note.startswith("* computed: the k_r1 (N m/rad) at which the model has the printed frequency")
-    assert "2%" in note
+    assert "another value of its figure to the printed digits" in note
     pub.check(section="6.1.2")  # no such record, no note
     assert "*" not in capsys.readouterr().out

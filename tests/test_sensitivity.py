@@ -209,3 +209,13 @@ def test_veering_pair_gives_the_one_sided_derivatives():
 def test_bad_input_names_the_argument(call, message):
     with pytest.raises(ValueError, match=re.escape(message)):
         call()
+
+
+def test_derivative_in_hz_is_the_derivative_of_f():
+    chain = pp.Chain.uniform(3, "tilt")
+    h = 1e-6
+    f = pp.sweep.vary(chain, "length", [1 - h, 1 + h], link=2, unit="Hz")
+    np.testing.assert_allclose(pp.sweep.derivative(chain, "length", link=2, unit="Hz"), (f[1] - f[0]) / (2 * h),
+                               rtol=1e-7)
+    with pytest.raises(ValueError, match=r"unit must be one of \('rad/s', 'Hz'\), got 'rpm'"):
+        pp.sweep.derivative(chain, "g", unit="rpm")

@@ -178,7 +178,7 @@ def natural_frequencies(chain: Chain, k: int | None = None, method: str = "auto"
     >>> pp.natural_frequencies(pp.Chain.uniform(2, "cart")).round(3)
     array([0.   , 3.527, 6.813])
     >>> pp.natural_frequencies(pp.Chain.uniform(2, "cart"), unit="Hz").round(4)
-    array([0.    , 0.5613, 1.0843])
+    array([0.    , 0.5613, 1.0844])
     """
     count = _check(chain, k, method, False, unit)
     return from_angular(_solve(chain, count, method, vectors=False).frequencies, unit)

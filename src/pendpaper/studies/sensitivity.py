@@ -37,6 +37,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 from numpy.typing import NDArray
 
+from .._frequency import check_unit, from_angular
 from .._validation import chain as check_chain
 from .._validation import integer, one_of
 from ..modal import Modes, modes
@@ -121,7 +122,7 @@ def _derivatives(chain: Chain, parameter: str, found: Modes) -> Array:
     return out
 
 
-def derivative(chain: Chain, parameter: str, *, link: int | None = None) -> Array:
+def derivative(chain: Chain, parameter: str, *, link: int | None = None, unit: str = "rad/s") -> Array:
     """The exact derivative ``d omega_k / d p`` of every natural frequency, from the modes.
 
     Parameters
@@ -135,11 +136,14 @@ def derivative(chain: Chain, parameter: str, *, link: int | None = None) -> Arra
     link : int, optional
         For ``"mass"``, ``"length"`` and ``"stiffness"`` (and only for them, where it is
         required): the link, 1-based from the top.
+    unit : {"rad/s", "Hz"}
+        The unit of the frequency in the derivative: rad/s (``d omega / d p``, the
+        default) or Hz (``d f / d p = (d omega / d p) / (2 pi)``).
 
     Returns
     -------
     ndarray, shape (chain.ndof,)
-        ``d omega_k / d p`` in rad/s per unit of the parameter, in the order of
+        ``d omega_k / d p`` in rad/s (or Hz) per unit of the parameter, in the order of
         :func:`~pendpaper.modal.natural_frequencies`; the cart's rigid mode has derivative 0.
         Within a cluster of frequencies closer than ``CLUSTER_RTOL`` (relative) the values are
         the eigenvalues of the projected problem, sorted ascending: the one-sided derivatives
@@ -158,9 +162,12 @@ def derivative(chain: Chain, parameter: str, *, link: int | None = None) -> Arra
     array([0.122181, 0.294972])
     >>> (pp.natural_frequencies(c) / (2 * c.g)).round(6)
     array([0.122181, 0.294972])
+    >>> pp.sweep.derivative(c, "g", unit="Hz").round(6)  # d f / d g
+    array([0.019446, 0.046946])
     """
     check_chain("chain", chain)
     one_of("parameter", parameter, PARAMETERS)
+    check_unit(unit)
     per_link = parameter in PER_LINK
     if per_link:
         if link is None:
@@ -173,7 +180,7 @@ def derivative(chain: Chain, parameter: str, *, link: int | None = None) -> Arra
     if parameter == "cart_mass" and chain.pivot != "cart":
         raise ValueError(f"parameter='cart_mass' applies only to pivot='cart', got pivot={chain.pivot!r}")
     rows = _derivatives(chain, parameter, modes(chain))
-    return rows[link - 1] if per_link else rows[0]
+    return from_angular(rows[link - 1] if per_link else rows[0], unit)
 
 
 @dataclass(frozen=True, eq=False)
