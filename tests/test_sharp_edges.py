@@ -78,3 +78,25 @@ def test_a_solve_beyond_the_memory_names_what_it_would_need(monkeypatch):
     with pytest.raises(MemoryError, match=r"modes of a chain of 5,000 links \(all of them, method='dense'\)"):
         pp.modes(pp.Chain.uniform(5000, "tilt"), method="dense")
     assert pp.natural_frequencies(pp.Chain.uniform(10**5, "fixed"), k=1)[0] > 0  # 32 MB: solved
+
+
+@pytest.mark.parametrize("pivot", ["fixed", "tilt"])
+def test_an_undamped_drive_at_a_natural_frequency_is_refused(pivot):
+    """Once ``ground_transmissibility`` returned -8.4e15 there: rounding, not a response (issue 18, item 7)."""
+    chain = pp.Chain.uniform(3, pivot)
+    w = pp.natural_frequencies(chain)
+    lossless = pp.response.Structural(0.0)
+    for function in (pp.response.ground_transmissibility, pp.response.force_response):
+        with pytest.raises(ValueError, match=r"omega must not be a natural frequency of the undamped chain, got .* "
+                                             r"the frequency of mode 2"):
+            function(chain, [0.5, w[1]], lossless)
+    near = pp.response.ground_transmissibility(chain, [w[1] * (1 + 1e-9)], lossless)  # beside it: large, finite
+    assert np.isfinite(near).all() and abs(near[0]) > 1e6
+    damped = pp.response.ground_transmissibility(chain, [w[1]], pp.response.Structural(1e-3))  # with loss: finite
+    assert np.isfinite(damped).all()
+
+
+def test_an_undamped_force_on_the_cart_at_a_natural_frequency_is_refused():
+    chain = pp.Chain.uniform(2, "cart")
+    with pytest.raises(ValueError, match="natural frequency of the undamped chain"):
+        pp.response.cart_force_response(chain, pp.natural_frequencies(chain)[1:2], pp.response.ViscousLinks(0.0))

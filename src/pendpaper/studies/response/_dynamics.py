@@ -27,7 +27,7 @@ from scipy.linalg import solve_banded
 from ..._frequency import check_unit, to_angular
 from ..._validation import chain as check_chain
 from ..._validation import integer
-from ...modal import Units, reduced_chain
+from ...modal import Units, natural_frequencies, reduced_chain
 from ...model import Chain
 from ._damping import DAMPING_MODELS, Damping
 
@@ -114,14 +114,46 @@ def springs(chain: Chain) -> NDArray[np.float64]:
         return chain.g * hanging / chain.lengths
 
 
+RESONANCE_ULPS = 16
+"""An undamped drive within ``RESONANCE_ULPS n eps`` of a squared natural frequency (relative to it; to the highest
+for a tilt chain, whose banded solver is accurate relative to that) is taken to be at the resonance."""
+
+
+def off_resonance(chain: Chain, omega: NDArray[np.float64], a: NDArray[np.complex128], b: object) -> None:
+    """A ValueError if a lossless drive (real ``a``, ``b`` at that ``omega``) sits on a natural frequency.
+
+    There the response of the undamped chain is unbounded, and what the arithmetic would return is rounding
+    (of the order of ``1e15`` times the static response), not a response.
+    """
+    lossless = ~(np.any(np.imag(a) != 0, axis=-1) | (np.any(np.imag(b) != 0, axis=-1) if b is not None else False))
+    if not np.any(lossless & (omega > 0)):
+        return
+    w = natural_frequencies(chain)
+    w = w[w > 0]
+    scale = w**2 if chain.pivot != "tilt" else np.full_like(w, w[-1] ** 2)
+    near = np.abs(omega[:, None] ** 2 - w[None, :] ** 2) <= RESONANCE_ULPS * chain.ndof * np.finfo(float).eps * scale
+    hits = np.flatnonzero(lossless & near.any(axis=1))
+    if hits.size:
+        i = hits[0]
+        mode = int(np.argmax(near[i])) + 1
+        raise ValueError(f"omega must not be a natural frequency of the undamped chain, got {omega[i]!r} rad/s, the "
+                         f"frequency of mode {mode}: without damping the response there is unbounded (give the "
+                         "damping a loss, e.g. Structural(1e-6))")
+
+
 def dynamics(chain: Chain, omega: NDArray[np.float64], damping: Damping) -> Dynamics:
-    """Assemble ``Z(omega)`` (``omega`` in rad/s, checked) for ``chain`` with ``damping``."""
+    """Assemble ``Z(omega)`` (``omega`` in rad/s, checked) for ``chain`` with ``damping``.
+
+    A ValueError for an undamped drive at a natural frequency (:func:`off_resonance`).
+    """
     unit, units = reduced_chain(chain)
     n, size = chain.n, chain.n + 1
     with np.errstate(over="ignore", under="ignore", invalid="ignore"):
         w = np.ldexp(omega, -int(units.time[0]))
         k = springs(unit)
         a, b = damping.factors(omega, springs(chain))
+    off_resonance(chain, omega, a, b)
+    with np.errstate(over="ignore", under="ignore", invalid="ignore"):
         bands = 2 if unit.stiffness is not None and n > 1 and np.any(unit.stiffness[1:]) else 1
         band = np.zeros((omega.size, 2 * bands + 1, size), dtype=complex)
         spring = a * k  # (omega, n): link j between u_{j-1} and u_j
