@@ -28,6 +28,7 @@ import math
 from pathlib import Path
 
 import nbformat
+import nbval.plugin
 import pytest
 from canonical import CanonicalPreprocessor
 from nbconvert.preprocessors import CoalesceStreamsPreprocessor
@@ -43,6 +44,27 @@ _executed: dict[Path, dict[int, dict]] = {}
 """Per notebook being run: code-cell number (nbval's) -> the fresh cell (outputs and execution count)."""
 
 
+class _Received:
+    """The outputs of the cell nbval is running, as the kernel sent them.
+
+    nbval merges every stdout message of a cell into its first one (``coalesce_streams``), moving text printed
+    after a figure to before it; ``make notebooks`` merges consecutive ones only.  So the outputs are taken
+    here, at the first merge of each cell's run (nbval's of its fresh outputs; the second is of the stored ones).
+    """
+
+    outputs: list | None = None
+    waiting = False
+
+
+def _coalesce(outputs, _merge=nbval.plugin.coalesce_streams):
+    if _Received.waiting:
+        _Received.outputs, _Received.waiting = copy.deepcopy(list(outputs)), False
+    return _merge(outputs)
+
+
+nbval.plugin.coalesce_streams = _coalesce
+
+
 def _is_book_notebook(item: pytest.Item) -> bool:
     return isinstance(item, IPyNbCell) and Path(str(item.path)).parent == BOOK
 
@@ -50,7 +72,7 @@ def _is_book_notebook(item: pytest.Item) -> bool:
 def _fresh_cell(item: IPyNbCell, count: int) -> dict:
     """The committed cell with the outputs nbval received, as the notebook stores them (streams merged)."""
     cell = copy.deepcopy(item.cell)
-    cell.outputs = [nbformat.from_dict(dict(out)) for out in item.test_outputs or []]
+    cell.outputs = [nbformat.from_dict(dict(out)) for out in _Received.outputs or []]
     for out in cell.outputs:
         if out.output_type == "execute_result":
             out.execution_count = count
@@ -136,6 +158,7 @@ def pytest_runtest_call(item: pytest.Item):
     if path not in _executed:  # the notebook's first cell: an older execution is no longer this run's
         (FRESH / path.name).unlink(missing_ok=True)
     cells = _executed.setdefault(path, {})
+    _Received.outputs, _Received.waiting = None, True
     try:
         result = yield
     except BaseException:
@@ -156,8 +179,8 @@ def pytest_runtest_call(item: pytest.Item):
 
 
 def _record(item: IPyNbCell, cells: dict[int, dict]) -> dict | None:
-    """Keep the cell's fresh outputs (none for a skipped cell, which nbval does not execute)."""
-    if item.test_outputs is None:
+    """Keep the cell's fresh outputs (none for a skipped cell, which nbval does not execute, or a failed one)."""
+    if _Received.outputs is None:
         return None
     cells[item.cell_num] = fresh = _fresh_cell(item, len(cells) + 1)
     return fresh
