@@ -88,6 +88,7 @@ sphinx:
     autodoc_default_options:
       members: true
     autodoc_type_aliases:
+      Axes: matplotlib.axes.Axes
       ArrayLike: numpy.typing.ArrayLike
       NDArray: numpy.typing.NDArray
     numpydoc_show_class_members: false   # autodoc documents members (`members: true`); numpydoc's tables repeat them
@@ -130,7 +131,7 @@ sphinx:
     nitpicky: true
     nitpick_ignore_regex:
       # other libraries' objects (no intersphinx: the build is offline)
-      - ["py:.*", "(numpy|np|scipy|matplotlib|mpl|sympy|sp|mpmath|collections\\.abc|collections|contextlib|typing|pathlib|argparse|IPython)\\..+"]
+      - ["py:.*", "(numpy|np|scipy|matplotlib|mpl|sympy|sp|mpmath|gwinc|collections\\.abc|collections|contextlib|typing|pathlib|argparse|IPython)\\..+"]
       # numpy.typing names in the "Return type" lines autodoc writes from the (string) annotations, as written
       - ["py:class", "NDArray|ArrayLike"]
     suppress_warnings: []

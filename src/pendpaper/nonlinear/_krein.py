@@ -50,7 +50,7 @@ def krein_signatures(
     -------
     multipliers : ndarray of complex, shape (2m,)
         Largest modulus first, then by decreasing imaginary part.
-    signatures : ndarray of int8, shape (2m,)
+    signatures : ndarray of int, shape (2m,)
         +1 or -1 on the unit circle, 0 off it or at +-1 (where a real eigenvector carries none).
 
     Raises

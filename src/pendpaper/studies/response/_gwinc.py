@@ -69,11 +69,11 @@ def _thermoelastic(omega: float, tension: float, area_end: float, temperature: f
 
 
 def from_gwinc(suspension: Any, *, frequency: float | None = None) -> tuple[Chain, Structural]:
-    """A pygwinc ``ifo.Suspension`` as a fixed-pivot :class:`~pendpaper.Chain` and its wire loss (``Structural``).
+    """A pygwinc ``ifo.Suspension`` as a fixed-pivot :class:`~pendpaper.model.Chain` and its wire loss (``Structural``).
 
     Parameters
     ----------
-    suspension : gwinc.Struct or mapping
+    suspension : gwinc.struct.Struct or dict
         pygwinc's suspension struct, e.g. ``gwinc.load_budget("aLIGO").ifo.Suspension``
         (stages listed from the test mass up), or its ``to_dict()``.
     frequency : float, optional

@@ -29,7 +29,7 @@ def quality_factors(chain: Chain, damping: Damping) -> NDArray[np.float64]:
     ``(lambda^2 M + lambda C + K) x = 0``, one pair ``lambda = -zeta omega_r +- i omega_r
     sqrt(1 - zeta^2)`` per mode, and
 
-        Q = |Im lambda| / (2 |Re lambda|) = sqrt(1 - zeta^2) / (2 zeta),
+        Q = abs(Im lambda) / (2 abs(Re lambda)) = sqrt(1 - zeta^2) / (2 zeta),
 
     ``1 / (2 zeta)`` for light damping (the resonance's width: ``Q`` is the peak
     frequency over the half-power bandwidth to first order).  *Structural damping*
