@@ -80,8 +80,9 @@ sphinx:
     nb_execution_raise_on_error: true
     nb_merge_streams: true
     nb_execution_show_tb: true
-    # API chapter (book/api.md): autodoc + numpydoc.  Members are found through each namespace's __all__
-    # (or, without one, through __module__, which pendpaper._namespace sets to the public namespace).
+    # API chapter (book/api.md, then a page per namespace in book/api/): autodoc + numpydoc.  Members are found
+    # through each namespace's __all__ (or, without one, through __module__, which pendpaper._namespace sets to the
+    # public namespace).
     autodoc_typehints: description
     autodoc_typehints_description_target: documented_params
     autodoc_member_order: bysource
@@ -98,6 +99,7 @@ sphinx:
       Axes: matplotlib.axes.Axes
       Figure: matplotlib.figure.Figure
       path: pathlib.Path
+      int8: numpy.int8
       # numpydoc's defaults send these to the python: and numpy: intersphinx inventories, which an offline build
       # lacks: builtins resolve by their own names (Sphinx knows them), the rest are words (numpydoc_xref_ignore)
       "None": "None"
@@ -124,13 +126,14 @@ sphinx:
       scalar: scalar
     numpydoc_xref_ignore: !!set {     # the numpydoc vocabulary of docstring types: words, not Python names
       "True", "False", optional, default, of, or, shape, like, object, expression, matrix, number, ints,
-      callable, iterable, sequence, collection, generator, array_like, scalar, broadcastable, to, sympy,
+      callable, iterable, sequence, collection, mapping, generator, array_like, scalar, broadcastable, to, sympy,
       # the names in shape descriptions, "ndarray, shape (p, n + 1)", "list of (x, y, Record)"
       p, m, n, k, N, ndof, count, samples, bands, k_a, k_b, len, values, omega, chain.ndof, coordinates, x, y}
     nitpicky: true
     nitpick_ignore_regex:
       # other libraries' objects (no intersphinx: the build is offline)
-      - ["py:.*", "(numpy|np|scipy|matplotlib|mpl|sympy|sp|mpmath|collections\\.abc|collections|contextlib|typing|pathlib|argparse|IPython)\\..+"]
-      # numpy.typing names in the "Return type" lines autodoc writes from the (string) annotations, as written
-      - ["py:class", "NDArray|ArrayLike"]
+      - ["py:.*", "(numpy|np|scipy|matplotlib|mpl|sympy|sp|mpmath|gwinc|collections\\.abc|collections|contextlib|typing|pathlib|argparse|IPython)\\..+"]
+      # numpy.typing names in the "Return type" lines autodoc writes from the (string) annotations, as written, and
+      # Matplotlib's Axes, imported for annotations only (typing.TYPE_CHECKING)
+      - ["py:class", "NDArray|ArrayLike|Axes"]
     suppress_warnings: []

@@ -73,6 +73,7 @@ def _collect() -> dict[str, FigureSpec]:
 
 
 FIGURES: dict[str, FigureSpec] = _collect()
+"""The registry of the paper's figures: ``"figNN"`` -> :class:`FigureSpec`, in figure order."""
 globals().update({key: spec.function for key, spec in FIGURES.items()})
 
 

@@ -52,3 +52,4 @@ CAPTIONS: dict[int, str] = {
     49: 'Angular frequencies of a 5-pendulum system for an increase in stiffness of fourth pendulum k_{r_4}',
     50: 'Angular frequencies of a 5-pendulum system for an increase in stiffness of bottom pendulum k_{r_5}',
 }
+"""The paper's figure captions, verbatim, by figure number (LaTeX as extracted from the article)."""

@@ -43,8 +43,10 @@ STABILITY_TOL = 1e-6
 """A periodic motion is stable when every nontrivial multiplier has ``|lambda| <= 1 + STABILITY_TOL``."""
 RESIDUAL_TOL = 1e-10
 """Largest shooting residual (relative) of an accepted periodic motion."""
-MAX_STEP, MIN_STEP = 0.1, 1e-3
-"""Largest amplitude step (rad); smallest step the approach of a multiplier to +-1 (or a Krein collision) asks for."""
+MAX_STEP = 0.1
+"""Largest amplitude step (rad) of a backbone's continuation."""
+MIN_STEP = 1e-3
+"""Smallest step (rad) the approach of a multiplier to +-1 (or a Krein collision) asks for."""
 SHAPE_JUMP, TAU_JUMP, MAC_MIN = 0.05, 0.02, 0.999
 """Step rejected: shape (angles / amplitude) or ``T / T_linear`` this far off the prediction, or MAC below."""
 FAMILIES = ("brake", "odd", "non-reversible", "period-doubling", "Krein")

@@ -236,7 +236,7 @@ class Reproduction(Record):
         """The computed value formatted with as many decimals as the paper printed.
 
         For a ``"parameter"`` record: the parameter that reproduces the printed
-        value, as ``k_r1 = 9.93`` (two decimals; :meth:`interval` gives the range its printed digits allow).
+        value, as ``k_r1 = 9.93`` (two decimals; :meth:`Record.interval` gives the range its printed digits allow).
         """
         if self.quantity == "parameter":
             return f"{self.parameter_symbol} = {self.computed:.2f}"

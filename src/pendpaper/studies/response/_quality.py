@@ -27,7 +27,7 @@ def quality_factors(chain: Chain, damping: Damping) -> NDArray[np.float64]:
     *Viscous damping* (:class:`ViscousLinks`, :class:`Dashpots`): the free motion
     ``M x'' + C x' + K x = 0`` has the eigenvalues ``lambda`` of the first-order system
     ``(lambda^2 M + lambda C + K) x = 0``, one pair ``lambda = -zeta omega_r +- i omega_r
-    sqrt(1 - zeta^2)`` per mode, and
+    sqrt(1 - zeta^2)`` per mode, and ::
 
         Q = |Im lambda| / (2 |Re lambda|) = sqrt(1 - zeta^2) / (2 zeta),
 
