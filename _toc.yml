@@ -30,6 +30,22 @@ parts:
       - file: book/errata
   - caption: Reference
     chapters:
+      - file: book/howto
       - file: book/api
+        sections:
+          - file: book/api/model
+          - file: book/api/modal
+          - file: book/api/sweep
+          - file: book/api/design
+          - file: book/api/veering
+          - file: book/api/continuum
+          - file: book/api/response
+          - file: book/api/nonlinear
+          - file: book/api/published
+          - file: book/api/errata
+          - file: book/api/claims
+          - file: book/api/figures
+          - file: book/api/symbolic
+          - file: book/api/internals
       - file: book/cite
       - file: book/bibliography

@@ -32,6 +32,16 @@ through public Sphinx API only:
   docstring (``autodoc-process-docstring``, before numpydoc's handler).  At
   ``env-check-consistency`` a warning names any such constant the page leaves out,
   so a new one cannot go undocumented.
+* **A summary table per namespace** (``.. api-summary:: pendpaper.model``, in an
+  ``eval-rst`` block of each API page): every name of the namespace's ``__all__``, in
+  that order, a link to its entry beside the first paragraph of its docstring (numpy's
+  one-line summary; for a constant, its attribute docstring, read as above).  Built
+  from ``__all__`` at build time, so a new name appears without an edit; a name with no
+  summary is a warning.  (Sphinx's autosummary would need generated stub pages or a
+  second entry per name; the entries here are the page's own autodoc ones.)
+* **The package's re-exports as targets.**  ``:class:`pendpaper.Chain``` resolves to the entry
+  of ``pendpaper.model.Chain`` (``missing-reference``): every name is documented once, in
+  its namespace, and the top-level name a reader types still links.
 """
 
 from __future__ import annotations
@@ -47,10 +57,13 @@ from pathlib import Path
 from types import ModuleType
 from typing import Any
 
+from docutils import nodes
+from docutils.statemachine import StringList
 from sphinx.application import Sphinx
 from sphinx.config import Config
 from sphinx.environment import BuildEnvironment
 from sphinx.util import logging
+from sphinx.util.docutils import SphinxDirective
 
 logger = logging.getLogger(__name__)
 
@@ -150,10 +163,111 @@ def check_constants(app: Sphinx, env: BuildEnvironment) -> None:
         logger.warning("api_refs: %s has a docstring but no entry in the API page (add `.. autodata:: %s`)", name, name)
 
 
+SENTENCE_END = re.compile(r"(?<=[a-z0-9)`][.])\s+(?=[A-Z])")
+RELATIVE_REF = re.compile(r"(:py)?:(func|class|meth|data|attr|mod|obj|exc|const):`(?![~!])([A-Za-z_][\w.]*)`")
+ABSOLUTE = {PACKAGE, "numpy", "np", "scipy", "matplotlib", "sympy", "mpmath", "typing", "collections", "pathlib"}
+
+
+def first_sentence(doc: str | None, context: str = "") -> str:
+    """A docstring's summary on one line: the first sentence of its first paragraph.
+
+    A cross-reference relative to the docstring's module (``:func:`modes```) is made absolute
+    (``:func:`~pendpaper.modal.modes```): the table is not in that module's context.
+    """
+    paragraph = " ".join(inspect.cleandoc(doc or "").split("\n\n", 1)[0].split())
+    sentence = SENTENCE_END.split(paragraph, maxsplit=1)[0]
+
+    def absolute(match: re.Match) -> str:
+        role, target = match.group(2), match.group(3)
+        if not context or target.split(".", 1)[0] in ABSOLUTE:
+            return match.group(0)
+        return f":py:{role}:`~{context}.{target}`"
+
+    return RELATIVE_REF.sub(absolute, sentence)
+
+
+def summary_rows(namespace: str) -> list[tuple[str, str, str]]:
+    """``(role, target, summary)`` for each name of a public namespace's ``__all__``, in its order.
+
+    A class or function links to where it is documented: the module that defines it when that is the namespace or
+    one of its modules (``pendpaper.figures.fig28`` is documented in ``pendpaper.figures.translation``, the
+    package's ``Chain`` in ``pendpaper.model``), else the namespace (``pendpaper.claims.evaluate``, whose
+    ``functools.cache`` wrapper keeps its defining module's name); a module links to itself, anything else (a
+    constant, a type alias) to the namespace's own name.
+    """
+    module = importlib.import_module(namespace)
+    rows = []
+    for name in module.__all__:
+        obj = getattr(module, name)
+        home = getattr(obj, "__module__", None) or ""
+        if isinstance(obj, ModuleType):
+            rows.append(("mod", f"{namespace}.{name}", first_sentence(obj.__doc__)))
+        elif (isinstance(obj, type) or inspect.isroutine(inspect.unwrap(obj))) and (
+                home == namespace or home.startswith(namespace + ".")):  # documented in the module that defines it
+            rows.append(("obj", f"{home}.{obj.__qualname__}", first_sentence(obj.__doc__, home)))
+        elif isinstance(obj, type) or inspect.isroutine(inspect.unwrap(obj)):  # e.g. a functools.cache wrapper
+            rows.append(("obj", f"{namespace}.{name}", first_sentence(obj.__doc__, namespace)))
+        else:
+            doc = constant_docstrings(namespace).get(name)
+            rows.append(("obj", f"{namespace}.{name}", first_sentence(doc, namespace)))
+    return rows
+
+
+@functools.cache
+def constant_docstrings(namespace: str) -> dict[str, str]:
+    """The attribute docstrings of a namespace's exported constants, from whichever of its modules assigns them."""
+    module = importlib.import_module(namespace)
+    sources = [module]
+    if hasattr(module, "__path__"):
+        sources += [importlib.import_module(info.name)
+                    for info in pkgutil.walk_packages(module.__path__, module.__name__ + ".")]
+    docs = {}
+    for source in sources:
+        for name, doc in attribute_docstrings(Path(source.__file__)).items():
+            if name in module.__all__ and getattr(source, name, None) is getattr(module, name):
+                docs.setdefault(name, doc)
+    return docs
+
+
+class ApiSummary(SphinxDirective):
+    """``.. api-summary:: pendpaper.model``: a table of the namespace's ``__all__``, each name with its summary."""
+
+    required_arguments = 1
+    has_content = False
+
+    def run(self) -> list[nodes.Node]:
+        namespace = self.arguments[0]
+        lines = [".. list-table::", "   :header-rows: 1", "   :widths: 30 70", "   :class: api-summary", "",
+                 "   * - Name", "     - Summary"]
+        for role, target, summary in summary_rows(namespace):
+            if not summary:
+                logger.warning("api_refs: %s has no docstring summary", target, location=self.get_location())
+            lines += [f"   * - :py:{role}:`~{target}`", f"     - {summary or ' '}"]
+        container = nodes.container(classes=["api-summary"])
+        self.state.nested_parse(StringList(lines, source=self.get_source_info()[0]), self.content_offset, container)
+        self.env.note_dependency(importlib.import_module(namespace).__file__)
+        return container.children
+
+
+def package_alias(app: Sphinx, env: BuildEnvironment, node: Any, contnode: nodes.Element) -> nodes.Element | None:
+    """Resolve ``pendpaper.Chain`` (a name the package re-exports) to its entry, ``pendpaper.model.Chain``."""
+    target = node.get("reftarget", "")
+    if node.get("refdomain") != "py" or not target.startswith(PACKAGE + "."):
+        return None
+    name = target.removeprefix(PACKAGE + ".")
+    package = importlib.import_module(PACKAGE)
+    if name not in package.__all__ or isinstance(obj := getattr(package, name), ModuleType):
+        return None
+    home = f"{obj.__module__}.{obj.__qualname__}"
+    return env.get_domain("py").resolve_xref(env, node["refdoc"], app.builder, node["reftype"], home, node, contnode)
+
+
 def setup(app: Sphinx) -> dict[str, Any]:
     app.setup_extension("numpydoc")
     app.connect("config-inited", add_package_aliases, priority=400)  # numpydoc's update_config runs at 500
     app.connect("autodoc-skip-member", skip_namedtuple_fields)
     app.connect("autodoc-process-docstring", constant_docstring, priority=400)  # before numpydoc's (500)
     app.connect("env-check-consistency", check_constants)
+    app.add_directive("api-summary", ApiSummary)
+    app.connect("missing-reference", package_alias)
     return {"version": "2.0", "parallel_read_safe": True, "parallel_write_safe": True}
