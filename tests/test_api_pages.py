@@ -47,10 +47,11 @@ def test_every_public_namespace_has_a_page():
     public = {"pendpaper", *(f"pendpaper.{n}" for n in pp.__all__ if isinstance(getattr(pp, n), type(pp)))}
     assert public == set(PAGES)
     files = toc_files()
-    reference = files[files.index("book/howto"):]
-    assert reference[:2] == ["book/howto", "book/api"]  # the recipes, then the API with its namespace pages
-    assert reference[2:16] == [f"book/{p}" for p in PAGES.values() if p != "api" and p != "api/internals"] + [
-        "book/api/internals"]  # internals last
+    start = files.index("book/howto")
+    namespace_pages = [f"book/{page}" for page in dict.fromkeys(PAGES.values()) if page != "api"]
+    # the recipes, the API's index, then its namespace pages in PAGES's order, internals (prose among them) last
+    assert files[start:start + 2 + len(namespace_pages)] == ["book/howto", "book/api", *namespace_pages]
+    assert namespace_pages[-1] == "book/api/internals"
 
 
 @pytest.mark.parametrize("namespace", sorted(PAGES))
