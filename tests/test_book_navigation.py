@@ -1,4 +1,4 @@
-"""The built book's buttons, clicked as a reader clicks them, on every page (project issue 20, item 1).
+"""The built book's buttons, clicked as a reader clicks them, on a page of every kind (project issue 20, item 1).
 
 On a 1366 x 900 desktop and a 390 x 844 phone, every visible button of the article header (and the search field
 of the primary sidebar) is clicked, and what it should do is checked in the page:
@@ -14,6 +14,10 @@ of the primary sidebar) is clicked, and what it should do is checked in the page
 A visible header button that is none of these fails the test, so a new one is not left unclicked.  These
 buttons did nothing when a hidden second set, drawn by pydata-sphinx-theme's navbar, took the handlers
 (``book/_ext/navigation.py``).  The screenshot of each chapter's open menu on the phone goes to test-artifacts/.
+
+The header is the theme's, the same on every page of a kind, so one page of each kind is clicked through
+(:data:`KINDS`): a notebook chapter, the landing notebook, a Markdown chapter with sections, the gallery, the longest
+API page, the How-do-I page and the three generated pages.  Every page is opened on both sizes by the page checks.
 """
 
 from __future__ import annotations
@@ -165,8 +169,17 @@ def _check_button(page: Page, kind: str, index: int, size: str) -> list[str]:
     return problems
 
 
+KINDS = ["book/index", "book/06-1-translating-pivot", "book/06-results", "book/gallery", "book/api/figures",
+         "book/howto", "genindex", "search", "py-modindex"]
+"""One page of each kind (see the module's docstring)."""
+
+
+def test_the_pages_clicked_through_are_pages_of_the_book():
+    assert set(KINDS) <= set(PAGES)
+
+
 @pytest.mark.parametrize("size", list(SIZES))
-@pytest.mark.parametrize("doc", PAGES)
+@pytest.mark.parametrize("doc", KINDS)
 def test_every_visible_toggle_opens_what_it_should(sized: dict[str, BrowserContext], server: str, doc: str,
                                                     size: str) -> None:
     errors: list[str] = []
