@@ -28,6 +28,7 @@ from urllib.parse import urlsplit
 import pytest
 from book_site import ARTIFACTS, PAGES, PHONE
 from playwright.sync_api import Browser, BrowserContext, Page
+from playwright.sync_api import TimeoutError as PlaywrightTimeoutError
 
 pytestmark = pytest.mark.browser
 
@@ -97,7 +98,15 @@ def _open(context: BrowserContext, url: str, errors: list[str]) -> Page:
 
 
 def _drawer_opened(page: Page, which: str, size: str) -> list[str]:
-    """What is wrong with the drawer ``which`` just opened on the phone."""
+    """What is wrong with the drawer ``which`` just opened on the phone.
+
+    The drawer slides in; on a long page, under load, that takes a while: its state is awaited (up to a bound that
+    only stops a hang), not read at a fixed time.
+    """
+    try:
+        page.wait_for_function(f"which => ({DRAWER})(which).links > 0", arg=which, timeout=30_000)
+    except PlaywrightTimeoutError:
+        pass  # reported below, from the state it has
     state = page.evaluate(DRAWER, which)
     problems = []
     if not state["open"]:
