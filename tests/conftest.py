@@ -26,6 +26,10 @@ LONGEST_FIRST = ("test_book_browser.py", "nonlinear.ipynb", "06-1-translating-pi
 
 
 def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item]) -> None:
+    early = [item.nodeid for item in items if "book" in getattr(item, "fixturenames", ())
+             and item.get_closest_marker("browser") is None]
+    if early:  # it would build the book before the notebooks' one execution is cached, and so execute them again
+        raise pytest.UsageError(f"tests that use the built book must be marked browser (make test's second run): {early}")
     def rank(item: pytest.Item) -> int:
         name = Path(str(item.path)).name
         return LONGEST_FIRST.index(name) if name in LONGEST_FIRST else len(LONGEST_FIRST)

@@ -123,7 +123,7 @@ def check_built(html: Path) -> dict[str, int]:
     return sizes
 
 
-@pytest.mark.slow
+@pytest.mark.browser  # the built book: the test command's second run, after the notebooks' one execution
 def test_built_api_pages(book: Path):
     sizes = check_built(book)
     assert len(sizes) == 15, sizes
