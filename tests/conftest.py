@@ -29,7 +29,7 @@ def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item
     early = [item.nodeid for item in items if "book" in getattr(item, "fixturenames", ())
              and item.get_closest_marker("browser") is None]
     if early:  # it would build the book before the notebooks' one execution is cached, and so execute them again
-        raise pytest.UsageError(f"tests that use the built book must be marked browser (make test's second run): {early}")
+        raise pytest.UsageError(f"tests that use the built book must be marked browser (the second run): {early}")
     def rank(item: pytest.Item) -> int:
         name = Path(str(item.path)).name
         return LONGEST_FIRST.index(name) if name in LONGEST_FIRST else len(LONGEST_FIRST)
