@@ -39,7 +39,8 @@ def test_the_book_shows_this_runs_executions(book: Path, tmp_path_factory: pytes
         fresh = nbformat.read(FRESH / path.name, as_version=4)
         record = cache.match_cache_notebook(nbformat.read(path, as_version=4))
         cached = cache.get_cache_bundle(record.pk).nb
-        assert [c.get("outputs") for c in cached.cells] == [c.get("outputs") for c in fresh.cells], path.name
+        outputs = [[c.outputs for c in nb.cells if c.cell_type == "code"] for nb in (cached, fresh)]
+        assert outputs[0] == outputs[1], path.name  # the cache keeps the code cells
 
 
 def test_every_built_page_is_tested(book: Path) -> None:
