@@ -11,7 +11,7 @@ Run ``python benchmarks/bench_solvers.py`` (``make benchmark``).  Two tables:
    relative differences over the modes above the rigid zero;
 2. the 5 lowest non-zero frequencies of a chain of ``--long`` links (10^6) of unit
    length and mass, each pivot in a fresh process: time, relative error against an
-   mpmath reference (:func:`pendpaper.modal.long_chain_reference`), the
+   mpmath reference (:func:`pendpaper.long_chain_reference`), the
    error's O(1/N) law ``N (omega / omega_inf - 1) -> -1/4`` (fixed top), and peak
    memory (``VmHWM``), also at a quarter of the length to show it grows linearly;
 3. the time of ``import pendpaper`` in a fresh interpreter (it loads numpy and scipy only; the test suite
@@ -37,9 +37,10 @@ import scipy.linalg.lapack as lapack
 
 import pendpaper as pp
 from pendpaper._linalg.lapack import bidiagonal_singular_values, tridiagonal_count_below, tridiagonal_eigenvalues
-from pendpaper.modal import hanging_chain_limit, long_chain_reference, reference_frequencies, spectrum_cut
+from pendpaper.modal._bidiagonal import spectrum_cut
 from pendpaper.modal._forms import bidiagonal, hinged_band, link_gram
-from pendpaper.model import ChainArrays
+from pendpaper.modal._multiprecision import hanging_chain_limit, long_chain_reference, reference_frequencies
+from pendpaper.model._chain import ChainArrays
 
 PIVOTS = ("fixed", "cart", "tilt")
 
@@ -127,7 +128,7 @@ def main(argv: list[str] | None = None) -> int:
           + ", ".join(f"{k}={v}" for k, v in env.items()))
     print(f"\n1. Every frequency, uniform chain of n = {args.n} (times in s, best of several runs)")
     print("   dense eigh(K, M): with mode shapes (as called) / eigvals_only; speed-up of the structured solver")
-    print("   fixed, cart: dsterf on C C^T above the cut beside dqds below it (pendpaper.modal.batch_frequencies);")
+    print("   fixed, cart: dsterf on C C^T above the cut beside dqds below it (pendpaper.batch_frequencies);")
     print("   'dsterf' is that LAPACK call alone, 'dlasq1' dqds on every mode alone (the fixed chain's C C^T for")
     print("   tilt, a yardstick); 'below cut' the share of modes dqds takes; 'to dlasq1' the largest relative")
     print("   difference from dqds on every mode, 'to dense' from the dense solver (its own error)")
@@ -146,7 +147,7 @@ def main(argv: list[str] | None = None) -> int:
               f"{r['values'] / r['structured']:7.1f}x {r['below']:>9} {own:>9} {r['diff']:8.1e}")
 
     print(f"\n2. The {args.k} lowest non-zero frequencies, n = {args.long} links, unit length and mass")
-    print("   error: against pendpaper.modal.long_chain_reference (tilt: no regular limit; at 2000 links against")
+    print("   error: against pendpaper.long_chain_reference (tilt: no regular limit; at 2000 links against")
     print("   reference_frequencies); spread: that reference with one node fewer; peak RSS: VmHWM of a fresh process,")
     print("   its growth during the solve, and the same growth at n/4")
     print(f"{'pivot':6} {'time s':>7} {'max rel error':>14} {'(ref. spread)':>14} {'N(w/w_inf - 1)':>24}"

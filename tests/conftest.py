@@ -4,7 +4,7 @@
 waits), each file whole on one (``--dist loadfile``), a file to whichever worker is free.  The longest files are
 handed out first (longest processing time first), so that no long file starts last and runs on alone.
 
-The timing bounds of the book (``pendpaper.prose.glue(..., timing=...)``) are checked only where
+The timing bounds of the book (``pendpaper._prose.glue(..., timing=...)``) are checked only where
 ``PENDPAPER_CHECK_TIMINGS=1`` (``make book``, ``make benchmark``); it is removed here, before any notebook kernel
 starts (kernels inherit the environment), so that no clock can fail a test.
 """
@@ -16,7 +16,7 @@ import profiles  # noqa: F401  (registers and loads the profile)
 import pytest
 from book_site import book, browser, chromium, phone, server  # noqa: F401  (the browser tests' fixtures)
 
-from pendpaper.prose import TIMINGS
+from pendpaper._prose import TIMINGS
 
 os.environ.pop(TIMINGS, None)
 

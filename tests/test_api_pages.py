@@ -22,8 +22,8 @@ PAGES = {  # namespace -> its page, relative to book/
     "pendpaper.continuum": "api/continuum", "pendpaper.response": "api/response",
     "pendpaper.nonlinear": "api/nonlinear", "pendpaper.published": "api/published", "pendpaper.errata": "api/errata",
     "pendpaper.claims": "api/claims", "pendpaper.figures": "api/figures", "pendpaper.symbolic": "api/symbolic",
-    "pendpaper.prose": "api/internals",
 }
+INTERNALS = {"pendpaper._prose": "api/internals"}  # not public: the book's tooling, last
 MAX_BYTES = 400_000
 
 
@@ -48,19 +48,20 @@ def test_every_public_namespace_has_a_page():
     assert public == set(PAGES)
     files = toc_files()
     start = files.index("book/howto")
-    namespace_pages = [f"book/{page}" for page in dict.fromkeys(PAGES.values()) if page != "api"]
+    pages = dict.fromkeys([*PAGES.values(), *INTERNALS.values()])
+    namespace_pages = [f"book/{page}" for page in pages if page != "api"]
     # the recipes, the API's index, then its namespace pages in PAGES's order, internals (prose among them) last
     assert files[start:start + 2 + len(namespace_pages)] == ["book/howto", "book/api", *namespace_pages]
     assert namespace_pages[-1] == "book/api/internals"
 
 
-@pytest.mark.parametrize("namespace", sorted(PAGES))
+@pytest.mark.parametrize("namespace", sorted({**PAGES, **INTERNALS}))
 def test_each_page_opens_with_its_summary_table(namespace):
-    text = (BOOK / f"{PAGES[namespace]}.md").read_text(encoding="utf-8")
+    text = (BOOK / f"{({**PAGES, **INTERNALS})[namespace]}.md").read_text(encoding="utf-8")
     assert f".. api-summary:: {namespace}\n" in text
     automodule = text.find(f".. automodule:: {namespace}\n")
     assert automodule >= 0, "no autodoc entry for the namespace"
-    if namespace not in ("pendpaper", "pendpaper.prose"):  # the package's page holds no entry; prose is internals
+    if namespace not in ("pendpaper", *INTERNALS):  # the package's page holds no entry; prose is internals
         assert text.index(".. api-summary::") < text.index(".. auto"), "the table comes first"
 
 

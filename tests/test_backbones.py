@@ -15,7 +15,9 @@ import scipy.optimize
 import pendpaper as pp
 from pendpaper import nonlinear as bb
 from pendpaper import nonlinear as sm
-from pendpaper.nonlinear._floquet import MIN_STEP, _Orbits
+from pendpaper.nonlinear._backbones import simple_pendulum_ratio
+from pendpaper.nonlinear._floquet import MIN_STEP, BranchPoint, _Orbits, branching_family
+from pendpaper.nonlinear._model import equations_of_motion
 
 CART2 = pp.Chain.uniform(2, "cart")
 EDGES_DEG = (32.5502, 34.2631)
@@ -29,7 +31,7 @@ def mode1():
 
 def orbit(chain, y0, t_end, rtol=1e-12):
     """Independent integration: scipy's DOP853 on simulate.equations_of_motion."""
-    sol = scipy.integrate.solve_ivp(sm.equations_of_motion(chain), (0.0, t_end), y0, method="DOP853", rtol=rtol,
+    sol = scipy.integrate.solve_ivp(equations_of_motion(chain), (0.0, t_end), y0, method="DOP853", rtol=rtol,
                                     atol=1e-14)
     return sol.y[:, -1]
 
@@ -56,7 +58,7 @@ def half_period_defect(chain, q0, frequency):
 @pytest.mark.parametrize("chain", [CART2, pp.Chain.tilt([1.0, 2.0, 0.5], [1.0, 0.7, 1.3], [0.5, 2.0, 1.0]),
                                    pp.Chain.cart([2.0, 1.0, 0.5], [0.5, 1.0, 1.5], cart_mass=0.7)])
 def test_analytic_jacobian_matches_finite_differences_of_the_equations_of_motion(chain):
-    rhs = sm.equations_of_motion(chain)
+    rhs = equations_of_motion(chain)
     orbits = _Orbits(chain, 1.0, 1e-11, 1e-13)
     for seed in range(3):
         y = np.random.default_rng(seed).normal(scale=1.0, size=2 * chain.ndof)
@@ -132,7 +134,7 @@ def naive_backbone_point(chain, amplitude):
     omega, phi = lin.frequencies[1], lin.shapes[1:, 1]
     phi = phi / np.abs(phi).max()
     pin, free, nd = int(np.argmax(np.abs(phi))), np.delete(np.arange(chain.n), int(np.argmax(np.abs(phi)))), chain.ndof
-    rhs = sm.equations_of_motion(chain)
+    rhs = equations_of_motion(chain)
 
     def angles(z):
         out = np.empty(chain.n)
@@ -182,7 +184,7 @@ def test_continuation_does_not_step_over_a_narrow_band():
 @pytest.mark.parametrize(("which", "stable"), [(0, True), (1, False)])
 def test_branching_families_are_periodic_asymmetric_motions(mode1, which, stable):
     point = mode1.branch_points[which]
-    fam = bb.branching_family(CART2, point, step=0.02, max_points=3)
+    fam = branching_family(CART2, point, step=0.02, max_points=3)
     assert fam.amplitude[0] == pytest.approx(point.amplitude, abs=1e-6)
     assert fam.asymmetry[0] < 1e-6 < 1e-3 < fam.asymmetry[-1]  # leaves the symmetric motion
     assert np.all(np.diff(fam.amplitude) > 0)  # both families exist above their branch point
@@ -196,7 +198,7 @@ def test_branching_families_are_periodic_asymmetric_motions(mode1, which, stable
 
 
 def test_naive_jump_lands_on_the_brake_family(mode1):
-    fam = bb.branching_family(CART2, mode1.branch_points[1], step=0.003, max_points=5)
+    fam = branching_family(CART2, mode1.branch_points[1], step=0.003, max_points=5)
     naive = naive_backbone_point(CART2, np.radians(34.28))
     # the family is smooth in its asymmetry s (theta_2 grows like s^2 from the branch point): find the s of
     # the naive point's theta_2, then compare theta_1 and the frequency there
@@ -214,7 +216,7 @@ def test_single_pendulum_has_no_nontrivial_multipliers():
     b = bb.backbone(pp.Chain.fixed([1.0], [1.0]), 1, np.radians([30.0, 60.0]))
     assert b.multipliers.shape == (2, 0)
     assert b.stable.all() and b.branch_points == ()
-    np.testing.assert_allclose(b.frequency / np.sqrt(9.81), sm.simple_pendulum_ratio(np.radians([30.0, 60.0])),
+    np.testing.assert_allclose(b.frequency / np.sqrt(9.81), simple_pendulum_ratio(np.radians([30.0, 60.0])),
                                rtol=1e-9)
 
 
@@ -264,7 +266,7 @@ def test_branch_points_are_classified_by_the_half_period_map(mode1, mode2):
 
 def test_the_non_reversible_family_keeps_the_half_period_symmetry_and_breaks_both_reversals(mode2):
     point = mode2.branch_points[0]
-    fam = bb.branching_family(CART2, point, step=0.04, max_points=4)
+    fam = branching_family(CART2, point, step=0.04, max_points=4)
     assert fam.amplitude[0] == pytest.approx(point.amplitude, abs=1e-6)
     assert fam.asymmetry[0] < 1e-6 < 1e-2 < fam.asymmetry[-1] and np.all(np.diff(fam.amplitude) > 0)
     assert fam.stable[1:].all()  # [0] is the branch point; the family takes over the stability (supercritical)
@@ -320,16 +322,16 @@ def test_fixed_double_pendulum_mode_2_loses_stability_at_61_95_degrees():
         (lambda: bb.floquet_multipliers(CART2, [0.1, 0.2], 3.0), r"q0 must hold 3 numbers .*\[0\.1, 0\.2\]"),
         (lambda: bb.floquet_multipliers(CART2, [0.0, 0.1, 0.1], -3.0), r"frequency must be > 0, got -3\.0"),
         (lambda: bb.floquet_multipliers(CART2, [0.0, 0.1, 0.1], 3.0), r"q0 and frequency must give a periodic"),
-        (lambda: bb.branching_family(CART2, "point"), r"point must be a BranchPoint .* got 'point'"),
-        (lambda: bb.branching_family(CART2, bb.BranchPoint(1, 0.6, 3.3, np.zeros(3), -1, "period-doubling")),
+        (lambda: branching_family(CART2, "point"), r"point must be a BranchPoint .* got 'point'"),
+        (lambda: branching_family(CART2, BranchPoint(1, 0.6, 3.3, np.zeros(3), -1, "period-doubling")),
          r"point must be a crossing of \+1 \(kind = 1\), got kind = -1"),
-        (lambda: bb.branching_family(CART2, bb.BranchPoint(1, 0.6, 3.3, np.zeros(3), 0, "Krein")),
+        (lambda: branching_family(CART2, BranchPoint(1, 0.6, 3.3, np.zeros(3), 0, "Krein")),
          r"point must be a crossing of \+1 \(kind = 1\), got kind = 0"),
-        (lambda: bb.branching_family(CART2, bb.BranchPoint(1, 0.6, 3.3, np.zeros(3), 1, "odd"), step=-1),
+        (lambda: branching_family(CART2, BranchPoint(1, 0.6, 3.3, np.zeros(3), 1, "odd"), step=-1),
          r"step must be > 0, got -1"),
-        (lambda: bb.branching_family(CART2, bb.BranchPoint(1, 0.6, 3.3, np.zeros(3), 1, "odd"), max_amplitude=0),
+        (lambda: branching_family(CART2, BranchPoint(1, 0.6, 3.3, np.zeros(3), 1, "odd"), max_amplitude=0),
          r"max_amplitude must be > 0, got 0"),
-        (lambda: bb.branching_family(CART2, bb.BranchPoint(1, 0.6, 3.3, np.zeros(3), 1, "odd"), max_points=1),
+        (lambda: branching_family(CART2, BranchPoint(1, 0.6, 3.3, np.zeros(3), 1, "odd"), max_points=1),
          r"max_points must be an integer >= 2, got 1"),
     ],
 )

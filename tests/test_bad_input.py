@@ -1,4 +1,4 @@
-"""Bad input, round two: the shared checks, NumPy integers everywhere, sweep.grow and tilt functions that fail."""
+"""Bad input, round two: the shared checks, NumPy integers everywhere, grow and tilt functions that fail."""
 
 import re
 
@@ -6,10 +6,15 @@ import numpy as np
 import pytest
 
 import pendpaper as pp
-from pendpaper import continuum, nonlinear, published, response, sweep, veering
+from pendpaper import continuum, nonlinear, response, sweep, veering
 from pendpaper._validation import finite, finite_array, integer, positive, positive_array
+from pendpaper.continuum._hanging_chain import uniform_chain
+from pendpaper.nonlinear._model import equations_of_motion
+from pendpaper.published._registry import chain_for
+from pendpaper.sweep._vary import grow
 from pendpaper.symbolic import chain_symbols
-from pendpaper.symbolic.series import taylor_polynomial
+from pendpaper.symbolic._series import taylor_polynomial
+from pendpaper.veering._veering import link_mode
 
 NUMPY_INTEGERS = [np.int64(2), np.int32(2), np.uint8(2), np.array(2)]
 
@@ -76,13 +81,13 @@ def _trajectory():
         lambda two: pp.modes(pp.Chain.uniform(3, "tilt"), k=two).shapes,
         lambda two: sweep.vary(pp.Chain.uniform(3, "fixed"), "mass", [1.0, 2.0], link=two),
         lambda two: sweep.derivative(pp.Chain.uniform(3, "tilt"), "stiffness", link=two),
-        lambda two: sweep.grow(pp.Chain.uniform(2, "fixed"), [two, 0]),
+        lambda two: grow(pp.Chain.uniform(2, "fixed"), [two, 0]),
         lambda two: continuum.hanging_chain_frequencies(two, 1.0),
-        lambda two: continuum.uniform_chain(two, 1.0, 1.0).masses,
+        lambda two: uniform_chain(two, 1.0, 1.0).masses,
         lambda two: response.ground_transmissibility(pp.Chain.uniform(3, "fixed"), [1.0], response.Structural(0.1),
                                                      bob=two),
-        lambda two: veering.link_mode(pp.Chain.uniform(3, "fixed"), two)[0],
-        lambda two: published.chain_for({"pivot": "cart", "n": two}).masses,
+        lambda two: link_mode(pp.Chain.uniform(3, "fixed"), two)[0],
+        lambda two: chain_for({"pivot": "cart", "n": two}).masses,
         lambda two: chain_symbols("cart", two).n,
         lambda two: taylor_polynomial(chain_symbols("fixed", 1).q[0] ** 3, chain_symbols("fixed", 1).q, two),
         lambda two: nonlinear.excite_modes(pp.Chain.uniform(3, "fixed"), 0.1, np.array([two])),
@@ -116,15 +121,15 @@ def test_mode_sweep_and_drawing_take_numpy_integers():
 @pytest.mark.parametrize("bad", [True, 2.0, np.float64(2.0), "2", np.array([2])])
 def test_counts_and_numbers_are_not_floats_or_strings(bad):
     chain = pp.Chain.uniform(3, "cart")
-    for call, name in [(lambda: pp.Chain.uniform(bad), "n"), (lambda: chain.with_link(bad, mass=1.0), "link"),
+    for call, name in [(lambda: pp.Chain.uniform(bad, "cart"), "n"), (lambda: chain.with_link(bad, mass=1.0), "link"),
                        (lambda: chain.add_links(bad), "count"), (lambda: pp.natural_frequencies(chain, k=bad), "k"),
-                       (lambda: published.chain_for({"pivot": "cart", "n": bad}), "system n"),
+                       (lambda: chain_for({"pivot": "cart", "n": bad}), "system n"),
                        (lambda: continuum.hanging_chain_roots(bad), "k")]:
         with pytest.raises(ValueError, match=rf"^{name} must be an? .*, got {re.escape(repr(bad))}$"):
             call()
 
 
-# ---------------------------------------------------------------------------------------------- sweep.grow
+# ---------------------------------------------------------------------------------------------- grow
 @pytest.mark.parametrize(
     ("counts", "message"),
     [
@@ -139,13 +144,13 @@ def test_counts_and_numbers_are_not_floats_or_strings(bad):
 )
 def test_grow_refuses_counts_that_are_not_integers(counts, message):
     with pytest.raises(ValueError) as info:
-        sweep.grow(pp.Chain.uniform(2, "cart"), counts)
+        grow(pp.Chain.uniform(2, "cart"), counts)
     assert str(info.value) == message
 
 
 def test_grow_counts_may_be_numpy_integers():
     chain = pp.Chain.uniform(2, "cart")
-    got = sweep.grow(chain, np.arange(3))
+    got = grow(chain, np.arange(3))
     assert [w.size for w in got] == [3, 4, 5]
     np.testing.assert_array_equal(got[2], pp.natural_frequencies(chain.add_links(2)))
 
@@ -169,7 +174,7 @@ def test_a_tilt_function_that_fails_is_refused_at_once(alpha, message):
     with pytest.raises(ValueError, match=message):
         nonlinear.simulate(TILT, [0.1, 0.1], t_end=1.0, samples=11, alpha=alpha)
     with pytest.raises(ValueError, match=message.split(" at t")[0]):
-        nonlinear.equations_of_motion(TILT, alpha)(0.0 if "0\\.0" in message else 0.6, np.zeros(4))
+        equations_of_motion(TILT, alpha)(0.0 if "0\\.0" in message else 0.6, np.zeros(4))
 
 
 def test_a_tilt_function_of_numpy_scalars_is_fine():
@@ -178,7 +183,7 @@ def test_a_tilt_function_of_numpy_scalars_is_fine():
 
 
 def test_a_diverging_state_is_refused_naming_it():
-    rhs = nonlinear.equations_of_motion(pp.Chain.uniform(2, "fixed"))
+    rhs = equations_of_motion(pp.Chain.uniform(2, "fixed"))
     with pytest.raises(ValueError, match=r"y must be finite, got array\(\[.*nan.*\]\) at t = 0\.5"):
         rhs(0.5, np.array([0.1, np.nan, 0.0, 0.0]))
     with pytest.raises(ValueError, match=r"q and qdot must keep the accelerations finite, got .*1\.e\+200"):

@@ -13,6 +13,8 @@ import pytest
 from book_site import PAGES, ROOT, SCREENSHOTS, build_status, checked_page, toc_pages, visit
 from playwright.sync_api import BrowserContext
 
+from pendpaper.errata._errata import errors
+
 pytestmark = pytest.mark.browser
 
 
@@ -58,7 +60,7 @@ def test_root_redirects_to_landing_page(browser: BrowserContext, server: str) ->
 
 def test_landing_page_shows_the_numbers_of_this_build(browser: BrowserContext, server: str) -> None:
     """The glued counts are those the package computes now, and eq. (41) carries the paper's number."""
-    from pendpaper import errata, figures, published
+    from pendpaper import figures, published
 
     results = published.reproduce()
     reproduced = sum(r.status == "reproduced" for r in results)
@@ -70,7 +72,7 @@ def test_landing_page_shows_the_numbers_of_this_build(browser: BrowserContext, s
     assert f"Of the {len(results)} numbers the paper prints, the model reproduces {reproduced};" in text, stale
     assert f"{len(results) - reproduced} are discrepancies" in text, stale
     assert f"All {len(figures.FIGURES)} of the paper" in text, stale
-    assert f"The book lists {len(errata.errors())} errata" in text, stale
+    assert f"The book lists {len(errors())} errata" in text, stale
     assert eqno.startswith("(41)") and eqref == "(41)"
 
 

@@ -67,7 +67,7 @@ def test_arrays_are_read_only_copies():
         (lambda: pp.Chain("spring", [1], [1]), "pivot must be one of ('fixed', 'cart', 'tilt'), got 'spring'"),
         (lambda: pp.Chain("fixed", [1], [1], cart_mass=1.0), "cart_mass applies only to pivot='cart'"),
         (lambda: pp.Chain("cart", [1], [1], cart_mass=1.0, stiffness=1.0), "stiffness applies only to pivot='tilt'"),
-        (lambda: pp.Chain.uniform(0), "n must be an integer >= 1, got 0"),
+        (lambda: pp.Chain.uniform(0, "cart"), "n must be an integer >= 1, got 0"),
         (lambda: pp.Chain.uniform(2.5), "n must be an integer >= 1, got 2.5"),
         (lambda: pp.Chain.uniform(2, mass=-1), "mass must be > 0, got -1"),
     ],

@@ -16,6 +16,9 @@ from profiles import examples
 
 import pendpaper as pp
 from pendpaper import claims
+from pendpaper.claims._checks import tilt_middle_mass_rule
+from pendpaper.claims._claims import evaluate_all
+from pendpaper.claims._framework import VERDICTS, Family, Witness, describe_chain, random_chains, verdict
 
 IDS = list(claims.CLAIMS)
 
@@ -47,7 +50,7 @@ def test_verdict_is_the_one_the_book_states(claim_id):
 def test_counterexample_really_is_one(claim_id):
     w = claims.evaluate(claim_id).counterexample
     assert w is not None and w.contradicts
-    if type(w) is claims.Witness:  # a gain witness compares gains, checked by .contradicts above
+    if type(w) is Witness:  # a gain witness compares gains, checked by .contradicts above
         a, b = elastic(w.before)[w.mode_before - 1], elastic(w.after)[w.mode_after - 1]
         assert (b < a) if w.direction == "rise" else (b > a)
         assert f"{a:.5f} -> {b:.5f}" in w.describe()
@@ -64,30 +67,30 @@ def test_paper_counterexamples_are_the_baseline_ones():
 
 
 def test_tilt_middle_mass_rule_matches_figs_38_39_but_not_m3():
-    assert claims.tilt_middle_mass_rule(5, 2) == {1: "rise", 2: "fall", 3: "fall", 4: "fall", 5: "rise"}
-    assert claims.tilt_middle_mass_rule(5, 4) == {1: "fall", 2: "fall", 3: "rise", 4: "rise", 5: "rise"}
-    assert claims.tilt_middle_mass_rule(4, 3) == {1: "rise", 2: "fall", 3: "rise", 4: "rise"}
+    assert tilt_middle_mass_rule(5, 2) == {1: "rise", 2: "fall", 3: "fall", 4: "fall", 5: "rise"}
+    assert tilt_middle_mass_rule(5, 4) == {1: "fall", 2: "fall", 3: "rise", 4: "rise", 5: "rise"}
+    assert tilt_middle_mass_rule(4, 3) == {1: "rise", 2: "fall", 3: "rise", 4: "rise"}
     base = pp.Chain.uniform(5, "tilt")
     for k, rule_holds in ((2, True), (3, False), (4, True)):
         w = pp.sweep.vary(base, "mass", [1.0, 10.0], link=k)
         observed = {j + 1: "rise" if w[1, j] > w[0, j] else "fall" for j in range(5)}
-        assert (observed == claims.tilt_middle_mass_rule(5, k)) is rule_holds
+        assert (observed == tilt_middle_mass_rule(5, k)) is rule_holds
     with pytest.raises(ValueError, match=r"k must be a middle link 2\.\.4 of the 5-pendulum, got 5"):
-        claims.tilt_middle_mass_rule(5, 5)
+        tilt_middle_mass_rule(5, 5)
 
 
 def test_random_chains_are_reproducible_and_in_range():
-    a, b = claims.random_chains("tilt", 10), claims.random_chains("tilt", 10)
+    a, b = random_chains("tilt", 10), random_chains("tilt", 10)
     assert all(x == y for x, y in zip(a, b, strict=True))
     assert [c.n for c in a] == sorted(c.n for c in a)
-    for c in claims.random_chains("cart", 30, (2, 4)):
+    for c in random_chains("cart", 30, (2, 4)):
         assert 2 <= c.n <= 4 and 0.2 <= c.cart_mass <= 5
         assert np.all((c.masses >= 0.2) & (c.masses <= 5)) and np.all((c.lengths >= 0.2) & (c.lengths <= 3))
-    assert claims.random_chains("cart", 5)[0] != claims.random_chains("cart", 5, seed=1)[0]
+    assert random_chains("cart", 5)[0] != random_chains("cart", 5, seed=1)[0]
     with pytest.raises(ValueError, match=r"pivot must be one of \('fixed', 'cart', 'tilt'\), got 'wall'"):
-        claims.random_chains("wall")
+        random_chains("wall")
     with pytest.raises(ValueError, match=r"n_range must be \(lo, hi\) with 1 <= lo <= hi, got \(3, 2\)"):
-        claims.random_chains("tilt", n_range=(3, 2))
+        random_chains("tilt", n_range=(3, 2))
 
 
 def test_evaluate_rejects_unknown_claims():
@@ -95,35 +98,38 @@ def test_evaluate_rejects_unknown_claims():
         claims.evaluate("gravity-is-optional")
 
 
-def test_check_prints_the_table_and_raises_on_a_changed_verdict(monkeypatch, capsys):
+def test_check_returns_the_table_and_raises_on_a_changed_verdict_when_enforcing(monkeypatch, capsys):
     cid = "stiffness-nearer-bottom-higher"
-    claims.check(ids=[cid])
-    out = capsys.readouterr().out.splitlines()
+    report = claims.check(ids=[cid], enforce=True)
+    assert capsys.readouterr().out == ""
+    out = str(report).splitlines()
     assert out[0].split() == ["claim", "verdict", "tested", "contra"]
     assert out[1].split() == [cid, "does", "not", "hold", "51", "51"]
+    assert report[0].id == cid and "<td" in report._repr_html_()
     monkeypatch.setitem(claims.CLAIMS, cid, dataclasses.replace(claims.CLAIMS[cid], expected="holds"))
-    with pytest.raises(AssertionError, match="stiffness-nearer-bottom-higher: does not hold"):
-        claims.check(ids=[cid])
+    assert claims.check(ids=[cid]).failures == ("stiffness-nearer-bottom-higher: does not hold (expected holds)",)
+    with pytest.raises(pp.CheckFailed, match="stiffness-nearer-bottom-higher: does not hold"):
+        claims.check(ids=[cid], enforce=True)
 
 
 def test_conclusions_table_holds_only_sect7_claims():
-    ids = [r.id for r in claims.evaluate_all(conclusions_only=True)]
+    ids = [r.id for r in evaluate_all(conclusions_only=True)]
     assert "stiffness-gain-falls-with-n" not in ids and "tilt-top-mass" in ids
-    assert len(claims.evaluate_all()) == len(claims.CLAIMS)
+    assert len(evaluate_all()) == len(claims.CLAIMS)
 
 
 def test_describe_chain_is_short_and_stable():
     c = pp.Chain.tilt([1, 2.5], [1, 1], [10, 1])
-    assert claims.describe_chain(c) == "(tilt, n=2, m=[1, 2.5] kg, l=1 each m, k_r=[10, 1] N m/rad)"
+    assert describe_chain(c) == "(tilt, n=2, m=[1, 2.5] kg, l=1 each m, k_r=[10, 1] N m/rad)"
 
 
 # ---------------------------------------------------------------------------- the theorems the verdicts rest on
 chains = st.builds(
-    lambda n, seed: claims.random_chains("tilt", 1, (n, n), seed=seed)[0],
+    lambda n, seed: random_chains("tilt", 1, (n, n), seed=seed)[0],
     st.integers(1, 8), st.integers(0, 10**6),
 )
 carts = st.builds(
-    lambda n, seed: claims.random_chains("cart", 1, (n, n), seed=seed)[0],
+    lambda n, seed: random_chains("cart", 1, (n, n), seed=seed)[0],
     st.integers(1, 8), st.integers(0, 10**6),
 )
 
@@ -176,7 +182,7 @@ def test_heavy_cart_tends_to_fixed_pivot_as_one_over_m0():
 def test_every_claim_that_fails_has_an_erratum_and_its_label_is_in_the_book():
     entries = {}
     for name in ("conclusions", "results_tilt"):
-        text = files("pendpaper").joinpath(f"paper/data/errata/{name}.toml").read_text(encoding="utf-8")
+        text = files("pendpaper").joinpath(f"data/errata/{name}.toml").read_text(encoding="utf-8")
         entries.update({e["id"]: e for e in tomllib.loads(text)["erratum"]})
     failing = {f"claim-{cid}" for cid in IDS if claims.evaluate(cid).verdict != "holds"}
     recorded = {eid for eid in entries if eid.removeprefix("claim-") in claims.CLAIMS}
@@ -205,7 +211,7 @@ def test_every_claim_that_fails_has_an_erratum_and_its_label_is_in_the_book():
 def test_a_counterexample_typed_in_from_its_description_gives_its_frequencies():
     """The review's complaint: parameters printed to 3 digits did not reproduce the quoted frequencies."""
     w = claims.evaluate("adding-below-lowers").counterexample
-    text = claims.describe_chain(w.before)
+    text = describe_chain(w.before)
     masses = [float(x) for x in text.split("m=[")[1].split("]")[0].split(", ")]
     lengths = [float(x) for x in text.split("l=[")[1].split("]")[0].split(", ")]
     cart = float(text.split("m0=")[1].split(" ")[0])
@@ -215,9 +221,9 @@ def test_a_counterexample_typed_in_from_its_description_gives_its_frequencies():
 
 
 def test_verdicts_distinguish_the_papers_chains_from_others():
-    fam = claims.Family
-    assert claims.verdict([fam("paper", 10, 0, True), fam("random", 10, 9)]) == claims.VERDICTS[1]
-    assert claims.verdict([fam("paper", 10, 1, True), fam("random", 10, 9)]) == "does not hold"
-    assert claims.verdict([fam("paper", 10, 1, True), fam("random", 10, 1)]) == "holds only partly"
-    assert claims.verdict([fam("paper", 10, 0, True), fam("random", 10, 0)]) == "holds"
-    assert claims.verdict([fam("random", 10, 1)]) == "holds only partly"  # no paper family: no scope verdict
+    fam = Family
+    assert verdict([fam("paper", 10, 0, True), fam("random", 10, 9)]) == VERDICTS[1]
+    assert verdict([fam("paper", 10, 1, True), fam("random", 10, 9)]) == "does not hold"
+    assert verdict([fam("paper", 10, 1, True), fam("random", 10, 1)]) == "holds only partly"
+    assert verdict([fam("paper", 10, 0, True), fam("random", 10, 0)]) == "holds"
+    assert verdict([fam("random", 10, 1)]) == "holds only partly"  # no paper family: no scope verdict

@@ -148,14 +148,15 @@ def test_check_prints_the_table_and_passes(capsys):
 
 
 def test_check_exits_1_when_a_record_drifts(capsys, monkeypatch):
-    from pendpaper import published
+    import dataclasses
 
-    def drifted(**kwargs):
-        raise AssertionError("published numbers drifted from their expected status: ['x']")
+    from pendpaper.published import _registry
 
-    monkeypatch.setattr(published, "check", drifted)
-    code, _, err = run(capsys, "check")
-    assert code == 1 and "drifted" in err
+    records = _registry._records()
+    drifted = tuple(dataclasses.replace(r, expected="discrepancy") if r.id == "3.1-eq41-omega2" else r for r in records)
+    monkeypatch.setattr(_registry, "_records", lambda: drifted)
+    code, out, err = run(capsys, "check", "--section", "3.1")
+    assert code == 1 and "3.1-eq41-omega2: reproduced, expected discrepancy" in err and "3.527" in out
 
 
 def test_check_unknown_section_exits_2(capsys):

@@ -1,4 +1,4 @@
-"""dqds stopped early (pendpaper._linalg.dqds) and the sliced full spectrum (pendpaper.modal.batch_frequencies)."""
+"""dqds stopped early (pendpaper._linalg.dqds) and the sliced full spectrum (pendpaper.batch_frequencies)."""
 
 from itertools import pairwise, zip_longest
 
@@ -13,17 +13,11 @@ import pendpaper as pp
 import pendpaper._linalg.dqds
 from pendpaper._linalg.dqds import lowest_eigenvalues, lowest_singular_values
 from pendpaper._linalg.lapack import bidiagonal_singular_values, tridiagonal_count_below, tridiagonal_eigenvalues
-from pendpaper.modal import (
-    LANCZOS_MIN_LINKS,
-    SLICE,
-    SLICED_MIN_LINKS,
-    batch_frequencies,
-    reference_frequencies,
-    spectrum_cut,
-)
-from pendpaper.modal._bidiagonal import _sliced
+from pendpaper.modal._bidiagonal import SLICE, SLICED_MIN_LINKS, _sliced, spectrum_cut
 from pendpaper.modal._forms import bidiagonal, hinged_band, link_gram
-from pendpaper.modal._hinged import _hinged_eigenvalues
+from pendpaper.modal._hinged import LANCZOS_MIN_LINKS, _hinged_eigenvalues
+from pendpaper.modal._multiprecision import reference_frequencies
+from pendpaper.modal._solve import batch_frequencies
 from pendpaper.model import ChainArrays
 
 EPS = np.finfo(float).eps
@@ -304,13 +298,13 @@ def test_long_tilt_chain_lowest_modes_from_lanczos_beside_the_banded_solver():
 def dqds_steps(monkeypatch):
     """A list that grows by one at every dqds step (LAPACK ``dlasq3`` call)."""
     steps = []
-    real = pendpaper._linalg.dqds.DLASQ3
+    real = pendpaper._linalg.dqds.routine
 
     def counted(*args):
         steps.append(1)
-        real(*args)
+        real("dlasq3")(*args)
 
-    monkeypatch.setattr(pendpaper._linalg.dqds, "DLASQ3", counted)
+    monkeypatch.setattr(pendpaper._linalg.dqds, "routine", lambda name: counted if name == "dlasq3" else real(name))
     return steps
 
 

@@ -13,7 +13,8 @@ from matplotlib.figure import Figure
 import pendpaper as pp
 import pendpaper.published
 import pendpaper.sweep
-from pendpaper.figures import CAPTIONS, FIGURES, tilt
+from pendpaper.figures import FIGURES, tilt
+from pendpaper.figures.captions import CAPTIONS
 
 NUMBERS = range(35, 51)
 BOOK = Path(__file__).resolve().parent.parent / "book"

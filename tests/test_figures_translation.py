@@ -190,7 +190,7 @@ def test_sweeps_cover_the_stated_ranges():
 
 
 def test_every_erratum_has_its_target_in_the_notebook():
-    data = tomllib.loads((ROOT / "src/pendpaper/paper/data/errata/results_translation.toml").read_text())
+    data = tomllib.loads((ROOT / "src/pendpaper/data/errata/results_translation.toml").read_text())
     nb = json.loads((ROOT / "book/06-1-translating-pivot.ipynb").read_text())
     starts = {"".join(c["source"]).split("\n", 1)[0] for c in nb["cells"] if c["cell_type"] == "markdown"}
     for e in data["erratum"]:

@@ -5,9 +5,9 @@ import pytest
 import scipy.linalg
 
 import pendpaper as pp
-from pendpaper.model import horizontal_displacements, mass_spring_line
+from pendpaper.model import horizontal_displacements
+from pendpaper.model._coordinates import mass_spring_line
 from pendpaper.response import (
-    BOLTZMANN,
     Dashpots,
     Structural,
     ViscousLinks,
@@ -17,6 +17,7 @@ from pendpaper.response import (
     quality_factors,
     thermal_noise,
 )
+from pendpaper.response._force import BOLTZMANN
 
 QUAD = pp.Chain.fixed([22.1, 21.8, 39.6, 39.6], [0.416, 0.277, 0.341, 0.59], g=9.80665)
 TILT = pp.Chain.tilt([1.0, 2.0, 0.5, 1.5], [0.7, 1.0, 1.3, 0.4], stiffness=[3.0, 0.5, 2.0, 1.0])

@@ -10,15 +10,15 @@ import pytest
 from scipy.integrate import solve_ivp
 
 import pendpaper as pp
-from pendpaper.model import mass_spring_line
+from pendpaper.model._coordinates import mass_spring_line
 from pendpaper.response import (
     Structural,
     acceleration_sensitivity,
-    ground_tilt_apparent_acceleration,
     ground_tilt_response,
     ground_tilt_sensor_reading,
     ground_transmissibility,
 )
+from pendpaper.response._ground_tilt import ground_tilt_apparent_acceleration
 
 CHAIN = pp.Chain.fixed([1.0, 2.0, 0.5], [0.7, 1.0, 1.3])
 H = 1.6

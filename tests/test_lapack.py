@@ -1,8 +1,14 @@
-"""The ctypes LAPACK layer (pendpaper._linalg.lapack): every declared signature is SciPy's."""
+"""The ctypes LAPACK layer (pendpaper._linalg.lapack): every declared signature is SciPy's, nothing is loaded at
+import, and without SciPy's capsules the solvers fall back to SciPy's public routines with the same frequencies."""
+
+import subprocess
+import sys
+import warnings
 
 import numpy as np
 import pytest
 
+import pendpaper as pp
 from pendpaper._linalg import lapack
 
 
@@ -50,3 +56,47 @@ def test_each_routine_on_a_matrix_with_known_spectrum():
     dense = np.diag(b_d[0]) + np.diag(b_e[0], 1)
     np.testing.assert_allclose(lapack.bidiagonal_singular_values(b_d, b_e)[0],
                                np.sort(np.linalg.svd(dense, compute_uv=False)), rtol=1e-12)
+
+
+def test_import_loads_no_lapack_routine():
+    """No capsule is opened and no signature read until a solver runs (SciPy itself imports cython_lapack)."""
+    code = ("import pendpaper, pendpaper._linalg.lapack as l; print(l.routine.cache_info().currsize); "
+            "pendpaper.natural_frequencies(pendpaper.Chain.uniform(3, 'fixed')); "
+            "print(l.routine.cache_info().currsize)")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout.split()
+    assert out == ["0", "1"]  # dlasq1, on first use
+
+
+FALLBACK_CHAINS = [
+    pp.Chain.uniform(6, "fixed"), pp.Chain.cart([1.0, 3.0, 0.5], [0.4, 1.0, 2.0], cart_mass=2.0),
+    pp.Chain.tilt([1.0, 2.0, 1.5, 1.0], [1.0, 0.5, 1.0, 2.0], stiffness=[3.0, 0.0, 10.0, 1.0]),
+    pp.Chain.uniform(20_000, "fixed"), pp.Chain.uniform(20_000, "cart"), pp.Chain.uniform(600, "tilt"),
+]
+
+
+@pytest.fixture
+def without_capsules(monkeypatch):
+    """SciPy as if it exported no LAPACK capsule: every routine fails to load (a fresh cache before and after)."""
+    def missing(name):
+        raise KeyError(f"no capsule for {name}")
+
+    lapack.routine.cache_clear()
+    monkeypatch.setattr(lapack, "_lapack_function", missing)
+    yield
+    lapack.routine.cache_clear()
+
+
+@pytest.mark.parametrize("chain", FALLBACK_CHAINS, ids=lambda c: f"{c.pivot}-{c.n}")
+def test_without_the_capsules_the_fallback_gives_the_same_frequencies(chain, request):
+    expected = {k: pp.natural_frequencies(chain, k=k) for k in (None, 3)}
+    request.getfixturevalue("without_capsules")
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        found = {k: pp.natural_frequencies(chain, k=k) for k in (None, 3)}
+    used = lapack.routine.cache_info().currsize  # a short tilt chain is solved densely, by NumPy: no LAPACK routine
+    assert len(caught) == used and (used or chain.pivot == "tilt")
+    assert all("cannot be called through scipy.linalg.cython_lapack" in str(w.message) for w in caught)
+    for k, omega in expected.items():
+        top = omega[-1] if k is None else expected[None][-1]
+        assert found[k].shape == omega.shape
+        assert np.abs(found[k] - omega).max() <= 1e-12 * top, k  # relative to the largest, as the fallback is

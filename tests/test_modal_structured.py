@@ -12,16 +12,13 @@ import pendpaper._linalg.lanczos
 import pendpaper.modal
 from pendpaper._linalg.lanczos import NoConvergence, largest_eigenpairs
 from pendpaper._linalg.lapack import bidiagonal_singular_values
-from pendpaper.modal import (
-    LANCZOS_MIN_LINKS,
-    batch_frequencies,
-    hanging_chain_limit,
-    long_chain_reference,
-    reference_frequencies,
-)
 from pendpaper.modal._forms import bidiagonal, flexibility, golub_kahan_path, hinged_band, link_gram
+from pendpaper.modal._hinged import LANCZOS_MIN_LINKS
+from pendpaper.modal._multiprecision import hanging_chain_limit, long_chain_reference, reference_frequencies
+from pendpaper.modal._solve import batch_frequencies
 from pendpaper.model import ChainArrays
-from pendpaper.sweep import chain_at, grow, vary
+from pendpaper.sweep import vary
+from pendpaper.sweep._vary import chain_at, grow
 
 PIVOTS = ("fixed", "cart", "tilt")
 

@@ -2,7 +2,7 @@
 
 nbval re-executes every notebook and compares the cells marked ``# NBVAL_CHECK_OUTPUT``.  These tests check,
 without executing anything, that what nbval compares covers the prose: each notebook ends with the guard cell
-(``pendpaper.prose.check``), whose stored lines name every ``{glue:text}`` and ``{glue:md}`` use of the page at
+(``pendpaper._prose.check``), whose stored lines name every ``{glue:text}`` and ``{glue:md}`` use of the page at
 the page's format, and agree with the glued values stored for the book build.
 """
 
@@ -16,7 +16,7 @@ from pathlib import Path
 import pytest
 from canonical import WALL_CLOCK, canonical
 
-from pendpaper.prose import CONTINUATION, Use, page_uses, shown
+from pendpaper._prose import CONTINUATION, Use, page_uses, shown
 
 ROOT = Path(__file__).resolve().parent.parent
 NOTEBOOKS = sorted((ROOT / "book").glob("*.ipynb"))
@@ -109,7 +109,7 @@ def test_clock_derived_values_are_glued_as_timings(path):
 
 def test_no_clock_can_fail_the_test_run():
     """The test run never checks a timing bound: neither its process nor its kernels see PENDPAPER_CHECK_TIMINGS."""
-    from pendpaper.prose import TIMINGS
+    from pendpaper._prose import TIMINGS
 
     assert TIMINGS not in os.environ
     for target in ("test", "check"):

@@ -1,4 +1,4 @@
-"""pendpaper.prose: the guard on the numbers the prose shows, down to the nbval run that catches a changed one."""
+"""pendpaper._prose: the guard on the numbers the prose shows, down to the nbval run that catches a changed one."""
 
 from __future__ import annotations
 
@@ -11,8 +11,8 @@ import numpy as np
 import pytest
 from canonical import canonical
 
-from pendpaper import prose
-from pendpaper.prose import Use, page_uses, plain_text, shown
+from pendpaper import _prose as prose
+from pendpaper._prose import Use, page_uses, plain_text, shown
 
 ROOT = Path(__file__).resolve().parent.parent
 
@@ -55,7 +55,7 @@ def test_check_prints_each_use_at_the_page_precision(tmp_path, capsys):
 def test_check_refuses_a_number_glued_around_the_guard(tmp_path):
     path = notebook(tmp_path, "{glue:text}`x:.2f` and {glue:text}`y:.2f`")
     prose.glue("x", 1.0)
-    with pytest.raises(ValueError, match=r"never glued through pendpaper.prose.glue: \['y'\]"):
+    with pytest.raises(ValueError, match=r"never glued through pendpaper._prose.glue: \['y'\]"):
         prose.check(path)
 
 
@@ -97,7 +97,7 @@ def _page(tmp_path: Path, factor: str) -> Path:
     cells = [
         {"cell_type": "markdown", "id": "text", "metadata": {}, "source": ["The value is {glue:text}`v:.3f`."]},
         {"cell_type": "code", "id": "glue", "metadata": {}, "execution_count": None, "outputs": [],
-         "source": [f"from pendpaper.prose import glue\nglue('v', 2 / 3 * {factor})"]},
+         "source": [f"from pendpaper._prose import glue\nglue('v', 2 / 3 * {factor})"]},
         {"cell_type": "code", "id": "guard", "metadata": {}, "execution_count": None, "outputs": [],
          "source": ["# NBVAL_CHECK_OUTPUT\nfrom pendpaper import prose\nprose.check('page.ipynb')"]},
     ]
@@ -125,7 +125,7 @@ def test_nbval_fails_when_a_prose_number_changes_by_one_percent(tmp_path):
     assert canonical(path) == path.read_text(encoding="utf-8")
     assert _nbval(path).returncode == 0
     stored = json.loads(path.read_text(encoding="utf-8"))
-    stored["cells"][1]["source"] = ["from pendpaper.prose import glue\nglue('v', 2 / 3 * 1.01)"]
+    stored["cells"][1]["source"] = ["from pendpaper._prose import glue\nglue('v', 2 / 3 * 1.01)"]
     path.write_text(json.dumps(stored), encoding="utf-8")
     failed = _nbval(path)
     assert failed.returncode == 1, failed.stdout

@@ -6,7 +6,9 @@ import pytest
 
 import pendpaper as pp
 import pendpaper.errata
+from pendpaper.errata._errata import KINDS, published_label
 import pendpaper.published as pub
+import pendpaper.published._registry as registry
 
 KNOWN_DISCREPANCIES = {
     "6.1.2-fig11-bottom",
@@ -79,15 +81,24 @@ def test_selection():
         pub.records(ids=["nope"])
 
 
-def test_check_prints_and_raises_on_drift(capsys, monkeypatch):
-    pub.check(section="3.1")
-    out = capsys.readouterr().out
+def test_check_returns_a_table_prints_nothing_and_raises_on_drift_when_enforcing(capsys, monkeypatch):
+    report = pub.check(section="3.1", enforce=True)
+    assert capsys.readouterr().out == ""  # a library function returns; the CLI prints
+    out = str(report)
     assert "3.1-eq41-omega1" in out and "3.527" in out and "3 numbers: 3 reproduced, 0 discrepancies" in out
-    recs = pub._records()
+    assert repr(report) == out and report.ok and [r.id for r in report][1] == "3.1-eq41-omega1"
+    html = report._repr_html_()
+    assert html.count("<tr>") == 4 and "<td" in html and "3.527" in html
+    recs = registry._records()
     drifted = tuple(dataclasses.replace(r, expected="discrepancy") if r.id == "3.1-eq41-omega2" else r for r in recs)
-    monkeypatch.setattr(pub, "_records", lambda: drifted)
-    with pytest.raises(AssertionError, match=r"3\.1-eq41-omega2"):
-        pub.check(section="3.1")
+    monkeypatch.setattr(registry, "_records", lambda: drifted)
+    report = pub.check(section="3.1")  # not enforcing: the drift is in the report
+    assert not report.ok and report.failures == ("3.1-eq41-omega2: reproduced, expected discrepancy",)
+    assert "3.1-eq41-omega2" in str(report) and "<-- expected discrepancy" in str(report)
+    with pytest.raises(pp.CheckFailed, match=r"3\.1-eq41-omega2") as caught:
+        pub.check(section="3.1", enforce=True)
+    assert caught.value.report.failures == report.failures
+    assert not isinstance(caught.value, AssertionError)
 
 
 def test_argmin_record_finds_the_dip():
@@ -106,14 +117,14 @@ def test_argmin_record_finds_the_dip():
 )
 def test_chain_for_rejects_bad_systems(system, message):
     with pytest.raises(ValueError) as info:
-        pub.chain_for(system)
+        registry.chain_for(system)
     assert message in str(info.value)
 
 
 def test_bad_records_are_rejected():
     good = {"id": "x", "section": "6.1.1", "quote": "q 1.0", "printed": "1.0", "system": {"pivot": "cart", "n": 2},
             "mode": 1}
-    assert pub._record(good).system["cart_mass"] == 1.0
+    assert registry._record(good).system["cart_mass"] == 1.0
     for change, message in [
         ({"expected": "maybe"}, "expected must be one of"),
         ({"expected": "discrepancy"}, "a discrepancy needs a note"),
@@ -121,9 +132,9 @@ def test_bad_records_are_rejected():
         ({"quantity": "phase"}, "quantity must be one of"),
     ]:
         with pytest.raises(ValueError, match=message):
-            pub._record({**good, **change})
+            registry._record({**good, **change})
     with pytest.raises(ValueError, match="lacks"):
-        pub._record({k: v for k, v in good.items() if k != "mode"})
+        registry._record({k: v for k, v in good.items() if k != "mode"})
 
 
 def test_errata_include_every_discrepancy_and_are_complete():
@@ -132,8 +143,8 @@ def test_errata_include_every_discrepancy_and_are_complete():
     assert numbers == {f"number-{i}" for i in KNOWN_DISCREPANCIES}
     assert len({e.id for e in items}) == len(items)
     for e in items:
-        assert e.kind in pendpaper.errata.KINDS and e.label and e.paper and e.correct and e.evidence
-    assert pendpaper.errata.published_label("6.1.2") == "published-check-6-1"
+        assert e.kind in KINDS and e.label and e.paper and e.correct and e.evidence
+    assert published_label("6.1.2") == "published-check-6-1"
 
 
 def test_discrepancy_notes_quote_the_value_the_model_gives_now(results):
@@ -184,9 +195,9 @@ def test_a_parameter_record_needs_a_group_and_a_sweep():
     raw = {"id": "x", "section": "6.2.4", "quote": "1.0", "printed": "1.0", "system": {"pivot": "tilt", "n": 1},
            "mode": 1, "quantity": "parameter"}
     with pytest.raises(ValueError, match="'sweep' goes with"):
-        pub._record(raw)
+        registry._record(raw)
     with pytest.raises(ValueError, match="'group' goes with"):
-        pub._record({**raw, "sweep": {"parameter": "stiffness", "link": 1, "start": 1.0, "stop": 2.0}})
+        registry._record({**raw, "sweep": {"parameter": "stiffness", "link": 1, "start": 1.0, "stop": 2.0}})
 
 
 def test_errata_write_their_math_between_dollars():
@@ -223,13 +234,11 @@ def test_each_correction_is_given_in_its_own_unit(results):
     assert middle.correct == "the printed value needs k_r1 = 6.52 N m/rad" and "rad/s" not in middle.correct
 
 
-def test_check_says_what_the_computed_column_is_for_an_unstated_parameter(capsys):
-    pub.check(section="6.2.4")
-    lines = capsys.readouterr().out.splitlines()
+def test_check_says_what_the_computed_column_is_for_an_unstated_parameter():
+    lines = str(pub.check(section="6.2.4")).splitlines()
     row = next(line for line in lines if line.startswith("6.2.4-fig46-top-k10 "))
     assert row.split()[1:] == ["2.1134", "Hz", "k_r1", "=", "9.93", "*", "discrepancy"]
     note = " ".join(line.strip() for line in lines if line.startswith(("* ", "  ")))
     assert note.startswith("* computed: the k_r1 (N m/rad) at which the model has the printed frequency")
     assert "another value of its figure to the printed digits" in note
-    pub.check(section="6.1.2")  # no such record, no note
-    assert "*" not in capsys.readouterr().out
+    assert "*" not in str(pub.check(section="6.1.2"))  # no such record, no note

@@ -5,9 +5,11 @@ import pytest
 from scipy.linalg import eigh
 
 import pendpaper as pp
-from pendpaper.continuum import uniform_chain
-from pendpaper.model import dof_masses, horizontal_displacements, mass_spring_line
-from pendpaper.response import Structural, ViscousLinks, cart_force_response, ground_transmissibility, loglog_slope
+from pendpaper.continuum._hanging_chain import uniform_chain
+from pendpaper.model import horizontal_displacements
+from pendpaper.model._coordinates import dof_masses, mass_spring_line
+from pendpaper.response import Structural, ViscousLinks, cart_force_response, ground_transmissibility
+from pendpaper.response._ground import loglog_slope
 
 CHAINS = [
     pp.Chain.fixed([1.0, 2.0, 0.5], [0.7, 1.0, 1.3]),

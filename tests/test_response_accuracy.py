@@ -19,7 +19,9 @@ from profiles import examples
 
 import pendpaper as pp
 from pendpaper import response
-from pendpaper.response import BOLTZMANN, Dashpots, Structural, ViscousLinks
+from pendpaper.response import Dashpots, Structural, ViscousLinks
+from pendpaper.response._force import BOLTZMANN
+from pendpaper.response._tilt import tilt_apparent_acceleration
 
 TOLERANCE = 1e-12
 POINTS = 12
@@ -89,5 +91,5 @@ def test_every_transfer_function_against_40_digits(case):
         _check("tilt", response.tilt_transmissibility(chain, omega, damping, bob=bob), ref("tilt"))
         reading = ref("tilt_reading")
         _check("tilt reading", response.tilt_sensor_reading(chain, omega, damping, bob=bob), reading)
-        _check("tilt apparent acceleration", response.tilt_apparent_acceleration(chain, omega, damping, bob=bob),
+        _check("tilt apparent acceleration", tilt_apparent_acceleration(chain, omega, damping, bob=bob),
                -reading / ref("sensor"))

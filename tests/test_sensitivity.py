@@ -11,7 +11,9 @@ from profiles import examples
 
 import pendpaper as pp
 from pendpaper import sweep
-from pendpaper.modal import reference_frequencies
+from pendpaper.modal._multiprecision import reference_frequencies
+from pendpaper.sweep._sensitivity import CLUSTER_RTOL
+from pendpaper.sweep._vary import chain_at
 
 PIVOTS = ("fixed", "cart", "tilt")
 
@@ -93,8 +95,8 @@ def mpmath_derivative(chain, parameter, link):
     indices = range(chain.ndof)
 
     def central(step):
-        plus = sweep.chain_at(chain, parameter, p + step, link)
-        minus = sweep.chain_at(chain, parameter, p - step, link)
+        plus = chain_at(chain, parameter, p + step, link)
+        minus = chain_at(chain, parameter, p - step, link)
         with mpmath.workdps(45):
             wp = reference_frequencies(plus, indices, digits=40)
             wm = reference_frequencies(minus, indices, digits=40)
@@ -179,7 +181,7 @@ def test_veering_pair_gives_the_one_sided_derivatives():
     """
     chain = pp.Chain.fixed([1.0, 1e-20], [1.0, 1.0])
     omega = pp.natural_frequencies(chain)
-    assert 0 < (omega[1] - omega[0]) / omega[1] < sweep.CLUSTER_RTOL
+    assert 0 < (omega[1] - omega[0]) / omega[1] < CLUSTER_RTOL
     found = sweep.derivative(chain, "length", link=1)
     np.testing.assert_allclose(found, [-omega[0] / 2, 0.0], atol=1e-12)
     h = 1e-3

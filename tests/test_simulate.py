@@ -10,6 +10,8 @@ from scipy.optimize import fsolve
 
 import pendpaper as pp
 from pendpaper import nonlinear as sm
+from pendpaper.nonlinear._backbones import simple_pendulum_ratio
+from pendpaper.nonlinear._model import equations_of_motion, mass_matrix_at, potential_energy, stiffness_matrix_at
 
 PIVOTS = ("fixed", "cart", "tilt")
 
@@ -40,24 +42,24 @@ def hessian(f, q, h=1e-4):
 @pytest.mark.parametrize("n", [1, 3, 5])
 def test_mass_matrix_at_rest_is_the_papers(pivot, n):
     c = chain_of(pivot, n, seed=n)
-    np.testing.assert_allclose(sm.mass_matrix_at(c, np.zeros(c.ndof)), c.mass_matrix(), rtol=1e-14, atol=0)
+    np.testing.assert_allclose(mass_matrix_at(c, np.zeros(c.ndof)), c.mass_matrix(), rtol=1e-14, atol=0)
 
 
 @pytest.mark.parametrize("pivot", PIVOTS)
 @pytest.mark.parametrize("n", [1, 3, 5])
 def test_hessian_of_potential_at_rest_is_the_papers_stiffness(pivot, n):
     c = chain_of(pivot, n, seed=10 + n)
-    k = hessian(lambda q: sm.potential_energy(c, q), np.zeros(c.ndof))
+    k = hessian(lambda q: potential_energy(c, q), np.zeros(c.ndof))
     np.testing.assert_allclose(k, c.stiffness_matrix(), rtol=0, atol=1e-6 * np.abs(c.stiffness_matrix()).max())
-    np.testing.assert_allclose(sm.stiffness_matrix_at(c, np.zeros(c.ndof)), c.stiffness_matrix(), rtol=1e-14, atol=0)
+    np.testing.assert_allclose(stiffness_matrix_at(c, np.zeros(c.ndof)), c.stiffness_matrix(), rtol=1e-14, atol=0)
 
 
 @pytest.mark.parametrize("pivot", PIVOTS)
 def test_tangent_stiffness_is_the_hessian_away_from_rest(pivot):
     c = chain_of(pivot, 4, seed=21)
     q = np.random.default_rng(4).uniform(-2.0, 2.0, c.ndof)
-    k = hessian(lambda x: sm.potential_energy(c, x, 0.0), q)
-    np.testing.assert_allclose(sm.stiffness_matrix_at(c, q), k, rtol=0, atol=1e-6 * np.abs(k).max())
+    k = hessian(lambda x: potential_energy(c, x, 0.0), q)
+    np.testing.assert_allclose(stiffness_matrix_at(c, q), k, rtol=0, atol=1e-6 * np.abs(k).max())
 
 
 @settings(max_examples=examples(30), deadline=None)
@@ -69,12 +71,12 @@ def test_forces_and_mass_matrix_are_those_of_the_energies(pivot, n, seed, alpha)
     alpha = alpha if pivot == "tilt" else 0.0
     rng = np.random.default_rng(seed)
     q, v = rng.uniform(-2.5, 2.5, c.ndof), rng.normal(size=c.ndof)
-    rhs = sm.equations_of_motion(c, alpha=alpha)
+    rhs = equations_of_motion(c, alpha=alpha)
     acc = rhs(0.0, np.concatenate((q, np.zeros(c.ndof))))[c.ndof :]
-    grad = gradient(lambda x: sm.potential_energy(c, x, alpha), q)
-    m = sm.mass_matrix_at(c, q)
+    grad = gradient(lambda x: potential_energy(c, x, alpha), q)
+    m = mass_matrix_at(c, q)
     np.testing.assert_allclose(m @ acc, -grad, atol=1e-6 * (1 + np.abs(grad).max()))
-    kinetic = sm.energy(c, np.concatenate((q, v)), alpha) - sm.potential_energy(c, q, alpha)
+    kinetic = sm.energy(c, np.concatenate((q, v)), alpha) - potential_energy(c, q, alpha)
     assert kinetic == pytest.approx(0.5 * v @ m @ v, rel=1e-12)
     assert np.linalg.eigvalsh(m).min() > 0
 
@@ -99,7 +101,7 @@ def test_accelerations_satisfy_the_symbolic_euler_lagrange_equations(pivot, n):
     for _ in range(5):
         q, v = rng.uniform(-3, 3, c.ndof), rng.normal(size=c.ndof)
         alpha = rng.uniform(-0.5, 0.5) if pivot == "tilt" else 0.0
-        acc = sm.equations_of_motion(c, alpha=alpha)(0.0, np.concatenate((q, v)))[c.ndof :]
+        acc = equations_of_motion(c, alpha=alpha)(0.0, np.concatenate((q, v)))[c.ndof :]
         res = np.ravel(residual(q, v, acc, (alpha, rng.normal(), rng.normal()) if tilt else ()))
         assert np.abs(res).max() < 1e-12 * (1 + np.abs(acc).max()) * c.total_mass * c.total_length**2
 
@@ -107,9 +109,9 @@ def test_accelerations_satisfy_the_symbolic_euler_lagrange_equations(pivot, n):
 def test_mass_matrix_is_batched():
     c = chain_of("cart", 3, seed=3)
     q = np.random.default_rng(0).normal(size=(4, 2, c.ndof))
-    batch = sm.mass_matrix_at(c, q)
+    batch = mass_matrix_at(c, q)
     assert batch.shape == (4, 2, c.ndof, c.ndof)
-    np.testing.assert_allclose(batch[2, 1], sm.mass_matrix_at(c, q[2, 1]), rtol=1e-15)
+    np.testing.assert_allclose(batch[2, 1], mass_matrix_at(c, q[2, 1]), rtol=1e-15)
 
 
 # ---------------------------------------------------------------- conservation
@@ -120,7 +122,7 @@ def test_energy_and_momentum_are_conserved_over_100_periods():
     tr = sm.simulate(c, sm.excite_modes(c, 0.5), t_end=100 * 2 * np.pi / slowest, samples=500)  # rtol 1e-11
     e = tr.energy()
     assert np.abs(e - e[0]).max() / e[0] < 1e-9
-    p = np.einsum("sj,sj->s", sm.mass_matrix_at(c, tr.q)[:, 0, :], tr.qdot)
+    p = np.einsum("sj,sj->s", mass_matrix_at(c, tr.q)[:, 0, :], tr.qdot)
     assert np.abs(p).max() < 1e-10
     assert np.abs(tr.q[:, 1:]).max() > 0.5  # the motion is not small
 
@@ -129,7 +131,7 @@ def test_energy_and_momentum_are_conserved_over_100_periods():
 def test_constant_tilt_conserves_energy_about_the_tilted_equilibrium():
     c = chain_of("tilt", 3, seed=7).replace(stiffness=[4.0, 1.0, 2.0])
     alpha = 0.3
-    q_eq = fsolve(lambda q: gradient(lambda x: sm.potential_energy(c, x, alpha), q), np.full(3, alpha), xtol=1e-13)
+    q_eq = fsolve(lambda q: gradient(lambda x: potential_energy(c, x, alpha), q), np.full(3, alpha), xtol=1e-13)
     still = sm.simulate(c, q_eq, alpha=alpha, t_end=5.0, samples=50)
     assert np.abs(still.q - q_eq).max() < 1e-8
     assert 0 < q_eq[0] < alpha  # gravity pulls the top link back towards the vertical
@@ -191,9 +193,9 @@ def test_single_pendulum_backbone_is_the_elliptic_integral():
     c = pp.Chain.fixed([2.0], [1.5])
     amps = np.array([1.2, 0.3, 0.8])  # any order
     b = sm.backbone(c, 1, amps)
-    np.testing.assert_allclose(b.frequency / np.sqrt(9.81 / 1.5), sm.simple_pendulum_ratio(amps), rtol=1e-8)
+    np.testing.assert_allclose(b.frequency / np.sqrt(9.81 / 1.5), simple_pendulum_ratio(amps), rtol=1e-8)
     np.testing.assert_allclose(b.q0[:, 0], amps)
-    assert sm.simple_pendulum_ratio(0.1) == pytest.approx(1 - 0.1**2 / 16, abs=1e-6)
+    assert simple_pendulum_ratio(0.1) == pytest.approx(1 - 0.1**2 / 16, abs=1e-6)
 
 
 @pytest.mark.slow
@@ -243,17 +245,17 @@ def test_backbone_on_a_chosen_link():
         (lambda c: sm.simulate(c, [0, 0.1, 0.1], t_end=1.0, method="Euler"), r"method must be one of .*'Euler'"),
         (lambda c: sm.simulate(c, [0, 0.1, 0.1], t_end=1.0, rtol=-1), r"rtol must be .* got -1"),
         (lambda c: sm.simulate(c, [0, 0.1, 0.1], t_end=1.0, alpha=0.1), r"alpha .* pivot='tilt', got 0\.1"),
-        (lambda c: sm.equations_of_motion(c, alpha=lambda t: t), r"alpha .* pivot='tilt', got a function"),
+        (lambda c: equations_of_motion(c, alpha=lambda t: t), r"alpha .* pivot='tilt', got a function"),
         (lambda c: sm.simulate("chain", [0], t_end=1.0), r"chain must be a pendpaper\.Chain, got 'chain'"),
         (lambda c: sm.energy(c, np.zeros(5)), r"y must have last axis 2\*ndof = 6 .* shape \(5,\)"),
-        (lambda c: sm.mass_matrix_at(c, np.zeros(2)), r"q must have last axis ndof = 3, got shape \(2,\)"),
+        (lambda c: mass_matrix_at(c, np.zeros(2)), r"q must have last axis ndof = 3, got shape \(2,\)"),
         (lambda c: sm.backbone(c, 0, [0.1]), r"mode must be an integer in 1\.\.2, got 0"),
         (lambda c: sm.backbone(c, 3, [0.1]), r"mode must be an integer in 1\.\.2, got 3"),
         (lambda c: sm.backbone(c, 1, [0.1, 3.2]), r"amplitudes must be angles in \[0, pi\) rad, got \[0\.1, 3\.2\]"),
         (lambda c: sm.backbone(c, 1, [0.1], link=3), r"link must be an integer in 1\.\.2, got 3"),
         (lambda c: sm.excite_modes(c, -0.1), r"amplitude must be > 0, got -0\.1"),
         (lambda c: sm.excite_modes(c, 0.1, [1, 4]), r"mode must be an integer in 1\.\.2, got 4"),
-        (lambda c: sm.simple_pendulum_ratio(-1.0), r"amplitude must be angles in \[0, pi\) rad, got -1\.0"),
+        (lambda c: simple_pendulum_ratio(-1.0), r"amplitude must be angles in \[0, pi\) rad, got -1\.0"),
     ],
 )
 def test_bad_input_raises_naming_parameter_and_value(call, match):

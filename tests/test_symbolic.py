@@ -15,8 +15,11 @@ from profiles import examples
 
 import pendpaper as pp
 from pendpaper import symbolic as sym
-from pendpaper.symbolic import mechanics, printed
-from pendpaper.symbolic.ledger import Ledger, agree, trig_normal_form
+from pendpaper.symbolic import _mechanics as mechanics
+from pendpaper.symbolic import _printed as printed
+from pendpaper.symbolic._lagrange import linearized_forcing, time_derivative
+from pendpaper.symbolic._ledger import Ledger, agree, trig_normal_form
+from pendpaper.symbolic._series import taylor_polynomial
 
 PIVOTS = ("fixed", "cart", "tilt")
 N = range(1, 6)
@@ -102,8 +105,8 @@ def test_the_tilt_drops_out_of_M_and_K_and_is_a_forcing():
         M, K, symbols = sym.linearized_matrices("tilt", n)
         assert not (M.free_symbols | K.free_symbols) & set(s.tilt)
         assert symbols["tilt"] == s.tilt
-        assert sym.linearized_forcing("tilt", n) == sp.Matrix([s.stiffness[0] * s.tilt[0], *[0] * (n - 1)])
-        assert sym.linearized_forcing("cart", n).is_zero_matrix
+        assert linearized_forcing("tilt", n) == sp.Matrix([s.stiffness[0] * s.tilt[0], *[0] * (n - 1)])
+        assert linearized_forcing("cart", n).is_zero_matrix
 
 
 def test_cart_single_pendulum_closed_form():
@@ -175,14 +178,14 @@ def test_agree_decides_trigonometric_identities():
 def test_taylor_polynomial_matches_series():
     x, y = sp.symbols("x y")
     expr = sp.cos(x + y) * sp.exp(x) + sp.sin(x) * y
-    got = sym.taylor_polynomial(expr, [x, y], 3).subs(y, 2 * x)
+    got = taylor_polynomial(expr, [x, y], 3).subs(y, 2 * x)
     assert sp.expand(got - sp.series(expr.subs(y, 2 * x), x, 0, 4).removeO()) == 0
 
 
 def test_time_derivative_and_euler_lagrange():
     s = sym.chain_symbols("fixed", 1)
     (q, qd, qdd), m, length, g = s.coordinates[0], s.masses[0], s.lengths[0], s.g
-    assert sym.time_derivative(sp.sin(q), s.coordinates) == sp.cos(q) * qd
+    assert time_derivative(sp.sin(q), s.coordinates) == sp.cos(q) * qd
     eom = sym.euler_lagrange(m * length**2 * qd**2 / 2 + m * g * length * sp.cos(q), s.coordinates)
     assert sp.expand(eom[0] - (m * length**2 * qdd + m * g * length * sp.sin(q))) == 0
 
@@ -200,9 +203,9 @@ def test_time_derivative_and_euler_lagrange():
         lambda: mechanics.linearized_matrices("tilt", 0),
         lambda: printed.instantiate(printed.EQ36, "cart", 2, q=1),
         lambda: printed.matrix(printed.EQ44, "cart", 0),
-        lambda: sym.taylor_polynomial(sp.Symbol("x"), [sp.Symbol("x")], -1),
-        lambda: sym.taylor_polynomial(1 / (1 + sp.Symbol("x")), [sp.Symbol("x")], 2),
-        lambda: sym.time_derivative(sym.chain_symbols("fixed", 1).qdd[0], sym.chain_symbols("fixed", 1).coordinates),
+        lambda: taylor_polynomial(sp.Symbol("x"), [sp.Symbol("x")], -1),
+        lambda: taylor_polynomial(1 / (1 + sp.Symbol("x")), [sp.Symbol("x")], 2),
+        lambda: time_derivative(sym.chain_symbols("fixed", 1).qdd[0], sym.chain_symbols("fixed", 1).coordinates),
         lambda: sym.chain_symbols("cart", 2).values(pp.Chain.uniform(3, "cart")),
     ],
 )
@@ -223,18 +226,18 @@ def test_ledger_raises_on_a_changed_outcome_and_on_a_missing_equation(capsys):
     ledger = Ledger([1, 2])
     assert ledger.compare("1", sp.sin(x) ** 2 + sp.cos(x) ** 2, 1, show=False)
     assert not ledger.compare("2", x, -x, erratum="eq52-repeated", show=False)
-    ledger.check()
-    assert "erratum eq52-repeated" in capsys.readouterr().out
+    assert "erratum eq52-repeated" in str(ledger.check(enforce=True))
     with pytest.raises(ValueError, match="erratum must be an id"):
         ledger.compare("2", x, x, erratum="no-such-erratum", show=False)
     wrong = Ledger([1, 2])
     wrong.compare("1", x, 2 * x, show=False)
-    with pytest.raises(AssertionError, match=r"\(1\).*equations not accounted for: \[2\]"):
-        wrong.check()
+    assert not wrong.check().ok
+    with pytest.raises(pp.CheckFailed, match=r"\(1\).*equations not accounted for: \[2\]"):
+        wrong.check(enforce=True)
 
 
 def test_every_equation_erratum_has_its_target_in_a_chapter():
-    entries = tomllib.loads(files("pendpaper").joinpath("paper/data/errata/equations.toml").read_text())["erratum"]
+    entries = tomllib.loads(files("pendpaper").joinpath("data/errata/equations.toml").read_text())["erratum"]
     sources = "".join("".join(cell["source"]) for path in BOOK.glob("0[2-5]-*.ipynb")
                       for cell in json.loads(path.read_text())["cells"] if cell["cell_type"] == "markdown")
     for entry in entries:

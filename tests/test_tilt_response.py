@@ -4,18 +4,18 @@ import numpy as np
 import pytest
 
 import pendpaper as pp
+from pendpaper.nonlinear._model import mass_matrix_at, potential_energy, stiffness_matrix_at
 from pendpaper.response import (
     Structural,
     ViscousLinks,
     acceleration_sensitivity,
     ground_transmissibility,
     inertial_sensor_response,
-    loglog_slope,
-    simulated_tilt_response,
-    tilt_apparent_acceleration,
     tilt_sensor_reading,
     tilt_transmissibility,
 )
+from pendpaper.response._ground import loglog_slope
+from pendpaper.response._tilt import simulated_tilt_response, tilt_apparent_acceleration
 
 TILT = pp.Chain.tilt([1.0, 2.0, 0.5], [0.7, 1.0, 1.3], stiffness=[3.0, 0.5, 2.0])
 DAMPING = (Structural(0.0), Structural(1e-2), ViscousLinks(0.0), ViscousLinks(0.02))
@@ -273,7 +273,6 @@ def test_a_static_tilt_shifts_the_frequencies_at_second_order_with_both_matrices
     as alpha^2 (the mass matrix at zero tilt would give 2.6e-6)."""
     import scipy.linalg
 
-    from pendpaper import nonlinear
 
     chain = pp.Chain.uniform(2, "tilt")
 
@@ -281,11 +280,11 @@ def test_a_static_tilt_shifts_the_frequencies_at_second_order_with_both_matrices
         q = np.zeros(2)
         for _ in range(30):  # Newton: the hinge torque k_r1 (theta_1 - alpha) against gravity and the second hinge
             h = 1e-6
-            grad = np.array([(nonlinear.potential_energy(chain, q + h * e, alpha)
-                              - nonlinear.potential_energy(chain, q - h * e, alpha)) / (2 * h) for e in np.eye(2)])
-            q = q - np.linalg.solve(nonlinear.stiffness_matrix_at(chain, q), grad)
-        mass = nonlinear.mass_matrix_at(chain, q) if at_equilibrium else chain.mass_matrix()
-        w = np.sqrt(scipy.linalg.eigh(nonlinear.stiffness_matrix_at(chain, q), mass, eigvals_only=True))
+            grad = np.array([(potential_energy(chain, q + h * e, alpha)
+                              - potential_energy(chain, q - h * e, alpha)) / (2 * h) for e in np.eye(2)])
+            q = q - np.linalg.solve(stiffness_matrix_at(chain, q), grad)
+        mass = mass_matrix_at(chain, q) if at_equilibrium else chain.mass_matrix()
+        w = np.sqrt(scipy.linalg.eigh(stiffness_matrix_at(chain, q), mass, eigvals_only=True))
         return np.abs(w / pp.natural_frequencies(chain) - 1).max()
 
     assert shift(0.1) == pytest.approx(1.304e-5, rel=1e-3)

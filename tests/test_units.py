@@ -7,6 +7,8 @@ import pytest
 
 import pendpaper as pp
 from pendpaper import response
+from pendpaper.response._tilt import tilt_apparent_acceleration
+from pendpaper.sweep._vary import chain_at
 
 CHAIN = pp.Chain.fixed([22.1, 21.8, 39.6, 39.6], [0.416, 0.277, 0.341, 0.59], g=9.80665)  # the aLIGO quad
 
@@ -23,7 +25,7 @@ def test_modes_and_sweeps_in_hz():
     assert np.array_equal(md.shapes, pp.modes(CHAIN).shapes)
     hz = pp.sweep.vary(CHAIN, "mass", [20.0, 30.0], link=1, unit="Hz")
     for row, m in zip(hz, [20.0, 30.0], strict=True):
-        direct = pp.natural_frequencies(pp.sweep.chain_at(CHAIN, "mass", m, link=1))
+        direct = pp.natural_frequencies(chain_at(CHAIN, "mass", m, link=1))
         assert np.allclose(row * 2 * np.pi, direct, rtol=1e-14, atol=0)
     dense = pp.sweep.vary(CHAIN, "g", [9.80665], method="dense", unit="Hz")
     assert np.allclose(dense[0] * 2 * np.pi, w, rtol=1e-12)
@@ -46,7 +48,7 @@ def test_tilt_and_cart_responses_take_hz():
     cart = pp.Chain.cart([1.0, 2.0], [0.5, 1.0], cart_mass=1.5)
     f, d = np.array([0.2, 5.0]), response.ViscousLinks(1e-3)
     for function, c in [(response.tilt_transmissibility, tilt), (response.tilt_sensor_reading, tilt),
-                        (response.tilt_apparent_acceleration, tilt), (response.cart_force_response, cart)]:
+                        (tilt_apparent_acceleration, tilt), (response.cart_force_response, cart)]:
         assert np.array_equal(function(c, f, d, unit="Hz"), function(c, 2 * np.pi * f, d)), function
 
 

@@ -5,7 +5,8 @@ import pytest
 from scipy.linalg import eigh
 
 import pendpaper as pp
-from pendpaper.veering import ModeSweep, chain_modes, link_mode, mac, track_modes, veering_points
+from pendpaper.veering import ModeSweep, mac, track_modes, veering_points
+from pendpaper.veering._veering import chain_modes, link_mode
 
 COUPLING = 0.01
 

@@ -24,8 +24,8 @@ import pytest
 ROOT = Path(__file__).resolve().parent.parent
 BIN = Path(sys.executable).parent
 DEBIAN_PYTHON = Path("/usr/bin/python3")  # Debian 12's python3 (3.11.2), where the machine has it
-PACKAGE_DATA = ["pendpaper/py.typed", "pendpaper/figures/studies.toml", "pendpaper/paper/data/published.toml",
-                "pendpaper/paper/data/claims.toml"]
+PACKAGE_DATA = ["pendpaper/py.typed", "pendpaper/figures/studies.toml", "pendpaper/data/published.toml",
+                "pendpaper/data/claims.toml"]
 
 
 def readme_block(section: str) -> str:

@@ -11,7 +11,7 @@ through public Sphinx API only:
   before numpydoc completes its alias table there (so at a lower priority than its
   handler's default 500), every class that a public namespace exports in its
   ``__all__`` is added to ``numpydoc_xref_aliases`` under its bare name, pointing at
-  its public home (its ``__module__``, which ``pendpaper._namespace.publish`` sets:
+  its public home (the namespace that exports it, :func:`public_homes`:
   ``Chain`` -> ``pendpaper.model.Chain``).  Generated, not listed in ``_config.yml``,
   so a new class links without a config change.  A bare name two namespaces export is
   left out (it would be a guess), and an alias ``_config.yml`` sets wins.
@@ -41,7 +41,8 @@ through public Sphinx API only:
   second entry per name; the entries here are the page's own autodoc ones.)
 * **The package's re-exports as targets.**  ``:class:`pendpaper.Chain``` resolves to the entry
   of ``pendpaper.model.Chain`` (``missing-reference``): every name is documented once, in
-  its namespace, and the top-level name a reader types still links.
+  its namespace, and the top-level name a reader types still links; so does a type hint's private path
+  (``pendpaper.model._chain.Chain``: a class keeps the module that defines it).
 """
 
 from __future__ import annotations
@@ -77,10 +78,28 @@ def public_namespaces() -> dict[str, Any]:
     package = importlib.import_module(PACKAGE)
     namespaces = {PACKAGE: package}
     for name in package.__all__:
-        obj = getattr(package, name)  # imports the lazy ones (figures, symbolic, prose)
+        obj = getattr(package, name)  # imports the lazy ones (figures, symbolic)
         if isinstance(obj, ModuleType):
             namespaces[f"{PACKAGE}.{name}"] = obj
     return namespaces
+
+
+@functools.cache
+def public_homes() -> dict[int, str]:
+    """``{id(obj): "pendpaper.model.Chain", ...}``: where each exported class and function is documented.
+
+    That is the namespace that exports it (a class keeps the private module that defines it, so that
+    ``inspect.getsource`` finds it; its entry is under the namespace's name): the first namespace page that lists
+    it, the package itself only for what no namespace exports (``pendpaper.Report``).
+    """
+    homes: dict[int, str] = {}
+    namespaces = public_namespaces()
+    for public, module in [*((k, v) for k, v in namespaces.items() if k != PACKAGE), (PACKAGE, namespaces[PACKAGE])]:
+        for name in getattr(module, "__all__", ()):
+            obj = getattr(module, name)
+            if isinstance(obj, type) or inspect.isroutine(inspect.unwrap(obj)):
+                homes.setdefault(id(obj), f"{public}.{name}")
+    return homes
 
 
 def package_aliases() -> dict[str, str]:
@@ -89,9 +108,8 @@ def package_aliases() -> dict[str, str]:
     for module in public_namespaces().values():
         for name in getattr(module, "__all__", ()):
             obj = getattr(module, name)
-            home = getattr(obj, "__module__", "") or ""
-            if isinstance(obj, type) and (home == PACKAGE or home.startswith(PACKAGE + ".")):
-                homes.setdefault(name, set()).add(f"{home}.{obj.__qualname__}")
+            if isinstance(obj, type) and id(obj) in public_homes():
+                homes.setdefault(name, set()).add(public_homes()[id(obj)])
     aliases = {}
     for name, targets in sorted(homes.items()):
         if len(targets) == 1:
@@ -106,7 +124,8 @@ def add_package_aliases(app: Sphinx, config: Config) -> None:
 
 
 def attribute_docstrings(path: Path) -> dict[str, str]:
-    """``{name: docstring}`` of a module's constants: each string literal right after a module-level assignment."""
+    """``{name: docstring}`` of a module's constants: each string literal right after a module-level assignment
+    (or assigned to the name's ``__doc__``)."""
     body = ast.parse(path.read_text(encoding="utf-8")).body
     docs = {}
     for statement, following in itertools.pairwise(body):
@@ -120,6 +139,16 @@ def attribute_docstrings(path: Path) -> dict[str, str]:
             and isinstance(following.value.value, str)
         ):
             docs[targets[0].id] = inspect.cleandoc(following.value.value)
+        if (  # ``Pivot.__doc__ = """..."""``: a type alias's docstring, set on it
+            isinstance(statement, ast.Assign)
+            and len(statement.targets) == 1
+            and isinstance(target := statement.targets[0], ast.Attribute)
+            and target.attr == "__doc__"
+            and isinstance(target.value, ast.Name)
+            and isinstance(statement.value, ast.Constant)
+            and isinstance(statement.value.value, str)
+        ):
+            docs[target.value.id] = inspect.cleandoc(statement.value.value)
     return docs
 
 
@@ -202,14 +231,17 @@ def summary_rows(namespace: str) -> list[tuple[str, str, str]]:
         home = getattr(obj, "__module__", None) or ""
         if isinstance(obj, ModuleType):
             rows.append(("mod", f"{namespace}.{name}", first_sentence(obj.__doc__)))
-        elif (isinstance(obj, type) or inspect.isroutine(inspect.unwrap(obj))) and (
-                home == namespace or home.startswith(namespace + ".")):  # documented in the module that defines it
+        elif (isinstance(obj, type) or inspect.isroutine(inspect.unwrap(obj))) and home.startswith(namespace + ".") \
+                and "._" not in home and id(obj) not in public_homes():  # a figNN: in the public module drawing it
             rows.append(("obj", f"{home}.{obj.__qualname__}", first_sentence(obj.__doc__, home)))
-        elif isinstance(obj, type) or inspect.isroutine(inspect.unwrap(obj)):  # e.g. a functools.cache wrapper
-            rows.append(("obj", f"{namespace}.{name}", first_sentence(obj.__doc__, namespace)))
-        else:
-            doc = constant_docstrings(namespace).get(name)
-            rows.append(("obj", f"{namespace}.{name}", first_sentence(doc, namespace)))
+        elif isinstance(obj, type) or inspect.isroutine(inspect.unwrap(obj)):
+            target = public_homes().get(id(obj), f"{namespace}.{name}")
+            rows.append(("obj", target, first_sentence(obj.__doc__, target.rsplit(".", 1)[0])))
+        else:  # a constant or type alias, documented where a namespace exports it (the package's Pivot: model's)
+            home = next((ns for ns, m in public_namespaces().items() if ns != PACKAGE
+                         and getattr(m, name, None) is obj and name in m.__all__), namespace)
+            doc = constant_docstrings(home).get(name)
+            rows.append(("obj", f"{home}.{name}", first_sentence(doc, home)))
     return rows
 
 
@@ -220,7 +252,8 @@ def constant_docstrings(namespace: str) -> dict[str, str]:
     sources = [module]
     if hasattr(module, "__path__"):
         sources += [importlib.import_module(info.name)
-                    for info in pkgutil.walk_packages(module.__path__, module.__name__ + ".")]
+                    for info in pkgutil.walk_packages(module.__path__, module.__name__ + ".")
+                    if PRIVATE.fullmatch(info.name.rsplit(".", 1)[-1])]
     docs = {}
     for source in sources:
         for name, doc in attribute_docstrings(Path(source.__file__)).items():
@@ -249,16 +282,29 @@ class ApiSummary(SphinxDirective):
         return container.children
 
 
+def located(target: str) -> Any:
+    """The object a dotted name under the package names (``pendpaper.model._chain.Chain``), or None."""
+    parts = target.split(".")
+    for cut in range(len(parts), 0, -1):
+        try:
+            obj: Any = importlib.import_module(".".join(parts[:cut]))
+        except ImportError:
+            continue
+        for attr in parts[cut:]:
+            obj = getattr(obj, attr, None)
+        return obj
+    return None
+
+
 def package_alias(app: Sphinx, env: BuildEnvironment, node: Any, contnode: nodes.Element) -> nodes.Element | None:
-    """Resolve ``pendpaper.Chain`` (a name the package re-exports) to its entry, ``pendpaper.model.Chain``."""
+    """Resolve a name the package re-exports (``pendpaper.Chain``), or a private path to a public object (a type
+    hint's ``pendpaper.model._chain.Chain``), to the object's entry, ``pendpaper.model.Chain``."""
     target = node.get("reftarget", "")
     if node.get("refdomain") != "py" or not target.startswith(PACKAGE + "."):
         return None
-    name = target.removeprefix(PACKAGE + ".")
-    package = importlib.import_module(PACKAGE)
-    if name not in package.__all__ or isinstance(obj := getattr(package, name), ModuleType):
+    home = public_homes().get(id(located(target)))
+    if home is None or home == target:
         return None
-    home = f"{obj.__module__}.{obj.__qualname__}"
     return env.get_domain("py").resolve_xref(env, node["refdoc"], app.builder, node["reftype"], home, node, contnode)
 
 

@@ -26,28 +26,21 @@ array([0.   , 3.527, 6.813])
 """
 
 import importlib
-import sys
 from types import ModuleType
 
-from . import modal, model, nonlinear
-from .modal import Modes, modes, natural_frequencies
-from .model import Chain
-from .paper import claims, errata, published
-from .studies import continuum, design, response, sweep, veering
+from . import claims, continuum, design, errata, modal, model, nonlinear, published, response, sweep, veering
+from ._checking import CheckFailed, Report
+from .modal import modes, natural_frequencies
+from .model._chain import Chain, Pivot
 
-# The studies and the paper's bookkeeping are public as pendpaper.sweep, pendpaper.published, ...: importable
-# under those names too (``from pendpaper.sweep import vary``), which is also the ``__module__`` of what they
-# export (pendpaper._namespace).
-for _module in (sweep, design, veering, continuum, response, published, errata, claims):
-    sys.modules[f"{__name__}.{_module.__name__.rsplit('.', 1)[-1]}"] = _module
-del _module
-
-_LAZY = ("figures", "symbolic", "prose")
-"""Namespaces that need matplotlib, sympy or MyST-NB: imported when first used, so ``import pendpaper`` stays light."""
+_LAZY = ("figures", "symbolic")
+"""Namespaces that need matplotlib or sympy: imported when first used, so ``import pendpaper`` stays light."""
 
 __all__ = [
     "Chain",
-    "Modes",
+    "CheckFailed",
+    "Pivot",
+    "Report",
     "claims",
     "continuum",
     "design",
@@ -58,7 +51,6 @@ __all__ = [
     "modes",
     "natural_frequencies",
     "nonlinear",
-    "prose",
     "published",
     "response",
     "sweep",

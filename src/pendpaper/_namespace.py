@@ -1,32 +1,25 @@
-"""Public homes for the package's objects, as numpy gives its own (``numpy.ndarray.__module__ == "numpy"``).
+"""Public homes for the package's objects, set where each is defined (numpy's ``set_module``).
 
-The implementation lives in layered private modules (``pendpaper.modal._solve``,
-``pendpaper.studies.sweep``, ...); every public namespace ends with
-``publish(__name__, __all__, globals())``, which names that namespace as the
-``__module__`` of the functions and classes it exports.  So ``repr``, pickling,
-the API chapter and the type hints in signatures all show the name a user
-writes (``pendpaper.modal.Modes``, ``pendpaper.sweep.vary``), not the module
-that happens to define it.
+The implementation lives in private modules (``pendpaper.sweep._vary``, ...); a public namespace is a package
+whose ``__init__`` imports its API from them and lists it in ``__all__``.  A public function is decorated
+``@set_module("pendpaper.sweep")`` where it is defined, so ``repr``, pickling and the API chapter show the name a
+user writes.  A class keeps the module that defines it: on Python 3.11 ``inspect.getsource`` finds a class
+through its ``__module__``, so rewriting it would hide the source (``Chain??`` in Jupyter, Sphinx's viewcode).
 """
 
 from __future__ import annotations
 
-from collections.abc import Iterable
-from types import FunctionType
-from typing import Any
+from collections.abc import Callable
+from typing import TypeVar
 
-_PUBLISHED: set[str] = set()
+F = TypeVar("F", bound=Callable[..., object])
 
 
-def publish(namespace: str, names: Iterable[str], scope: dict[str, Any]) -> None:
-    """Make ``namespace`` the ``__module__`` of each function and class ``names`` takes from ``scope``.
+def set_module(module: str) -> Callable[[F], F]:
+    """A decorator: make ``module`` the ``__module__`` of the function it decorates (functions only)."""
 
-    Objects of other packages, constants and modules are left alone; an object
-    another namespace has published already keeps its first home.
-    """
-    _PUBLISHED.add(namespace)
-    for name in names:
-        obj = scope[name]
-        home = getattr(obj, "__module__", "")
-        if isinstance(obj, type | FunctionType) and home.startswith("pendpaper.") and home not in _PUBLISHED:
-            obj.__module__ = namespace
+    def decorate(obj: F) -> F:
+        obj.__module__ = module
+        return obj
+
+    return decorate

@@ -21,7 +21,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 if TYPE_CHECKING:
-    from .model import Chain
+    from .model._chain import Chain
 
 T = TypeVar("T")
 
@@ -193,7 +193,7 @@ def chain(name: str, value: object, *, pivots: Sequence[str] | None = None) -> C
         ``"{name} must be a pendpaper.Chain, got ..."``, or
         ``"{name} must have pivot in (...), got pivot='...'"``.
     """
-    from .model import Chain
+    from .model._chain import Chain
 
     if not isinstance(value, Chain):
         raise ValueError(f"{name} must be a pendpaper.Chain, got {value!r}")

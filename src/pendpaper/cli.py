@@ -25,9 +25,10 @@ from pathlib import Path
 import numpy as np
 
 from . import __version__
+from ._checking import CheckFailed
 from ._validation import finite, integer, positive
 from .modal import modes, natural_frequencies
-from .model import PIVOTS, STANDARD_GRAVITY, Chain
+from .model._chain import PIVOTS, STANDARD_GRAVITY, Chain
 
 FORMATS = ("png", "pdf", "svg")
 
@@ -203,7 +204,7 @@ def run_check(args: argparse.Namespace) -> int:
 
     With ``--figure``, the figure's verdict and errata come first, also for a figure the paper prints no number for.
     """
-    from .paper import published
+    from . import published
 
     if args.figure is not None:
         print(figure_verdict(args.figure))
@@ -214,10 +215,10 @@ def run_check(args: argparse.Namespace) -> int:
             print(f"The paper prints no number for Fig. {args.figure}{where}.")
             return 0
         print()
-    try:
-        published.check(section=args.section, figure=args.figure)
-    except AssertionError as exc:
-        print(f"pendpaper check: {exc}", file=sys.stderr)
+    report = published.check(section=args.section, figure=args.figure)
+    print(report)
+    if not report.ok:
+        print(f"pendpaper check: {CheckFailed(report)}", file=sys.stderr)
         return 1
     return 0
 

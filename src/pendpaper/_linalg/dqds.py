@@ -38,7 +38,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from .._validation import integer
-from .lapack import DLASQ3, _lapack_function
+from .lapack import _golub_kahan_values, routine
 
 Array = NDArray[np.float64]
 
@@ -50,7 +50,6 @@ _SCALED_EXPONENT = int(np.log2(np.finfo(np.float64).eps / np.finfo(np.float64).t
 _GROUP_RANGE = (2 * (_SCALED_EXPONENT - 1) - np.finfo(np.float64).minexp) // 2 - (
     np.finfo(np.float64).nmant - np.finfo(np.float64).minexp) // 2
 _CBIAS = 1.5  # dlasq2 reverses the array if its last q exceeds the first by this factor
-_DLASQ6 = _lapack_function("dlasq6")  # one dqd sweep
 
 
 class _Dqds:
@@ -84,7 +83,7 @@ class _Dqds:
             e_now = z[pp + 2 : 4 * size - 4 : 4]
             e_now[_negligible_couplings(np.sqrt(z[pp : 4 * size : 4]), np.sqrt(e_now))] = 0.0
             self.ints[2] = pp
-            _DLASQ6(*(self.args[j] for j in (0, 1, 2, 3, 4, 13, 14, 15, 16, 17)))
+            routine("dlasq6")(*(self.args[j] for j in (0, 1, 2, 3, 4, 13, 14, 15, 16, 17)))  # one dqd sweep
 
     def start_block(self, n0: int, sigma: float) -> int:
         """Set up the last unreduced block ending at ``n0`` (1-based); return its top ``i0``.
@@ -174,6 +173,10 @@ def lowest_eigenvalues(q: ArrayLike, e: ArrayLike, count: int | None = None, bel
     if not below > 0:
         raise ValueError(f"below must be positive, got {below!r}")
     wanted = size if count is None else count
+    dlasq3 = routine("dlasq3")
+    if dlasq3 is None or routine("dlasq6") is None:  # SciPy's public routines (lapack.routine warned)
+        values = _golub_kahan_values(np.sqrt(q), np.sqrt(e), wanted) ** 2
+        return values[values < below]
     run = _Dqds(q, e)
     found = np.empty(size)
     deflated = 0
@@ -187,7 +190,7 @@ def lowest_eigenvalues(q: ArrayLike, e: ArrayLike, count: int | None = None, bel
         for _ in range(100 * (n0 - i0 + 1)):
             if i0 > n0 or run.reals[1] >= stop:
                 break
-            DLASQ3(*run.args)
+            dlasq3(*run.args)
             top = int(run.ints[1])
             if top < n0:
                 found[deflated : deflated + n0 - top] = run.z[4 * top : 4 * n0 : 4]

@@ -29,19 +29,26 @@ The rules of this layer
       declared argument (``int`` -> ``np.intc``, ``double`` -> ``np.float64``).
     * Each routine is declared with its argument types (:data:`SIGNATURES`), and
       the declaration is checked against the C signature SciPy's capsule carries
-      when the routine is loaded: a SciPy whose LAPACK differs fails at import with
-      the routine's name, not with a crash inside it (:func:`check_signatures`
-      re-checks them all; the tests call it).
+      when the routine is first used (:func:`routine`; nothing is loaded at import): a
+      SciPy whose LAPACK differs, or that exports no capsule, gets SciPy's public
+      routines instead (:func:`scipy.linalg.eigvalsh_tridiagonal`,
+      :func:`scipy.linalg.eig_banded`), with a :class:`RuntimeWarning` naming the
+      routine -- never a crash inside it (:func:`check_signatures` re-checks them all;
+      the tests call it).  The fallback gives the same frequencies to rounding, but
+      accurate relative to the largest only, without dqds stopped early, and under
+      the GIL.
 """
 
 from __future__ import annotations
 
 import ctypes
+import functools
+import warnings
 from collections.abc import Callable
 
 import numpy as np
+import scipy.linalg
 from numpy.typing import NDArray
-from scipy.linalg import cython_lapack
 
 Array = NDArray[np.float64]
 
@@ -61,8 +68,15 @@ SIGNATURES: dict[str, str] = {
 _C_TYPES = {"int *": "i", "char *": "c", "__pyx_t_5scipy_6linalg_13cython_lapack_d *": "d"}
 
 
+def _exports() -> dict[str, object]:
+    """SciPy's LAPACK capsules by routine name (imported on first use)."""
+    from scipy.linalg import cython_lapack
+
+    return cython_lapack.__pyx_capi__  # type: ignore[attr-defined]
+
+
 def _capsule(name: str) -> object:
-    return cython_lapack.__pyx_capi__[name]  # type: ignore[attr-defined]
+    return _exports()[name]
 
 
 def _capsule_signature(capsule: object) -> str:
@@ -79,7 +93,7 @@ def scipy_signature(name: str) -> str:
     ValueError
         If SciPy does not export ``name``, or declares an argument type this layer does not know.
     """
-    if name not in cython_lapack.__pyx_capi__:  # type: ignore[attr-defined]
+    if name not in _exports():
         raise ValueError(f"name must be a LAPACK routine scipy.linalg.cython_lapack exports, got {name!r}")
     c_signature = _capsule_signature(_capsule(name))
     arguments = c_signature[c_signature.index("(") + 1 : c_signature.rindex(")")].split(", ")
@@ -110,10 +124,27 @@ def _lapack_function(name: str) -> Callable[..., None]:
     return ctypes.CFUNCTYPE(None, *[ctypes.c_void_p] * len(declared.split()))(address)
 
 
-_DLASQ1 = _lapack_function("dlasq1")
-DLASQ3 = _lapack_function("dlasq3")
-"""One dqds step with deflation and shift, all arguments by reference (:mod:`pendpaper._linalg.dqds`)."""
-_DSTERF = _lapack_function("dsterf")
+@functools.cache
+def routine(name: str) -> Callable[..., None] | None:
+    """LAPACK routine ``name`` of :data:`SIGNATURES` through ``ctypes``, loaded on first use; ``None``, with a
+    :class:`RuntimeWarning`, when SciPy's capsule is missing or declares another signature."""
+    try:
+        return _lapack_function(name)
+    except (AttributeError, ImportError, KeyError, RuntimeError, ValueError) as exc:
+        warnings.warn(f"pendpaper: LAPACK {name} cannot be called through scipy.linalg.cython_lapack ({exc}); "
+                      "using SciPy's public routines instead (accurate relative to the largest frequency only)",
+                      RuntimeWarning, stacklevel=3)
+        return None
+
+
+def _golub_kahan_values(d: Array, e: Array, count: int) -> Array:
+    """The ``count`` lowest singular values of the bidiagonal ``(d, e)``, by bisection on its Golub-Kahan form."""
+    size = d.size
+    interleaved = np.zeros(2 * size - 1)
+    interleaved[0::2], interleaved[1::2] = np.abs(d), np.abs(e)
+    values = scipy.linalg.eigvalsh_tridiagonal(np.zeros(2 * size), interleaved, select="i",
+                                               select_range=(size, size + count - 1), lapack_driver="stebz")
+    return np.clip(values, 0.0, None)
 
 
 def bidiagonal_singular_values(diagonal: Array, superdiagonal: Array) -> Array:
@@ -129,6 +160,10 @@ def bidiagonal_singular_values(diagonal: Array, superdiagonal: Array) -> Array:
     ndarray, shape (p, N)
     """
     p, size = diagonal.shape
+    dlasq1 = routine("dlasq1")
+    if dlasq1 is None:
+        return np.array([_golub_kahan_values(np.asarray(diagonal[i], float), np.asarray(superdiagonal[i], float), size)
+                         for i in range(p)]).reshape(p, size)
     d = np.array(diagonal, dtype=np.float64, order="C")
     e = np.zeros((p, max(size - 1, 1)))  # dlasq1 reads e only for N > 1, but wants a valid address
     e[:, : size - 1] = superdiagonal
@@ -139,7 +174,7 @@ def bidiagonal_singular_values(diagonal: Array, superdiagonal: Array) -> Array:
     addr_d, addr_e, addr_info = d.ctypes.data, e.ctypes.data, info.ctypes.data
     addr_n, addr_work = n.ctypes.data, work.ctypes.data
     for i in range(p):
-        _DLASQ1(addr_n, addr_d + i * row_d, addr_e + i * row_e, addr_work, addr_info + i * row_info)
+        dlasq1(addr_n, addr_d + i * row_d, addr_e + i * row_e, addr_work, addr_info + i * row_info)
     if info.any():
         i = int(np.flatnonzero(info)[0])
         raise ArithmeticError(f"LAPACK dlasq1 failed (info={info[i]}) on row {i} of the bidiagonal matrices")
@@ -159,17 +194,17 @@ def tridiagonal_eigenvalues(diagonal: Array, offdiagonal: Array) -> Array:
     offdiagonal : ndarray, shape (N - 1,)
     """
     size = diagonal.size
+    dsterf = routine("dsterf")
+    if dsterf is None:
+        return scipy.linalg.eigvalsh_tridiagonal(diagonal, offdiagonal, lapack_driver="sterf")
     d = np.array(diagonal, dtype=np.float64)
     e = np.zeros(max(size - 1, 1))
     e[: size - 1] = offdiagonal
     n, info = np.array([size], dtype=np.intc), np.zeros(1, dtype=np.intc)
-    _DSTERF(n.ctypes.data, d.ctypes.data, e.ctypes.data, info.ctypes.data)
+    dsterf(n.ctypes.data, d.ctypes.data, e.ctypes.data, info.ctypes.data)
     if info[0]:
         raise ArithmeticError(f"LAPACK dsterf failed to converge (info={info[0]})")
     return d
-
-
-_DLARRC = _lapack_function("dlarrc")
 
 
 def tridiagonal_count_below(diagonal: Array, offdiagonal: Array, value: float) -> int:
@@ -181,6 +216,13 @@ def tridiagonal_count_below(diagonal: Array, offdiagonal: Array, value: float) -
     cannot overflow.
     """
     size = diagonal.size
+    dlarrc = routine("dlarrc")
+    if dlarrc is None:
+        low = float(np.min(diagonal)) - 2 * float(np.max(np.abs(offdiagonal), initial=0.0)) - 1.0
+        if value <= low:
+            return 0
+        return int(scipy.linalg.eigvalsh_tridiagonal(diagonal, offdiagonal, select="v", select_range=(low, value),
+                                                     lapack_driver="stebz").size)
     top = max(float(np.max(np.abs(diagonal), initial=0.0)), float(np.max(np.abs(offdiagonal), initial=0.0)))
     exponent = int(np.frexp(top)[1])
     d = np.ldexp(np.asarray(diagonal, dtype=np.float64), -exponent)
@@ -190,12 +232,9 @@ def tridiagonal_count_below(diagonal: Array, offdiagonal: Array, value: float) -
     scalars = np.array([scaled, scaled, np.finfo(np.float64).tiny * max(1.0, float(np.max(e**2)))])
     ints = np.array([size, 0, 0, 0, 0], dtype=np.intc)  # n eigcnt lcnt rcnt info
     i, r, c = ints.ctypes.data, scalars.ctypes.data, ints.itemsize
-    _DLARRC(ctypes.c_char_p(b"T"), i, r, r + 8, d.ctypes.data, e.ctypes.data, r + 16, i + c, i + 2 * c, i + 3 * c,
+    dlarrc(ctypes.c_char_p(b"T"), i, r, r + 8, d.ctypes.data, e.ctypes.data, r + 16, i + c, i + 2 * c, i + 3 * c,
             i + 4 * c)
     return int(ints[2])
-
-
-_DSBEVD = _lapack_function("dsbevd")
 
 
 def banded_eigenvalues(band: Array) -> Array:
@@ -210,12 +249,15 @@ def banded_eigenvalues(band: Array) -> Array:
         ``band[q, i]`` is the entry ``(i + q, i)`` (SciPy's ``lower=True`` form).
     """
     rows, size = band.shape
+    dsbevd = routine("dsbevd")
+    if dsbevd is None:
+        return scipy.linalg.eig_banded(band, lower=True, eigvals_only=True)
     ab = np.asfortranarray(band, dtype=np.float64).copy(order="F")
     w, z = np.empty(size), np.zeros(1)
     work, iwork = np.empty(max(2 * size, 1)), np.zeros(1, dtype=np.intc)
     ints = np.array([size, rows - 1, rows, 1, work.size, 1, 0], dtype=np.intc)  # n kd ldab ldz lwork liwork info
     i, c = ints.ctypes.data, ints.itemsize
-    _DSBEVD(ctypes.c_char_p(b"N"), ctypes.c_char_p(b"L"), i, i + c, ab.ctypes.data, i + 2 * c, w.ctypes.data,
+    dsbevd(ctypes.c_char_p(b"N"), ctypes.c_char_p(b"L"), i, i + c, ab.ctypes.data, i + 2 * c, w.ctypes.data,
             z.ctypes.data, i + 3 * c, work.ctypes.data, i + 4 * c, iwork.ctypes.data, i + 5 * c, i + 6 * c)
     if ints[6]:
         raise ArithmeticError(f"LAPACK dsbevd failed (info={ints[6]})")

@@ -26,11 +26,10 @@ from importlib import import_module
 
 from matplotlib.figure import Figure
 
-from .._namespace import publish
+from .._namespace import set_module
 from .._validation import integer
 from .captions import CAPTIONS
 from .data import FigureData, figure_data, write_figure_data
-from .studies import Study
 
 MODULES = ("schematics", "translation", "tilt")
 
@@ -77,6 +76,7 @@ FIGURES: dict[str, FigureSpec] = _collect()
 globals().update({key: spec.function for key, spec in FIGURES.items()})
 
 
+@set_module(__name__)
 def figure(ref: int | str, *args: object, **kwargs: object) -> Figure:
     """Draw a paper figure by number (``12``) or id (``"fig12"``); further arguments go to its ``figNN``."""
     key = ref if isinstance(ref, str) else f"fig{integer('figure', ref):02d}"
@@ -85,6 +85,4 @@ def figure(ref: int | str, *args: object, **kwargs: object) -> Figure:
     return FIGURES[key].function(*args, **kwargs)
 
 
-__all__ = ["CAPTIONS", "FIGURES", "FigureData", "FigureSpec", "Study", "figure", "figure_data",
-           "write_figure_data", *FIGURES]
-publish(__name__, ["FigureData", "Study", "figure_data", "write_figure_data"], globals())
+__all__ = ["FigureData", "figure", "figure_data", "write_figure_data", *FIGURES]

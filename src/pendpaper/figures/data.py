@@ -13,10 +13,11 @@ import numpy as np
 import numpy.typing as npt
 from numpy.typing import NDArray
 
+from .._namespace import set_module
 from .._validation import chain as check_chain
 from .._validation import finite_array, integer
 from ..modal import natural_frequencies
-from ..model import Chain
+from ..model._chain import Chain
 from .captions import CAPTIONS
 from .common import PIVOT_NAME, nonzero_modes, tracked_mode
 from .studies import SWEPT, Study, ordinal, shown_modes, study, system_name
@@ -202,6 +203,7 @@ def _sweep_values(values: object) -> NDArray[np.float64]:
     return x
 
 
+@set_module("pendpaper.figures")
 def figure_data(ref: int | str, chain: Chain | None = None, values: npt.ArrayLike | None = None, *,
                 link: int | None = None) -> FigureData:
     """The numbers a data figure plots: the swept values and one curve per mode, rad/s.
@@ -249,6 +251,7 @@ def figure_data(ref: int | str, chain: Chain | None = None, values: npt.ArrayLik
     return FigureData(s, chain, link, x, x, curves, columns, limit)
 
 
+@set_module("pendpaper.figures")
 def write_figure_data(ref: int | str, path: str | Path, chain: Chain | None = None,
                       values: npt.ArrayLike | None = None, *, link: int | None = None) -> Path:
     """Write :func:`~pendpaper.figures.figure_data` as CSV (:meth:`~pendpaper.figures.FigureData.to_csv`).

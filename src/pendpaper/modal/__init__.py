@@ -47,33 +47,11 @@ powers of two) and ``_multiprecision`` (an independent mpmath solver, the
 reference the tests compare against).
 """
 
-from .._namespace import publish
-from ._bidiagonal import SLICE, SLICED_MAX_SHARE, SLICED_MIN_LINKS, spectrum_cut
-from ._hinged import LANCZOS_MAX_MODES, LANCZOS_MIN_LINKS
-from ._multiprecision import hanging_chain_limit, long_chain_reference, reference_frequencies
 from ._shapes import Modes
-from ._solve import METHODS, batch_frequencies, modes, natural_frequencies
-from ._units import Units, reduced, reduced_chain, restored_frequencies
+from ._solve import modes, natural_frequencies
 
 __all__ = [
-    "LANCZOS_MAX_MODES",
-    "LANCZOS_MIN_LINKS",
-    "METHODS",
-    "SLICE",
-    "SLICED_MAX_SHARE",
-    "SLICED_MIN_LINKS",
     "Modes",
-    "Units",
-    "batch_frequencies",
-    "hanging_chain_limit",
-    "long_chain_reference",
     "modes",
     "natural_frequencies",
-    "reduced",
-    "reduced_chain",
-    "reference_frequencies",
-    "restored_frequencies",
-    "spectrum_cut",
 ]
-
-publish(__name__, __all__, globals())

@@ -7,9 +7,10 @@ from numpy.typing import NDArray
 
 from .._frequency import check_unit, from_angular
 from .._memory import FREQUENCY_BYTES_PER_LINK, SHAPE_BYTES_PER_LINK, affordable
+from .._namespace import set_module
 from .._validation import chain as check_chain
 from .._validation import integer, one_of
-from ..model import Chain, ChainArrays
+from ..model._chain import Chain, ChainArrays
 from ._bidiagonal import _bidiagonal_lowest, _bidiagonal_modes, bidiagonal_frequencies
 from ._dense import _dense
 from ._hinged import _hinged_modes, _lanczos, _lanczos_pays, hinged_frequencies
@@ -126,6 +127,7 @@ def _solve(chain: Chain, count: int, method: str, vectors: bool) -> Modes:
     return Modes(omega, _signed(shapes))
 
 
+@set_module("pendpaper.modal")
 def natural_frequencies(chain: Chain, k: int | None = None, method: str = "auto", *, unit: str = "rad/s") -> Array:
     """Natural frequencies of a chain, ascending: angular frequencies in rad/s, or in Hz with ``unit="Hz"``.
 
@@ -184,6 +186,7 @@ def natural_frequencies(chain: Chain, k: int | None = None, method: str = "auto"
     return from_angular(_solve(chain, count, method, vectors=False).frequencies, unit)
 
 
+@set_module("pendpaper.modal")
 def modes(chain: Chain, k: int | None = None, method: str = "auto", *, unit: str = "rad/s") -> Modes:
     """Natural frequencies and M-orthonormal mode shapes; see :class:`Modes`.
 

@@ -15,7 +15,7 @@ from typing import NamedTuple
 import numpy as np
 from numpy.typing import NDArray
 
-from ..model import Chain, ChainArrays
+from ..model._chain import Chain, ChainArrays
 from ._forms import hinged_band, link_gram
 
 Array = NDArray[np.float64]

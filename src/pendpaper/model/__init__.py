@@ -12,33 +12,12 @@
   :func:`relative_positions`.
 """
 
-from .._namespace import publish
-from ._chain import PIVOTS, STANDARD_GRAVITY, Chain, ChainArrays
-from ._coordinates import (
-    MassSpringLine,
-    dof_masses,
-    horizontal_displacements,
-    link_angles,
-    mass_spring_line,
-    relative_positions,
-)
-from ._matrices import angle_mass_matrix, hinge_difference, mass_matrix, stiffness_matrix
+from ._chain import Chain, ChainArrays, Pivot
+from ._coordinates import horizontal_displacements
 
 __all__ = [
-    "PIVOTS",
-    "STANDARD_GRAVITY",
     "Chain",
     "ChainArrays",
-    "MassSpringLine",
-    "angle_mass_matrix",
-    "dof_masses",
-    "hinge_difference",
+    "Pivot",
     "horizontal_displacements",
-    "link_angles",
-    "mass_matrix",
-    "mass_spring_line",
-    "relative_positions",
-    "stiffness_matrix",
 ]
-
-publish(__name__, __all__, globals())

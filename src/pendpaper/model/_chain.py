@@ -17,7 +17,7 @@ Every parameter is checked on construction; a bad one raises a
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Literal, NamedTuple
+from typing import Literal, NamedTuple, get_args
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -27,8 +27,10 @@ from .._validation import integer, one_of, positive, positive_array
 
 Array = NDArray[np.float64]
 Pivot = Literal["fixed", "cart", "tilt"]
-PIVOTS: tuple[str, ...] = ("fixed", "cart", "tilt")
-"""The pivots: fixed, a translating cart (Sects. 2-3), a tilting platform with hinge springs (Sects. 4-5)."""
+Pivot.__doc__ = """What a chain hangs from: ``"fixed"``, a translating ``"cart"`` (Sects. 2-3) or a tilting platform,
+``"tilt"``, with hinge springs (Sects. 4-5).  The type of every ``pivot`` argument; ``typing.get_args(Pivot)``
+lists them."""
+PIVOTS: tuple[str, ...] = get_args(Pivot)
 STANDARD_GRAVITY = 9.81
 """The paper's value of g in m/s^2 (Sect. 7)."""
 

@@ -23,6 +23,8 @@ from typing import TYPE_CHECKING, NamedTuple
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from .._namespace import set_module
+
 if TYPE_CHECKING:
     from ._chain import Chain
 
@@ -81,6 +83,7 @@ def dof_masses(chain: Chain) -> NDArray[np.float64]:
     return mass_spring_line(chain).masses[-chain.ndof :]
 
 
+@set_module("pendpaper.model")
 def horizontal_displacements(chain: Chain, shapes: ArrayLike) -> NDArray[np.float64]:
     """Horizontal displacements of the degrees of freedom, for shapes given in the paper's coordinates.
 

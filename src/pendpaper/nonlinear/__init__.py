@@ -36,52 +36,22 @@ passes +1, classified by the half-period map, :func:`branching_family`) and ``_k
 (:func:`krein_signatures`: which multipliers on the unit circle can collide and leave it).
 """
 
-from .._namespace import publish
-from ._backbones import Backbone, backbone, simple_pendulum_ratio
-from ._floquet import FAMILIES, MAX_STEP, STABILITY_TOL, Branch, BranchPoint, branching_family, floquet_multipliers
-from ._integration import INTEGRATORS, Trajectory, excite_modes, simulate
-from ._krein import KREIN_TOL, krein_signatures
-from ._model import (
-    Alpha,
-    bob_positions,
-    energy,
-    equations_of_motion,
-    mass_matrix_at,
-    potential_energy,
-    stiffness_matrix_at,
-)
-from ._spectra import BOTTOM_X, KAISER_BETA, MAIN_LOBE, Spectrum, peak_frequencies, spectrum
+from ._backbones import Backbone, backbone
+from ._floquet import floquet_multipliers
+from ._integration import Trajectory, excite_modes, simulate
+from ._krein import krein_signatures
+from ._model import energy
+from ._spectra import peak_frequencies, spectrum
 
 __all__ = [
-    "BOTTOM_X",
-    "FAMILIES",
-    "INTEGRATORS",
-    "KAISER_BETA",
-    "KREIN_TOL",
-    "MAIN_LOBE",
-    "MAX_STEP",
-    "STABILITY_TOL",
-    "Alpha",
     "Backbone",
-    "Branch",
-    "BranchPoint",
-    "Spectrum",
     "Trajectory",
     "backbone",
-    "bob_positions",
-    "branching_family",
     "energy",
-    "equations_of_motion",
     "excite_modes",
     "floquet_multipliers",
     "krein_signatures",
-    "mass_matrix_at",
     "peak_frequencies",
-    "potential_energy",
-    "simple_pendulum_ratio",
     "simulate",
     "spectrum",
-    "stiffness_matrix_at",
 ]
-
-publish(__name__, __all__, globals())

@@ -14,10 +14,11 @@ import scipy.special
 from numpy.typing import ArrayLike, NDArray
 
 from .._frequency import check_unit, from_angular
+from .._namespace import set_module
 from .._validation import angles, integer, positive
 from .._validation import chain as check_chain
 from ..modal import modes as linear_modes
-from ..model import Chain
+from ..model._chain import Chain
 from ._floquet import (
     MAC_MIN,
     MAX_STEP,
@@ -64,6 +65,7 @@ class Backbone(NamedTuple):
     (:func:`krein_signatures`)."""
 
 
+@set_module("pendpaper.nonlinear")
 def backbone(
     chain: Chain, mode: int, amplitudes: ArrayLike, *, link: int | None = None, rtol: float = 1e-11,
     atol: float = 1e-13, unit: str = "rad/s",

@@ -31,10 +31,12 @@ import scipy.optimize
 from numpy.typing import ArrayLike, NDArray
 from scipy.linalg.lapack import dposv, dpotrs
 
+from .._namespace import set_module
 from .._validation import chain as check_chain
 from .._validation import integer, positive, vector
 from ..modal import modes as linear_modes
-from ..model import Chain, hinge_difference
+from ..model._chain import Chain
+from ..model._matrices import hinge_difference
 from ._integration import _mode_index
 from ._krein import KREIN_TOL, _signed
 from ._model import _Model, bob_positions
@@ -253,6 +255,7 @@ def _place_cart(chain: Chain, angles: NDArray[np.float64]) -> NDArray[np.float64
     return q
 
 
+@set_module("pendpaper.nonlinear")
 def floquet_multipliers(
     chain: Chain, q0: ArrayLike, frequency: float, *, rtol: float = 1e-11, atol: float = 1e-13
 ) -> NDArray[np.complex128]:

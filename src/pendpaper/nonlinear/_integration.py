@@ -8,10 +8,11 @@ import numpy as np
 import scipy.integrate
 from numpy.typing import ArrayLike, NDArray
 
+from .._namespace import set_module
 from .._validation import chain as check_chain
 from .._validation import integer, one_of, positive, vector
 from ..modal import modes as linear_modes
-from ..model import Chain
+from ..model._chain import Chain
 from ._model import Alpha, _check_alpha, _tilt_of, bob_positions, energy, equations_of_motion
 
 INTEGRATORS = ("RK45", "RK23", "DOP853", "Radau", "BDF", "LSODA")
@@ -63,6 +64,7 @@ class Trajectory:
         return bob_positions(self.chain, self.q)[0][:, -1]
 
 
+@set_module("pendpaper.nonlinear")
 def simulate(
     chain: Chain,
     q0: ArrayLike,
@@ -133,6 +135,7 @@ def _mode_index(chain: Chain, mode: int) -> int:
     return integer("mode", mode, low=1, high=chain.n) - (chain.pivot != "cart")
 
 
+@set_module("pendpaper.nonlinear")
 def excite_modes(chain: Chain, amplitude: float, modes: ArrayLike | None = None) -> NDArray[np.float64]:
     """A configuration superposing linear mode shapes, each scaled to the same largest link angle.
 

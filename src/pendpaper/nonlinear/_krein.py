@@ -16,6 +16,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from .._namespace import set_module
 from .._validation import positive
 
 KREIN_TOL = 1e-6
@@ -32,6 +33,7 @@ def _square(name: str, value: ArrayLike) -> NDArray[np.float64]:
     return arr
 
 
+@set_module("pendpaper.nonlinear")
 def krein_signatures(
     monodromy: ArrayLike, form: ArrayLike, *, tol: float = KREIN_TOL
 ) -> tuple[NDArray[np.complex128], NDArray[np.int8]]:

@@ -11,9 +11,11 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 from scipy.linalg.lapack import dposv
 
+from .._namespace import set_module
 from .._validation import chain as check_chain
 from .._validation import finite
-from ..model import Chain, hinge_difference
+from ..model._chain import Chain
+from ..model._matrices import hinge_difference
 
 Alpha = float | Callable[[float], float]
 """A platform tilt: a constant angle in rad, or a function of time ``alpha(t)``."""
@@ -190,6 +192,7 @@ def potential_energy(chain: Chain, q: ArrayLike, alpha: ArrayLike = 0.0) -> NDAr
     return _Model(chain).potential(_configurations(chain, q), alpha)
 
 
+@set_module("pendpaper.nonlinear")
 def energy(chain: Chain, y: ArrayLike, alpha: ArrayLike = 0.0) -> NDArray[np.float64]:
     """Total mechanical energy (kinetic + gravity + hinge springs) in J.
 

@@ -7,6 +7,7 @@ from typing import NamedTuple
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from .._namespace import set_module
 from .._validation import integer, vector
 from ..modal import natural_frequencies
 from ._integration import Trajectory
@@ -40,6 +41,7 @@ def _signal(trajectory: Trajectory, coordinate: int | str | ArrayLike) -> NDArra
     return trajectory.q @ vector("coordinate", coordinate, nd)
 
 
+@set_module("pendpaper.nonlinear")
 def spectrum(trajectory: Trajectory, coordinate: int | str | ArrayLike = BOTTOM_X, *, pad: int = 8) -> Spectrum:
     """Amplitude spectrum of one coordinate of a trajectory (Kaiser window, ``beta = 14``).
 
@@ -72,6 +74,7 @@ def spectrum(trajectory: Trajectory, coordinate: int | str | ArrayLike = BOTTOM_
     return Spectrum(2.0 * np.pi * np.fft.rfftfreq(size, dt), amp)
 
 
+@set_module("pendpaper.nonlinear")
 def peak_frequencies(
     trajectory: Trajectory, count: int | None = None, coordinate: int | str | ArrayLike = BOTTOM_X, *, pad: int = 8
 ) -> NDArray[np.float64]:

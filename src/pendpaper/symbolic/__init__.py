@@ -2,51 +2,43 @@
 
 ``import pendpaper.symbolic`` loads sympy; ``import pendpaper`` does not.
 
+The steps of a derivation the book shows one by one (the pivot's position, a total time derivative, the
+gravitational and hinge parts of the potential, the linearized forcing, a Taylor polynomial) are in the
+private ``_lagrange`` and ``_series``; the paper's printed equations, transcribed, in ``_printed``; the ledger
+that compares them with the derived ones in ``_ledger``; the same derivation by
+:mod:`sympy.physics.mechanics` in ``_mechanics``.
+
 >>> from pendpaper.symbolic import linearized_matrices
 >>> M, K, sym = linearized_matrices("tilt", 1)
 >>> K
 Matrix([[g*l_1*m_1 + k_r1]])
 """
 
-from .lagrange import (
+from ._lagrange import (
     equations_of_motion,
     euler_lagrange,
-    gravitational_energy,
-    hinge_bending,
-    hinge_energy,
     kinetic_energy,
     lagrangian,
     linearized_equations,
-    linearized_forcing,
     linearized_matrices,
-    pivot_position,
     positions,
     potential_energy,
     quadratic_lagrangian,
-    time_derivative,
     velocities,
 )
-from .series import taylor_polynomial
-from .symbols import ChainSymbols, chain_symbols
+from ._symbols import ChainSymbols, chain_symbols
 
 __all__ = [
     "ChainSymbols",
     "chain_symbols",
     "equations_of_motion",
     "euler_lagrange",
-    "gravitational_energy",
-    "hinge_bending",
-    "hinge_energy",
     "kinetic_energy",
     "lagrangian",
     "linearized_equations",
-    "linearized_forcing",
     "linearized_matrices",
-    "pivot_position",
     "positions",
     "potential_energy",
     "quadratic_lagrangian",
-    "taylor_polynomial",
-    "time_derivative",
     "velocities",
 ]

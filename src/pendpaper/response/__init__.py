@@ -1,0 +1,88 @@
+"""Forced response with light damping: ground motion, a force on a bob or on the cart, platform and ground tilt,
+quality factors and thermal noise.
+
+Everything is written in horizontal positions (:mod:`pendpaper.model`): the
+mass matrix is diagonal, link ``j`` is a spring ``k_j = g T_j / l_j`` between its two
+ends, and the hinges of a tilting pivot add a second band.  At an angular frequency
+``omega`` (rad/s; every function takes ``unit="Hz"`` for ordinary frequencies) the
+dynamic stiffness is assembled element by element,
+
+    Z(omega) = sum_j a_j(omega) k_j e_j e_j^T + sum_j b_j(omega) k_rj h_j h_j^T - omega^2 M,
+
+with the damping model's complex factors (``_damping``), one value per link or one
+for all:
+
+* :class:`ViscousLinks` -- a dashpot ``beta_j k`` across every link and hinge; a
+  single ``beta`` gives ``C = beta K`` and the damping ratio ``beta omega_r / 2``;
+* :class:`Structural` -- hysteretic loss ``k_j (1 + i eta_j)``; a single ``eta`` gives
+  ``Q = 1 / eta`` for every mode; the wires' dissipation dilution
+  (:func:`dilution_factors`, :func:`diluted_loss`, :func:`from_gwinc`) is this model with
+  ``eta_j = phi_j / D_j``;
+* :class:`Dashpots` -- physical dashpots ``c_j`` (N s/m) on the relative horizontal
+  motion of each link's two ends (link 1: the top bob against the pivot's frame).
+
+None couples a bob to inertial space, so above the resonances a chain of ``n`` links
+on a fixed pivot isolates as ``omega^(-2n)`` (structural damping), and viscous damping
+ends that roll-off above ``omega = 1 / beta``.  The hinge springs of a tilting
+platform couple each bob to the one two links up as well, so its chain rolls off more
+slowly, and by input: driven by a ground translation (:func:`ground_transmissibility`)
+the bottom bob falls as ``omega^(-2 ceil(n/2))``, driven by the platform's tilt
+(:func:`tilt_transmissibility`, which acts on bob 1 only) as
+``omega^(-2 (floor(n/2) + 1))``.  :func:`quality_factors` gives every mode's ``Q``
+from the complex eigenvalues of the damped chain.
+
+The inputs: ground translation (:func:`ground_transmissibility`; the frame-mounted
+inertial sensor, :func:`inertial_sensor_response`, :func:`acceleration_sensitivity`), a
+force on a bob (:func:`force_response`) and the thermal noise it implies by the
+fluctuation-dissipation theorem (:func:`thermal_noise`), a force on the cart
+(:func:`cart_force_response`), the hinged platform's tilt (:func:`tilt_transmissibility`,
+:func:`tilt_sensor_reading`, :func:`tilt_apparent_acceleration`,
+:func:`simulated_tilt_response`) and the ground's tilt about an axis below a wire-hung
+chain (:func:`ground_tilt_response`, :func:`ground_tilt_sensor_reading`,
+:func:`ground_tilt_apparent_acceleration`).
+
+Every transfer function keeps its relative accuracy however small it gets: the
+hinge-less chain is solved as a ladder (a continued fraction, ``_ladder``), the others
+by banded LU on the element-wise ``Z``; sensor readings are solved for directly,
+relative to the frame, never as a difference of two responses.  The tests hold them
+to ``1e-12`` of a 40-digit solve from a thousandth of the lowest mode to 100 times
+the highest.  Everything is assembled in the reduced units of
+:func:`pendpaper.modal.reduced_chain` (powers of two: exact), so extreme masses,
+lengths or ``g`` do not overflow; a chain beyond the double range, or an ``omega`` at
+which the response itself overflows, raises a :class:`ValueError`.  A response that
+underflows (far above the resonances) is 0.
+
+What the model has: planar point masses on massless links, horizontal motion, hinge
+springs.  What it does not: the vertical, pitch, yaw and roll degrees of freedom,
+rigid bodies, violin modes of the wires -- for those, pygwinc (``gwinc.suspension``).
+"""
+
+from ._damping import Damping, Dashpots, Structural, ViscousLinks
+from ._dilution import diluted_loss, dilution_factors
+from ._force import force_response, thermal_noise
+from ._ground import acceleration_sensitivity, cart_force_response, ground_transmissibility, inertial_sensor_response
+from ._ground_tilt import ground_tilt_response, ground_tilt_sensor_reading
+from ._gwinc import from_gwinc
+from ._quality import quality_factors
+from ._tilt import tilt_sensor_reading, tilt_transmissibility
+
+__all__ = [
+    "Damping",
+    "Dashpots",
+    "Structural",
+    "ViscousLinks",
+    "acceleration_sensitivity",
+    "cart_force_response",
+    "diluted_loss",
+    "dilution_factors",
+    "force_response",
+    "from_gwinc",
+    "ground_tilt_response",
+    "ground_tilt_sensor_reading",
+    "ground_transmissibility",
+    "inertial_sensor_response",
+    "quality_factors",
+    "thermal_noise",
+    "tilt_sensor_reading",
+    "tilt_transmissibility",
+]

@@ -1,0 +1,196 @@
+"""The damping models: loss per link (and hinge), as complex factors on each element's stiffness.
+
+Link ``j`` of a chain is, in horizontal bob positions (:mod:`pendpaper.model`), a
+spring ``k_j = g T_j / l_j`` between ``u_{j-1}`` and ``u_j`` (``u_0`` the pivot's
+frame); on a tilting pivot hinge ``j`` adds ``k_rj (theta_j - theta_{j-1})^2 / 2``
+(``theta_0`` the platform).  A damping model says how each of these elements
+dissipates at the angular frequency ``omega``: the dynamic stiffness is
+
+    Z(omega) = sum_j a_j(omega) k_j e_j e_j^T + sum_j b_j(omega) k_rj h_j h_j^T - omega^2 M,
+
+with ``e_j`` the link's relative displacement, ``h_j`` the hinge's relative angle,
+and complex factors ``a_j`` (the link's spring) and ``b_j`` (its hinge).  Every
+model acts on relative motion only: a rigid translation of the whole chain and
+its frame costs nothing, so none couples a bob to inertial space.
+
+* :class:`ViscousLinks` -- a dashpot ``beta_j k`` across link ``j``'s spring and hinge:
+  ``a_j = b_j = 1 + i omega beta_j``.
+* :class:`Structural` -- hysteretic loss: ``a_j = b_j = 1 + i eta_j``.
+* :class:`Dashpots` -- a physical dashpot ``c_j`` (N s/m) on the relative horizontal
+  motion of link ``j``'s two ends (link 1: the top bob against the pivot's frame):
+  ``a_j = 1 + i omega c_j / k_j``, ``b_j = 1`` (hinges undamped).
+
+A parameter is a scalar (every link alike) or one value per link, top first; the
+length is checked against the chain when the model is used.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+
+from .._validation import positive, positive_array
+
+
+def _parameter(name: str, value: object) -> float | NDArray[np.float64]:
+    """A scalar ``>= 0`` as a float, or a 1-D array of finite values ``>= 0`` (read-only)."""
+    if np.ndim(value) == 0 and not isinstance(value, (str, bytes)):
+        return positive(name, value, allow_zero=True)
+    arr = positive_array(name, value, allow_zero=True)
+    if arr.size == 0:
+        raise ValueError(f"{name} must be a scalar or one value per link, got {value!r}")
+    arr.setflags(write=False)
+    return arr
+
+
+def _per_link(name: str, value: float | NDArray[np.float64], n: int) -> NDArray[np.float64]:
+    """``value`` broadcast to the chain's ``n`` links; a ValueError naming ``name`` for a wrong length."""
+    if np.ndim(value) == 0:
+        return np.full(n, float(value))
+    arr = np.asarray(value)
+    if arr.size != n:
+        raise ValueError(f"{name} must be a scalar or hold one value per link ({n}), got {arr.size}: {value!r}")
+    return arr
+
+
+def _single(name: str, value: float | NDArray[np.float64]) -> float:
+    if np.ndim(value) == 0 or np.ptp(value) == 0:
+        return float(np.asarray(value).flat[0])
+    raise ValueError(f"{name} must be one value for the whole chain for a single factor s(omega), got {value!r}")
+
+
+def _repr(name: str, value: float | NDArray[np.float64]) -> str:
+    return f"{name}={value!r}" if np.ndim(value) == 0 else f"{name}={np.asarray(value).tolist()!r}"
+
+
+@dataclass(frozen=True, repr=False)
+class ViscousLinks:
+    """Viscous dashpots in parallel with every link (and hinge) spring: ``c_j = beta_j k_j``.
+
+    Parameters
+    ----------
+    beta : float or array_like
+        Seconds, >= 0: one value for every link, or one per link (top first).  With a
+        single ``beta`` the damping is ``C = beta K`` and mode ``r`` has the damping
+        ratio ``zeta_r = beta omega_r / 2``.
+
+    Examples
+    --------
+    >>> ViscousLinks([0.1, 0, 0, 0])  # the top stage damped only
+    ViscousLinks(beta=[0.1, 0.0, 0.0, 0.0])
+    """
+
+    beta: float | NDArray[np.float64]
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "beta", _parameter("beta", self.beta))
+
+    def __repr__(self) -> str:
+        return f"ViscousLinks({_repr('beta', self.beta)})"
+
+    def factors(self, omega: NDArray[np.float64], springs: NDArray[np.float64]
+                ) -> tuple[NDArray[np.complex128], NDArray[np.complex128]]:
+        """``(a, b)``, shape ``(len(omega), n)``: ``1 + i omega beta_j`` for the links and the hinges alike."""
+        a = 1 + 1j * omega[:, None] * _per_link("beta", self.beta, springs.size)[None, :]
+        return a, a
+
+    def factor(self, omega: NDArray[np.float64]) -> NDArray[np.complex128]:
+        """``s(omega) = 1 + i omega beta`` of a single ``beta`` (``Z = s K - omega^2 M``)."""
+        return 1 + 1j * np.asarray(omega) * _single("beta", self.beta)
+
+    def uniform(self) -> bool:
+        """Whether every link has the same ``beta``."""
+        return bool(np.ptp(self.beta) == 0) if np.ndim(self.beta) else True
+
+
+@dataclass(frozen=True, repr=False)
+class Structural:
+    """Structural (hysteretic) damping: link ``j``'s spring (and hinge) becomes ``k_j (1 + i eta_j)``.
+
+    Parameters
+    ----------
+    eta : float or array_like
+        Loss factor, >= 0: one for every link, or one per link (top first).  With a
+        single ``eta`` every mode's quality factor is exactly ``Q = 1 / eta``
+        (:func:`pendpaper.response.quality_factors`); the wires' diluted loss
+        (:func:`pendpaper.response.diluted_loss`) is a ``Structural`` model with one
+        ``eta_j = phi_j / D_j`` per stage.
+
+    Examples
+    --------
+    >>> Structural(1e-3), Structural([1e-3, 0.0])
+    (Structural(eta=0.001), Structural(eta=[0.001, 0.0]))
+    """
+
+    eta: float | NDArray[np.float64]
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "eta", _parameter("eta", self.eta))
+
+    def __repr__(self) -> str:
+        return f"Structural({_repr('eta', self.eta)})"
+
+    def factors(self, omega: NDArray[np.float64], springs: NDArray[np.float64]
+                ) -> tuple[NDArray[np.complex128], NDArray[np.complex128]]:
+        """``(a, b)``, shape ``(len(omega), n)``: ``1 + i eta_j`` at every frequency."""
+        eta = _per_link("eta", self.eta, springs.size)
+        a = np.broadcast_to(1 + 1j * eta, (omega.size, springs.size)).copy()
+        return a, a
+
+    def factor(self, omega: NDArray[np.float64]) -> NDArray[np.complex128]:
+        """``s(omega) = 1 + i eta`` of a single ``eta``, at every frequency (``Z = s K - omega^2 M``)."""
+        return np.full(np.shape(omega), 1 + 1j * _single("eta", self.eta))
+
+    def uniform(self) -> bool:
+        """Whether every link has the same ``eta``."""
+        return bool(np.ptp(self.eta) == 0) if np.ndim(self.eta) else True
+
+
+@dataclass(frozen=True, repr=False)
+class Dashpots:
+    """Physical dashpots, one per link, on the relative horizontal motion of the link's two ends.
+
+    Dashpot ``j`` (N s/m) pushes on bob ``j`` with ``-c_j (u_j' - u_{j-1}')`` and on the
+    mass above with the opposite force; dashpot 1 acts between the top bob and the
+    pivot's frame (the ground, the tilting platform or the cart).  The hinges of a
+    tilting pivot stay undamped.
+
+    Parameters
+    ----------
+    c : float or array_like
+        N s/m, >= 0: one for every link, or one per link (top first).
+
+    Examples
+    --------
+    >>> Dashpots([5.0, 0.0, 0.0, 0.0])  # an eddy-current damper on the top stage only
+    Dashpots(c=[5.0, 0.0, 0.0, 0.0])
+    """
+
+    c: float | NDArray[np.float64]
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "c", _parameter("c", self.c))
+
+    def __repr__(self) -> str:
+        return f"Dashpots({_repr('c', self.c)})"
+
+    def factors(self, omega: NDArray[np.float64], springs: NDArray[np.float64]
+                ) -> tuple[NDArray[np.complex128], NDArray[np.complex128]]:
+        """``(a, b)``: ``a_j = 1 + i omega c_j / k_j`` (``springs`` the ``k_j`` in N/m), ``b_j = 1``."""
+        c = _per_link("c", self.c, springs.size)
+        with np.errstate(over="ignore", under="ignore"):
+            a = 1 + 1j * omega[:, None] * (c / springs)[None, :]
+        return a, np.ones_like(a)
+
+    def uniform(self) -> bool:
+        """Dashpots are never a multiple of the stiffness (the springs differ from link to link)."""
+        return False
+
+
+Damping = ViscousLinks | Structural | Dashpots
+"""A damping model: :class:`ViscousLinks`, :class:`Structural` or :class:`Dashpots`."""
+DAMPING_MODELS = (ViscousLinks, Structural, Dashpots)
+"""The damping models, for ``isinstance`` checks."""
+

@@ -1,0 +1,134 @@
+"""A force on a bob: the receptance ``x_bob / F_at``, and the thermal noise it implies (fluctuation-dissipation)."""
+
+from __future__ import annotations
+
+import numpy as np
+import scipy.constants
+from numpy.typing import ArrayLike, NDArray
+
+from .._namespace import set_module
+from .._validation import positive
+from ..model._chain import Chain
+from ._damping import Damping
+from ._dynamics import dissipation, driven, dynamics, finite, frequencies, scaled, solve
+
+BOLTZMANN = scipy.constants.k
+"""The Boltzmann constant, J/K (exact in the SI)."""
+
+
+def _receptance(chain: Chain, w: NDArray[np.float64], damping: Damping, at: int):
+    """The dynamics and the bobs' positions (reduced units, pivot first) under a unit force on bob ``at``."""
+    d = dynamics(chain, w, damping)
+    force = np.zeros((w.size, chain.n), dtype=complex)
+    force[:, at - 1] = 1.0
+    with np.errstate(over="ignore", under="ignore", invalid="ignore"):
+        x = solve(d, force)
+    return d, np.concatenate((np.zeros((w.size, 1)), x), axis=1)
+
+
+@set_module("pendpaper.response")
+def force_response(
+    chain: Chain, omega: ArrayLike, damping: Damping, *, at: int | None = None, bob: int | None = None,
+    unit: str = "rad/s",
+) -> NDArray[np.complex128]:
+    """Horizontal displacement of bob ``bob`` per unit horizontal force on bob ``at``, ``x_bob / F_at`` in m/N.
+
+    The pivot (fixed, or the tilting platform) stays put; the force ``F e^{i omega t}``
+    acts on one bob (a coil-magnet actuator between that stage and its cage, say).
+    The matrix of these receptances is ``Z(omega)^-1``: symmetric (reciprocity,
+    ``x_i / F_j = x_j / F_i``), equal to the static compliance ``K^-1`` at ``omega = 0``
+    (for a fixed pivot ``[K^-1]_ij = sum_{l <= min(i, j)} 1 / k_l``, the link springs in
+    series), and ``-1 / (m_bob omega^2)`` on the diagonal far above the resonances.
+
+    Parameters
+    ----------
+    chain : Chain
+        A chain with a ``"fixed"`` or ``"tilt"`` pivot.
+    omega : float or array_like
+        Frequencies in ``unit``, >= 0.
+    damping : ViscousLinks, Structural or Dashpots
+        The damping model.
+    at, bob : int, optional
+        The driven bob and the observed bob, 1-based (top = 1); each defaults to the bottom one, ``n``.
+    unit : {"rad/s", "Hz"}
+        The unit of ``omega``.
+
+    Returns
+    -------
+    ndarray of complex, shape (len(omega),)
+        In m/N.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import pendpaper as pp
+    >>> from pendpaper.response import Structural
+    >>> one = pp.Chain.fixed([1.0], [1.0])  # k = m g / l = 9.81 N/m
+    >>> h = force_response(one, [0.0, 100.0], Structural(0.0))
+    >>> [f"{x.real:.6g}" for x in h], f"{1 / 9.81:.6g}", f"{1 / (9.81 - 100.0**2):.6g}"
+    (['0.101937', '-0.000100098'], '0.101937', '-0.000100098')
+    """
+    b = driven(chain, damping, bob, ("fixed", "tilt"), "a force on a bob")
+    a = driven(chain, damping, at, ("fixed", "tilt"), "a force on a bob", name="at")
+    w = frequencies(omega, positive=False, unit=unit)
+    d, u = _receptance(chain, w, damping, a)
+    return finite(scaled(u[:, b], -int(d.units.mass[0] + 2 * d.units.time[0])), w)
+
+
+@set_module("pendpaper.response")
+def thermal_noise(
+    chain: Chain, omega: ArrayLike, damping: Damping, *, temperature: float = 293.15, bob: int | None = None,
+    unit: str = "rad/s",
+) -> NDArray[np.float64]:
+    """The thermal motion of a bob: its displacement amplitude spectral density in m/sqrt(Hz).
+
+    By the fluctuation-dissipation theorem the one-sided power spectral density of
+    ``x_b`` is ``S_x = 4 k_B T |Im(x_b / F_b)| / omega`` (``omega`` in rad/s; per Hz),
+    and this returns ``sqrt(S_x)``.  ``Im(x_b / F_b)`` is formed from the dissipation
+    itself: with ``x = Z^-1 e_b``, ``-Im x_b = x^H Im(Z) x``, the sum of every element's
+    loss times its deformation squared (``>= 0``), rather than as the small imaginary
+    part of the complex receptance -- so a loss angle of ``1e-10`` is resolved to its
+    own digits, not to ``1e-16 / 1e-10``.
+
+    Parameters
+    ----------
+    chain : Chain
+        A chain with a ``"fixed"`` or ``"tilt"`` pivot.
+    omega : float or array_like
+        Frequencies in ``unit``, > 0.
+    damping : ViscousLinks, Structural or Dashpots
+        The loss model: :class:`~pendpaper.response.Structural` (e.g. the wires' diluted loss,
+        :func:`~pendpaper.response.diluted_loss`) for internal friction, whose thermal noise
+        falls as ``omega^-5/2`` above the resonances; the viscous models for velocity damping.
+    temperature : float
+        In K, > 0 (default 293.15 K, 20 C).
+    bob : int, optional
+        Which bob, 1-based; default the bottom one (the test mass).
+    unit : {"rad/s", "Hz"}
+        The unit of ``omega``; the result is per sqrt(Hz) either way.
+
+    Returns
+    -------
+    ndarray, shape (len(omega),)
+        In m/sqrt(Hz); 0 for a lossless chain.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import pendpaper as pp
+    >>> from scipy.constants import k as k_B
+    >>> from pendpaper.response import Structural, thermal_noise
+    >>> one = pp.Chain.fixed([40.0], [0.6])  # far above the resonance: sqrt(4 k_B T eta k / (m^2 omega^5))
+    >>> k, w = 40.0 * 9.81 / 0.6, 2 * np.pi * 10.0
+    >>> x = thermal_noise(one, 10.0, Structural(1e-6), temperature=290.0, unit="Hz")[0]
+    >>> f"{x:.4e}", f"{np.sqrt(4 * k_B * 290.0 * 1e-6 * k / ((k - 40.0 * w**2) ** 2 + (1e-6 * k) ** 2) / w):.4e}"
+    ('2.5963e-18', '2.5963e-18')
+    """
+    b = driven(chain, damping, bob, ("fixed", "tilt"), "a thermal noise")
+    t = positive("temperature", temperature)
+    w = frequencies(omega, positive=True, unit=unit)
+    d, u = _receptance(chain, w, damping, b)
+    with np.errstate(over="ignore", under="ignore"):
+        loss = np.ldexp(dissipation(d, u), -int(d.units.mass[0] + 2 * d.units.time[0]))  # -Im(x_b / F_b), m/N
+        out = np.sqrt(4 * BOLTZMANN * t * loss / w)
+    return finite(out.astype(complex), w).real

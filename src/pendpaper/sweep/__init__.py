@@ -1,0 +1,32 @@
+"""Parameter studies: vary one parameter of a chain, or add links above / below; and the exact slopes.
+
+:func:`vary` sweeps a parameter; :func:`derivative` gives the exact slope ``d omega_k / d p`` of every
+mode at a point, from the modes (Rayleigh / Fox-Kapoor; within a cluster of frequencies closer than
+``CLUSTER_RTOL`` the one-sided slopes of the projected problem, see
+:mod:`pendpaper.sweep._sensitivity`), and :func:`sensitivity` the matrix ``d ln omega_k / d ln p_j``
+over every parameter of a chain.
+
+``parameter`` names what is varied:
+
+================  ==========================================================
+``"mass"``        bob mass ``m_k`` of link ``link`` (1-based), kg
+``"length"``      link length ``l_k``, m
+``"stiffness"``   hinge stiffness ``k_rk`` (tilt pivot), N m/rad
+``"cart_mass"``   cart mass ``m_0`` (cart pivot), kg
+``"mass_scale"``  every mass (bobs and cart) multiplied by the value
+``"g"``           gravitational acceleration, m/s^2
+================  ==========================================================
+"""
+
+
+from ._sensitivity import Sensitivity, derivative, sensitivity
+from ._vary import Extremum, extremum, vary
+
+__all__ = [
+    "Extremum",
+    "Sensitivity",
+    "derivative",
+    "extremum",
+    "sensitivity",
+    "vary",
+]

@@ -1,0 +1,247 @@
+"""Parameter sweeps (vary one parameter, add links) and extrema: the implementation of :mod:`pendpaper.sweep`."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from typing import NamedTuple
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from .._frequency import check_unit, from_angular
+from .._namespace import set_module
+from .._validation import integer, one_of, positive
+from ..modal import natural_frequencies
+from ..modal._solve import METHODS, batch_frequencies
+from ..model._chain import Chain, ChainArrays
+from ._parameters import PARAMETERS as _PARAMETERS
+from ._sensitivity import CLUSTER_RTOL as _CLUSTER_RTOL
+
+PARAMETERS = _PARAMETERS
+"""What :func:`vary` can sweep: a link's mass, length or hinge stiffness, the cart's mass, every mass at once, g."""
+CLUSTER_RTOL = _CLUSTER_RTOL
+"""Frequencies closer than this (relative) form a cluster: :func:`derivative` treats it as one repeated eigenvalue."""
+
+_PER_LINK = {"mass": "mass", "length": "length", "stiffness": "stiffness"}
+_FIELDS = {"mass": "masses", "length": "lengths", "stiffness": "stiffness"}  # the ChainArrays rows they set
+
+
+def chain_at(chain: Chain, parameter: str, value: float, link: int | None = None) -> Chain:
+    """The chain with ``parameter`` (of link ``link``, 1-based) set to ``value``."""
+    one_of("parameter", parameter, PARAMETERS)
+    if parameter in _PER_LINK:
+        if link is None:
+            raise ValueError(f"link is required for parameter={parameter!r}, got None")
+        return chain.with_link(link, **{_PER_LINK[parameter]: value})
+    if link is not None:
+        raise ValueError(f"link applies only to per-link parameters {tuple(_PER_LINK)}, got link={link!r}")
+    if parameter == "mass_scale":
+        value = positive("mass_scale", value)
+        cart = None if chain.cart_mass is None else chain.cart_mass * value
+        return chain.replace(masses=chain.masses * value, cart_mass=cart)
+    return chain.replace(**{parameter: value})
+
+
+def _sweep_arrays(chain: Chain, parameter: str, values: NDArray[np.float64], link: int | None) -> ChainArrays:
+    """The chains of a sweep, one row per value, as :func:`chain_at` would build them one by one."""
+    chain_at(chain, parameter, 1.0, link)  # the parameter, link and pivot must fit together, as for one point
+    allowed = values >= 0 if parameter == "stiffness" else values > 0
+    bad = ~(np.isfinite(values) & allowed)
+    if bad.any():
+        i = int(np.flatnonzero(bad)[0])
+        bound = ">= 0" if parameter == "stiffness" else "> 0"
+        raise ValueError(
+            f"values must be finite and {bound} for parameter={parameter!r}, got {float(values[i])!r} at index {i}"
+        )
+    arrays = ChainArrays.from_chain(chain, values.size)
+    if parameter in _PER_LINK:
+        assert link is not None
+        getattr(arrays, _FIELDS[parameter])[:, link - 1] = values
+        return arrays
+    if parameter == "mass_scale":
+        arrays.masses[:] *= values[:, None]
+        return arrays._replace(cart_mass=None if arrays.cart_mass is None else arrays.cart_mass * values)
+    return arrays._replace(**{parameter: values.copy()})
+
+
+@set_module("pendpaper.sweep")
+def vary(
+    chain: Chain, parameter: str, values: ArrayLike, *, link: int | None = None, method: str = "auto",
+    unit: str = "rad/s",
+) -> NDArray[np.float64]:
+    """Natural frequencies along a one-parameter sweep.
+
+    The structured solver (``method="auto"`` or ``"structured"``) builds the
+    factors of every point at once (:class:`pendpaper.model.ChainArrays`) and
+    returns what :func:`~pendpaper.modal.natural_frequencies` gives point by point;
+    ``method="dense"`` solves the paper's matrices point by point.
+
+    Parameters
+    ----------
+    chain : Chain
+        The chain whose parameter is swept; every other parameter stays as it is.
+    parameter : {"mass", "length", "stiffness", "cart_mass", "mass_scale", "g"}
+        What is swept (the names in ``PARAMETERS``):
+
+        * ``"mass"``: the bob mass ``m_k`` of link ``link``, kg, each value > 0;
+        * ``"length"``: the link length ``l_k`` of link ``link``, m, > 0;
+        * ``"stiffness"``: the hinge stiffness ``k_rk`` of hinge ``link`` (``k_r1`` joins the
+          top link to the platform), N m/rad, >= 0; tilting pivot only;
+        * ``"cart_mass"``: the cart mass ``m_0``, kg, > 0; translating pivot (cart) only;
+        * ``"mass_scale"``: a factor, > 0, multiplying every mass (bobs and cart) of ``chain``;
+        * ``"g"``: the gravitational acceleration, m/s^2, > 0.
+    values : array_like
+        The values of ``parameter``, one-dimensional (one sweep point each), in the units above.
+    link : int, optional
+        For ``"mass"``, ``"length"`` and ``"stiffness"`` (and only for them, where it is
+        required): the link swept, 1-based from the top as in the paper, ``1 <= link <= chain.n``.
+    method : {"auto", "structured", "dense"}
+        The solver (see above); all three give the same frequencies to rounding.
+    unit : {"rad/s", "Hz"}
+        The unit of the frequencies returned: angular (the default) or ordinary, ``omega / (2 pi)``.
+
+    Returns
+    -------
+    ndarray, shape (len(values), chain.ndof)
+        Row ``i`` holds the ascending frequencies (in ``unit``) at ``values[i]``.
+
+    Raises
+    ------
+    ValueError
+        For a bad parameter, link or value, or a point whose chain is beyond the
+        double range (:func:`~pendpaper.modal.natural_frequencies`; the message gives the
+        point's row as ``chain i of p``).
+
+    Examples
+    --------
+    >>> import pendpaper as pp
+    >>> w = pp.sweep.vary(pp.Chain.uniform(2, "cart"), "cart_mass", [1.0, 20.0])
+    >>> w.round(3)
+    array([[0.   , 3.527, 6.813],
+           [0.   , 2.496, 5.83 ]])
+    """
+    one_of("method", method, METHODS)
+    check_unit(unit)
+    vals = np.asarray(values, dtype=float)
+    if vals.ndim != 1:
+        raise ValueError(f"values must be one-dimensional, got shape {vals.shape}")
+    if method == "dense":
+        return np.array([natural_frequencies(chain_at(chain, parameter, float(v), link), method=method, unit=unit)
+                         for v in vals]).reshape(vals.size, chain.ndof)
+    return from_angular(batch_frequencies(_sweep_arrays(chain, parameter, vals, link)), unit)
+
+
+def grow(chain: Chain, counts: Sequence[int], where: str = "below") -> list[NDArray[np.float64]]:
+    """Frequencies as ``counts[i]`` unit links (1 kg, 1 m, k_r = 1) are added ``"below"`` or ``"above"``.
+
+    Parameters
+    ----------
+    chain : Chain
+        The chain to grow.
+    counts : sequence of int
+        How many links to add, each >= 0 (Python or NumPy integers; not floats).
+    where : {"below", "above"}
+        Add them below the bottom bob or between the pivot and the top link.
+
+    Returns
+    -------
+    list of ndarray
+        One array of frequencies per count, since the number of modes changes.
+    """
+    if isinstance(counts, (str, bytes)) or (not isinstance(counts, Sequence) and np.ndim(counts) != 1):
+        raise ValueError(f"counts must be a sequence of integers >= 0, got {counts!r}")
+    sizes = [integer(f"counts[{i}]", c, low=0) for i, c in enumerate(counts)]
+    return [natural_frequencies(chain.add_links(c, where)) for c in sizes]
+
+
+class Extremum(NamedTuple):
+    """Where a frequency (or a gap between two) is least or greatest along a sweep.
+
+    Attributes
+    ----------
+    at : float
+        The parameter's value there.
+    value : float
+        The frequency (or gap) there, rad/s.
+    interior : bool
+        True for a stationary point inside the range; False when the extremum
+        is at an end of it (then ``at`` is that end).
+    """
+
+    at: float
+    value: float
+    interior: bool
+
+
+@set_module("pendpaper.sweep")
+def extremum(
+    chain: Chain,
+    parameter: str,
+    values: ArrayLike,
+    mode: int | tuple[int, int],
+    *,
+    link: int | None = None,
+    kind: str = "min",
+) -> Extremum:
+    """The least (or greatest) frequency of one mode, or gap between two, along a sweep, located to ~1e-8.
+
+    The sweep ``values`` brackets it on a grid, and bounded Brent minimization
+    between the grid's neighbours of the best point locates it, so the result
+    does not carry the grid's resolution.
+
+    Parameters
+    ----------
+    chain : Chain
+        The chain swept.
+    parameter, link :
+        As for :func:`vary`.
+    values : array_like
+        The grid over the range, increasing (at least 3 points).
+    mode : int or (int, int)
+        A column of :func:`vary`'s result (0-based, as in NumPy: ``-1`` the highest;
+        for a cart chain column 0 is the zero rigid-body mode), or a pair
+        ``(i, j)`` for the gap ``w[:, i] - w[:, j]``.
+    kind : {"min", "max"}
+        Least or greatest.
+
+    Returns
+    -------
+    Extremum
+
+    Raises
+    ------
+    ValueError
+        For a bad ``kind`` or ``mode``, or ``values`` not increasing.
+
+    Examples
+    --------
+    >>> import pendpaper as pp
+    >>> dip = pp.sweep.extremum(pp.Chain.uniform(3, "cart"), "mass", [1, 2, 3, 4], -1, link=1)
+    >>> round(dip.at, 3), dip.interior
+    (2.051, True)
+    """
+    from scipy.optimize import minimize_scalar  # only here: keeps `import pendpaper` light
+
+    if kind not in ("min", "max"):
+        raise ValueError(f"kind must be 'min' or 'max', got {kind!r}")
+    grid = np.asarray(values, dtype=float)
+    if grid.ndim != 1 or grid.size < 3 or not np.all(np.diff(grid) > 0):
+        raise ValueError(f"values must be an increasing grid of at least 3 points, got {values!r}")
+    columns = (mode,) if not isinstance(mode, tuple) else mode
+    if len(columns) not in (1, 2):
+        raise ValueError(f"mode must be a column or a pair of columns, got {mode!r}")
+    columns = tuple(integer("mode", c, low=-chain.ndof, high=chain.ndof - 1) for c in columns)
+    sign = 1.0 if kind == "min" else -1.0
+
+    def along(w: NDArray[np.float64]) -> NDArray[np.float64]:
+        return sign * (w[:, columns[0]] - (w[:, columns[1]] if len(columns) == 2 else 0.0))
+
+    on_grid = along(vary(chain, parameter, grid, link=link))
+    i = int(np.argmin(on_grid))
+    if i in (0, grid.size - 1):
+        return Extremum(float(grid[i]), float(sign * on_grid[i]), False)
+    found = minimize_scalar(lambda x: float(along(vary(chain, parameter, [x], link=link))[0]),
+                            bounds=(grid[i - 1], grid[i + 1]), method="bounded",
+                            options={"xatol": 1e-10 * max(1.0, abs(grid[i]))})
+    best = min((found.fun, found.x), (on_grid[i], grid[i]))
+    return Extremum(float(best[1]), float(sign * best[0]), True)

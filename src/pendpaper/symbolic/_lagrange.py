@@ -1,0 +1,254 @@
+"""The chain's mechanics derived step by step: positions, energies, Lagrangian, equations of motion.
+
+Every function takes ``pivot`` (``"fixed"``, ``"cart"``, ``"tilt"``) and ``n`` (links,
+>= 1) and returns sympy expressions in the symbols of
+:func:`~pendpaper.symbolic._symbols.chain_symbols`; results are cached.
+
+* positions of the bobs, eqs. (21), (60); their velocities, eqs. (22), (61);
+* kinetic and potential energy, eqs. (23)-(24), (62), (65)-(67);
+* the Lagrangian, eqs. (25), (68), and the Euler-Lagrange equations, eq. (8);
+* the equations linearized about the hanging rest state, eqs. (36), (74);
+* ``M`` and ``K`` as Hessians of the energies at rest, eqs. (42)-(43), (75)-(76).
+
+The tilt pivot (Sects. 4-5) uses the absolute angles ``theta'_j`` after the tilt;
+the platform angle ``alpha(t)`` is prescribed.  The first hinge bends by
+``theta_1 = theta'_1 - alpha`` (eq. 59), hinge ``i`` by ``theta'_i - theta'_{i-1}``.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Iterable, Sequence
+from functools import cache, wraps
+from typing import TypeVar
+
+import sympy as sp
+
+from .._namespace import set_module
+from ._series import taylor_polynomial
+from ._symbols import ChainSymbols, Triple, chain_symbols, check_arguments
+
+Point = tuple[sp.Expr, sp.Expr]
+R = TypeVar("R")
+
+
+def _derivation(func: Callable[[str, int], R]) -> Callable[[str, int], R]:
+    """Validate ``(pivot, n)``, then call the cached ``func``."""
+    cached = cache(func)
+
+    @wraps(func)
+    def wrapper(pivot: str, n: int) -> R:
+        return cached(*check_arguments(pivot, n))
+
+    return wrapper
+
+
+def time_derivative(expr: sp.Expr, chains: Iterable[Triple]) -> sp.Expr:
+    """``d expr / dt`` by the chain rule along ``(x, xdot, xddot)`` triples.
+
+    Parameters
+    ----------
+    expr : sympy expression
+        A function of the ``x`` and ``xdot`` of ``chains`` (and of constants).
+    chains : iterable of tuple
+        Triples ``(x, xdot, xddot)``: every time-dependent quantity in ``expr``, e.g.
+        ``ChainSymbols.coordinates``.
+
+    Raises
+    ------
+    ValueError
+        If ``expr`` contains an ``xddot`` (its derivative would need the third derivative).
+    """
+    chains = tuple(chains)
+    accelerations = {c[2] for c in chains} & expr.free_symbols
+    if accelerations:
+        raise ValueError(f"expr must not contain accelerations, got {sorted(map(str, accelerations))}")
+    return sum((sp.diff(expr, x) * xd + sp.diff(expr, xd) * xdd for x, xd, xdd in chains), sp.Integer(0))
+
+
+@set_module("pendpaper.symbolic")
+def euler_lagrange(
+    lagrangian: sp.Expr, coordinates: Sequence[Triple], prescribed: Sequence[Triple] = ()
+) -> sp.ImmutableMatrix:
+    """The Euler-Lagrange expressions ``d/dt(dL/dqdot_k) - dL/dq_k`` (eq. 8), one per coordinate.
+
+    Parameters
+    ----------
+    lagrangian : sympy expression
+        ``L(q, qdot; prescribed)``.
+    coordinates : sequence of tuple
+        The generalized coordinates, as triples ``(q, qdot, qddot)``.
+    prescribed : sequence of tuple, optional
+        Triples ``(x, xdot, xddot)`` of given functions of time in ``L`` (the tilt ``alpha``);
+        they get no equation.
+
+    Returns
+    -------
+    sympy.ImmutableMatrix, shape (len(coordinates), 1)
+        The equations of motion read ``expression = 0``.
+    """
+    chains = tuple(coordinates) + tuple(prescribed)
+    return sp.ImmutableMatrix([time_derivative(sp.diff(lagrangian, qd), chains) - sp.diff(lagrangian, q)
+                               for q, qd, _ in coordinates])
+
+
+def pivot_position(pivot: str, n: int) -> Point:
+    """Where the top link hangs: ``(theta_0, 0)`` on the cart, the origin otherwise."""
+    s = chain_symbols(pivot, n)
+    return (s.q[0] if pivot == "cart" else sp.Integer(0), sp.Integer(0))
+
+
+@set_module("pendpaper.symbolic")
+@_derivation
+def positions(pivot: str, n: int) -> tuple[Point, ...]:
+    """Bob positions ``(x_i, y_i)``, ``i = 1 ... n``, y upward (eqs. 21, 60)."""
+    s = chain_symbols(pivot, n)
+    x, y = pivot_position(pivot, n)
+    out = []
+    for length, angle in zip(s.lengths, s.angles, strict=True):
+        x, y = x + length * sp.sin(angle), y - length * sp.cos(angle)
+        out.append((x, y))
+    return tuple(out)
+
+
+def _chains(s: ChainSymbols) -> tuple[Triple, ...]:
+    return s.coordinates + s.prescribed
+
+
+@set_module("pendpaper.symbolic")
+@_derivation
+def velocities(pivot: str, n: int) -> tuple[Point, ...]:
+    """Bob velocities ``(xdot_i, ydot_i)`` (eqs. 22, 61)."""
+    s = chain_symbols(pivot, n)
+    return tuple((time_derivative(x, _chains(s)), time_derivative(y, _chains(s))) for x, y in positions(pivot, n))
+
+
+@set_module("pendpaper.symbolic")
+@_derivation
+def kinetic_energy(pivot: str, n: int) -> sp.Expr:
+    """``1/2 sum m_i v_i^2``, plus ``1/2 m_0 thetadot_0^2`` for the cart (eqs. 23, 62)."""
+    s = chain_symbols(pivot, n)
+    bobs = sum(m * (xd**2 + yd**2) for m, (xd, yd) in zip(s.masses, velocities(pivot, n), strict=True)) / 2
+    return bobs + (s.cart_mass * s.qd[0] ** 2 / 2 if s.cart_mass is not None else 0)
+
+
+@_derivation
+def gravitational_energy(pivot: str, n: int) -> sp.Expr:
+    """``g sum m_i y_i`` (eqs. 24, 66); the pivot (and cart) at height 0."""
+    s = chain_symbols(pivot, n)
+    return s.g * sum(m * y for m, (_, y) in zip(s.masses, positions(pivot, n), strict=True))
+
+
+def hinge_bending(n: int) -> tuple[sp.Expr, ...]:
+    """Bending angles of the tilt pivot's hinges: ``theta'_1 - alpha``, ``theta'_i - theta'_{i-1}``."""
+    s = chain_symbols("tilt", n)
+    alpha = s.tilt[0]  # type: ignore[index]
+    return tuple(b - a for a, b in zip((alpha, *s.q[:-1]), s.q, strict=True))
+
+
+@_derivation
+def hinge_energy(pivot: str, n: int) -> sp.Expr:
+    """``1/2 sum k_ri (bending_i)^2`` for the tilt pivot (eq. 65); 0 for the others."""
+    if pivot != "tilt":
+        return sp.Integer(0)
+    s = chain_symbols(pivot, n)
+    return sum(k * b**2 for k, b in zip(s.stiffness, hinge_bending(n), strict=True)) / 2  # type: ignore[arg-type]
+
+
+@set_module("pendpaper.symbolic")
+def potential_energy(pivot: str, n: int) -> sp.Expr:
+    """Gravity plus hinge springs (eqs. 6, 24, 55, 67)."""
+    return gravitational_energy(pivot, n) + hinge_energy(pivot, n)
+
+
+@set_module("pendpaper.symbolic")
+def lagrangian(pivot: str, n: int) -> sp.Expr:
+    """``L = T - V`` (eqs. 7, 13, 25, 56, 68)."""
+    return kinetic_energy(pivot, n) - potential_energy(pivot, n)
+
+
+@set_module("pendpaper.symbolic")
+@_derivation
+def equations_of_motion(pivot: str, n: int) -> sp.ImmutableMatrix:
+    """The nonlinear Euler-Lagrange equations, ``expression_k = 0`` for each coordinate (eqs. 9-10, 15-17, 35)."""
+    s = chain_symbols(pivot, n)
+    return euler_lagrange(lagrangian(pivot, n), s.coordinates, s.prescribed)
+
+
+@set_module("pendpaper.symbolic")
+@_derivation
+def quadratic_lagrangian(pivot: str, n: int) -> sp.Expr:
+    """Second-order Taylor polynomial of :func:`lagrangian` about rest (eqs. 28, 70).
+
+    Coordinates, rates and (tilt) ``alpha`` and its rate all count as small of first order.
+    """
+    s = chain_symbols(pivot, n)
+    return taylor_polynomial(lagrangian(pivot, n), [x for x, xd, _ in _chains(s) for x in (x, xd)], 2)
+
+
+@set_module("pendpaper.symbolic")
+@_derivation
+def linearized_equations(pivot: str, n: int) -> sp.ImmutableMatrix:
+    """The equations of motion to first order about rest (eqs. 11-12, 18-20, 36, 74), ``expression_k = 0``.
+
+    The first-order Taylor polynomial of :func:`equations_of_motion` is the Euler-Lagrange
+    expression of :func:`quadratic_lagrangian` (a term of degree ``d`` in ``L`` gives terms of
+    degree ``d - 1``), which is how it is computed.
+    """
+    s = chain_symbols(pivot, n)
+    return sp.ImmutableMatrix(euler_lagrange(quadratic_lagrangian(pivot, n), s.coordinates, s.prescribed)
+                              .applyfunc(sp.expand))
+
+
+@set_module("pendpaper.symbolic")
+@_derivation
+def linearized_matrices(pivot: str, n: int) -> tuple[sp.ImmutableMatrix, sp.ImmutableMatrix, dict[str, object]]:
+    """The paper's ``M`` and ``K`` as Hessians of the energies at rest (eqs. 42-43, 75-76).
+
+    Parameters
+    ----------
+    pivot : {"fixed", "cart", "tilt"}
+        The pivot.
+    n : int
+        Number of links, >= 1.
+
+    Returns
+    -------
+    M, K : sympy.ImmutableMatrix, shape (ndof, ndof)
+        ``M = d^2 T / dqdot dqdot`` and ``K = d^2 V / dq dq`` at ``q = 0``, in the
+        paper's coordinates (``theta_0`` first for the cart).  For the tilt pivot
+        neither depends on ``alpha``.
+    symbols : dict
+        ``"masses"``, ``"lengths"``, ``"g"``, ``"coordinates"``, and ``"cart_mass"`` or
+        ``"stiffness"`` and ``"tilt"``: the sympy symbols, for substituting numbers.
+
+    Raises
+    ------
+    ValueError
+        If ``pivot`` is unknown or ``n`` is not an integer >= 1.
+
+    Examples
+    --------
+    >>> from pendpaper.symbolic import linearized_matrices
+    >>> M, K, sym = linearized_matrices("cart", 1)
+    >>> M
+    Matrix([
+    [m_0 + m_1,    l_1*m_1],
+    [  l_1*m_1, l_1**2*m_1]])
+    """
+    s = chain_symbols(pivot, n)
+    rest = s.at_rest
+    mass = sp.hessian(kinetic_energy(pivot, n), s.qd).subs(rest).applyfunc(sp.factor)
+    stiffness = sp.hessian(potential_energy(pivot, n), s.q).subs(rest).applyfunc(sp.factor)
+    return sp.ImmutableMatrix(mass), sp.ImmutableMatrix(stiffness), s.parameters()
+
+
+@_derivation
+def linearized_forcing(pivot: str, n: int) -> sp.ImmutableMatrix:
+    """``f`` in the linearized equations ``M qddot + K q = f``: what the prescribed tilt drives.
+
+    Zero for the fixed and cart pivots; ``k_r1 alpha`` on ``theta'_1`` for the tilt pivot.
+    """
+    s = chain_symbols(pivot, n)
+    mass, stiffness, _ = linearized_matrices(pivot, n)
+    lhs = mass * sp.Matrix(s.qdd) + stiffness * sp.Matrix(s.q)
+    return sp.ImmutableMatrix((lhs - linearized_equations(pivot, n)).applyfunc(sp.expand))

@@ -1,0 +1,27 @@
+"""Veering: following modes through a sweep by their shape, and where sorted branches nearly cross.
+
+The natural frequencies of a sweep are usually plotted sorted, ``omega_1 < omega_2 < ...``
+at every parameter value.  A *mode* is better followed by its shape: the modal
+assurance criterion (:func:`mac`) measures how alike two shapes are, and
+:func:`track_modes` links each step's modes to the previous step's by it.  Where
+two sorted branches come close and turn away again -- a veering, or avoided
+crossing -- the two modes exchange their shapes; :func:`veering_points` finds the
+closest approach and gives the MAC evidence of the exchange.
+
+For the pendulum chains of the paper the sorted branches can never actually cross:
+in horizontal positions (:mod:`pendpaper.model`) the problem is a symmetric
+tridiagonal (Jacobi) matrix with non-zero off-diagonal, whose eigenvalues are
+always simple.  Every near-crossing of a chain is a veering.
+"""
+
+
+from ._veering import ModeSweep, TrackedModes, Veering, mac, track_modes, veering_points
+
+__all__ = [
+    "ModeSweep",
+    "TrackedModes",
+    "Veering",
+    "mac",
+    "track_modes",
+    "veering_points",
+]
