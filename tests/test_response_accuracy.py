@@ -5,13 +5,18 @@ losses of every model, at frequencies from a thousandth of the lowest mode to 10
 deepest roll-off is ``(omega_1 / omega)^(2 n)`` and the tilt's is the hinges' skipping of stages.  The reference
 (``mp_dynamics``) rebuilds the damped dynamic stiffness from the chain's energies in mpmath and solves it densely.
 
-Hinges far stiffer than gravity are the limit of the bob coordinates: a hinge of stiffness ``k_r`` enters the
-positions' stiffness as ``k_r / l^2`` times combinations that cancel for a rigidly turning chain, and rounding
-in them leaks ``eps k_r / (g T l)`` into the soft, gravity-held motion.  The hinges drawn here go up to ten times
-the link's gravity stiffness ``g T_j l_j``; at ``10^4`` times it the error reaches about ``3e-12``.
+Hinges far stiffer than gravity are the hard case: a hinge of stiffness ``k_r`` bends by a fraction ``~ g T l /
+k_r`` of the link angles it joins, so in double precision its bend, and the torque ``k_r`` times it, carry the
+rounding ``eps k_r / (g T l)`` into the soft, gravity-held motion (``2e-11`` at ``10^4`` times the link's gravity
+stiffness ``g T_j l_j``, ``1e-5`` at ``10^8``, from the banded LU alone).  The solver refines the LU's solution
+against the residual formed element by element in double-double arithmetic
+(``pendpaper.response._compensated``), so the hinges drawn here go from 0 to ``10^12`` times ``g T_j l_j``
+(beyond about ``10^15`` the chain's natural frequencies themselves leave the double range of the modal solver),
+and :func:`test_stiff_hinges_decade_by_decade` walks the decades one by one.
 """
 
 import numpy as np
+import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 from mp_dynamics import reference
@@ -37,10 +42,10 @@ def cases(draw):
     elif pivot == "cart":
         chain = pp.Chain.cart(masses, lengths, cart_mass=10 ** draw(real(-1, 1)))
     else:
-        # hinges up to ten times the link's gravity stiffness g T_j l_j (see the module docstring)
+        # hinges from 0 to 10^12 times the link's gravity stiffness g T_j l_j (see the module docstring)
         gravity = 9.81 * np.cumsum(masses[::-1])[::-1] * np.array(lengths)
-        stiffness = [draw(st.sampled_from([0.0, 1.0])) * 10 ** draw(real(-2, 1)) * gravity[j] for j in range(n)]
-        stiffness[0] = 10 ** draw(real(-2, 1)) * gravity[0]  # the tilt enters through the first hinge
+        stiffness = [draw(st.sampled_from([0.0, 1.0])) * 10 ** draw(real(-2, 12)) * gravity[j] for j in range(n)]
+        stiffness[0] = 10 ** draw(real(-2, 12)) * gravity[0]  # the tilt enters through the first hinge
         chain = pp.Chain.tilt(masses, lengths, stiffness=stiffness)
     w = pp.natural_frequencies(chain)
     w = w[w > 0]
@@ -86,8 +91,37 @@ def test_every_transfer_function_against_40_digits(case):
         _check("ground tilt reading", response.ground_tilt_sensor_reading(chain, omega, damping, height=0.7, bob=bob),
                ref("ground_tilt_reading", height=0.7))
     else:
-        _check("tilt", response.tilt_transmissibility(chain, omega, damping, bob=bob), ref("tilt"))
-        reading = ref("tilt_reading")
-        _check("tilt reading", response.tilt_sensor_reading(chain, omega, damping, bob=bob), reading)
-        _check("tilt apparent acceleration", response.tilt_apparent_acceleration(chain, omega, damping, bob=bob),
-               -reading / ref("sensor"))
+        _check_tilt(chain, damping, omega, bob, ref)
+
+
+def _check_tilt(chain, damping, omega, bob, ref):
+    _check("tilt", response.tilt_transmissibility(chain, omega, damping, bob=bob), ref("tilt"))
+    reading = ref("tilt_reading")
+    _check("tilt reading", response.tilt_sensor_reading(chain, omega, damping, bob=bob), reading)
+    _check("tilt apparent acceleration", response.tilt_apparent_acceleration(chain, omega, damping, bob=bob),
+           -reading / ref("sensor"))
+
+
+@pytest.mark.parametrize("decade", [0, 2, 4, 6, 8, 10, 12])
+@pytest.mark.parametrize("kind", ["structural", "viscous", "dashpots"])
+@pytest.mark.parametrize("bob", [1, 4])
+def test_stiff_hinges_decade_by_decade(decade, kind, bob):
+    """Four-link tilt chains whose hinges are ``10^decade`` times their links' gravity stiffness (one slack)."""
+    rng = np.random.default_rng(decade)
+    masses, lengths = 10 ** rng.uniform(-1.5, 1.5, 4), 10 ** rng.uniform(-1.5, 0.5, 4)
+    gravity = 9.81 * np.cumsum(masses[::-1])[::-1] * lengths
+    stiffness = 10.0 ** (decade + rng.uniform(-0.5, 0.5, 4)) * gravity * np.array([1, 1, 0, 1])
+    chain = pp.Chain.tilt(list(masses), list(lengths), stiffness=list(stiffness))
+    w = pp.natural_frequencies(chain)
+    loss = 10 ** rng.uniform(-4, -1, 4)
+    damping = {"structural": Structural(loss), "viscous": ViscousLinks(loss / w[-1]),
+               "dashpots": Dashpots(loss * gravity / lengths**2 / w[-1])}[kind]
+    omega = np.geomspace(1e-3 * w[0], 100 * w[-1], POINTS)
+    ref = lambda kind, **kw: np.array([reference(kind, chain, x, damping, bob, **kw) for x in omega])  # noqa: E731
+    _check("ground", response.ground_transmissibility(chain, omega, damping, bob=bob), ref("ground"))
+    _check("sensor", response.inertial_sensor_response(chain, omega, damping, bob=bob), ref("sensor"))
+    _check("force", response.force_response(chain, omega, damping, at=2, bob=bob), ref("force", at=2))
+    same = ref("force", at=bob)
+    _check("thermal noise", response.thermal_noise(chain, omega, damping, bob=bob),
+           np.sqrt(4 * BOLTZMANN * 293.15 * np.abs(same.imag) / omega))
+    _check_tilt(chain, damping, omega, bob, ref)

@@ -43,10 +43,13 @@ chain (:func:`ground_tilt_response`, :func:`ground_tilt_sensor_reading`,
 
 Every transfer function keeps its relative accuracy however small it gets: the
 hinge-less chain is solved as a ladder (a continued fraction, ``_ladder``), the others
-by banded LU on the element-wise ``Z``; sensor readings are solved for directly,
+by banded LU on the element-wise ``Z``, refined against the residual formed element by
+element in double-double arithmetic (``_compensated``: a hinge far stiffer than gravity
+bends by a tiny fraction of the angles it joins); sensor readings are solved for directly,
 relative to the frame, never as a difference of two responses.  The tests hold them
 to ``1e-12`` of a 40-digit solve from a thousandth of the lowest mode to 100 times
-the highest.  Everything is assembled in the reduced units of
+the highest, with hinges from 0 to ``10^12`` times their links' gravity stiffness.
+Everything is assembled in the reduced units of
 :func:`pendpaper.modal.reduced_chain` (powers of two: exact), so extreme masses,
 lengths or ``g`` do not overflow; a chain beyond the double range, or an ``omega`` at
 which the response itself overflows, raises a :class:`ValueError`.  A response that

@@ -13,7 +13,15 @@ prescribed, ``Z`` restricted to the bobs is a (penta)diagonal matrix whose
 off-diagonal entries are the elements' couplings; far above the resonances it is
 diagonally dominant (``-omega^2 M``), no row is exchanged, and the elimination is
 the continued fraction of the chain, whose every step keeps its relative accuracy.
-The tests compare every transfer function with a 40-digit mpmath solve.
+
+A hinge far stiffer than gravity is the exception: it bends by a fraction ``~ g T l /
+k_r`` of the link angles it joins, and the LU's rounding of that bend, ``eps theta``,
+times ``k_r`` leaks ``eps k_r / (g T l)`` into the soft motion.  A chain with hinges is
+therefore refined (:func:`refined`): the residual of the computed positions is formed
+element by element in double-double arithmetic (:mod:`._compensated`) and the
+correction solved by the same LU, each step multiplying the error by that leak.  The
+tests compare every transfer function with a 40-digit mpmath solve, with hinges up to
+``10^12`` times their links' gravity stiffness.
 """
 
 from __future__ import annotations
@@ -29,6 +37,7 @@ from ..._validation import chain as check_chain
 from ..._validation import integer
 from ...modal import Units, natural_frequencies, reduced_chain
 from ...model import Chain
+from ._compensated import bends, residual
 from ._damping import DAMPING_MODELS, Damping
 
 
@@ -86,7 +95,8 @@ class Dynamics(NamedTuple):
     ``band[i]`` is ``Z(omega_i)`` over ``u_0 ... u_n`` in LAPACK's band storage with
     ``bands`` sub- and super-diagonals (``band[i, bands + r - c, c] = Z[r, c]``);
     ``factor[i, j]`` is ``a_j``, ``spring[i, j]`` is ``a_j k_j`` and ``hinge[i, j]`` is ``b_j k_rj`` (reduced units),
-    ``lengths`` the reduced link lengths and ``units`` the powers of two back to the given chain.
+    ``lengths`` the reduced link lengths, ``inertia[i, j]`` is ``omega_i^2 m_j`` (reduced, the pivot's frame first:
+    the cart, or 0) and ``units`` the powers of two back to the given chain.
     """
 
     band: NDArray[np.complex128]
@@ -96,6 +106,7 @@ class Dynamics(NamedTuple):
     spring: NDArray[np.complex128]
     hinge: NDArray[np.complex128] | None
     lengths: NDArray[np.float64]
+    inertia: NDArray[np.float64]
 
 
 def _hinge_coefficients(lengths: NDArray[np.float64], j: int) -> list[tuple[int, float]]:
@@ -170,33 +181,71 @@ def dynamics(chain: Chain, omega: NDArray[np.float64], damping: Damping) -> Dyna
                 for c, cc in terms:
                     band[:, bands + r - c, c] += hinge[:, j - 1] * (cr * cc)
         masses = np.concatenate(([unit.cart_mass or 0.0], unit.masses))
-        band[:, bands, :] -= (w**2)[:, None] * masses[None, :]
-    return Dynamics(band, bands, units, a, spring, hinge, unit.lengths)
+        inertia = (w**2)[:, None] * masses[None, :]
+        band[:, bands, :] -= inertia
+    return Dynamics(band, bands, units, a, spring, hinge, unit.lengths, inertia)
 
 
-def dissipation(d: Dynamics, u: NDArray[np.complex128]) -> NDArray[np.float64]:
-    """``u^H Im(Z) u`` at every frequency, for positions ``u`` (shape ``(len(omega), n + 1)``, pivot first).
+def dissipation(d: Dynamics, u: NDArray[np.complex128], tail: NDArray[np.complex128]) -> NDArray[np.float64]:
+    """``u^H Im(Z) u`` at every frequency, for positions ``u + tail`` (shape ``(len(omega), n + 1)``, pivot first;
+    ``tail`` the last correction of :func:`refined`).
 
     The sum of every element's loss, ``Im(a_j k_j) |u_j - u_{j-1}|^2`` over the links and
     ``Im(b_j k_rj) |h_j . u|^2`` over the hinges: each term ``>= 0``, formed from the
-    elements' own deformations rather than as a small imaginary part of a large response.
+    elements' own deformations rather than as a small imaginary part of a large response
+    (the hinges' bends in double-double arithmetic: :func:`~pendpaper.response._compensated.bends`).
     """
     with np.errstate(over="ignore", under="ignore", invalid="ignore"):
-        out = np.sum(d.spring.imag * np.abs(np.diff(u, axis=1)) ** 2, axis=1)
+        out = np.sum(d.spring.imag * np.abs(np.diff(u, axis=1) + np.diff(tail, axis=1)) ** 2, axis=1)
         if d.hinge is not None:
-            for j in range(1, d.spring.shape[1] + 1):
-                bend = sum(c * u[:, r] for r, c in _hinge_coefficients(d.lengths, j))
-                out = out + d.hinge[:, j - 1].imag * np.abs(bend) ** 2
+            out = out + np.sum(d.hinge.imag * np.abs(bends(d.lengths, u, tail)) ** 2, axis=1)
     return out
 
 
-def solve(d: Dynamics, rhs: NDArray[np.complex128], free: slice = slice(1, None)) -> NDArray[np.complex128]:
-    """Solve ``Z[free, free] u = rhs`` at every frequency; ``rhs`` shape ``(len(omega), m)``, returns the same."""
+REFINEMENTS = 12
+"""The most steps of iterative refinement of a chain with hinges (:func:`solve`).  Each multiplies the error by
+about ``eps k_r / (g T l)`` (the leak of the double-precision correction), so one or two suffice for hinges up to
+``1e8`` times stiffer than gravity and a dozen reach ``1e12``; the refinement stops when no correction exceeds
+the double-precision rounding of the response."""
+
+
+def _banded(d: Dynamics, rhs: NDArray[np.complex128]) -> NDArray[np.complex128]:
     out = np.empty(rhs.shape, dtype=complex)
     with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
         for i in range(rhs.shape[0]):
-            out[i] = solve_banded((d.bands, d.bands), d.band[i][:, free], rhs[i], check_finite=False)
+            out[i] = solve_banded((d.bands, d.bands), d.band[i][:, 1:], rhs[i], check_finite=False)
     return out
+
+
+def refined(d: Dynamics, rhs: NDArray[np.complex128], *, pivot: float = 0.0
+            ) -> tuple[NDArray[np.complex128], NDArray[np.complex128]]:
+    """``(x, tail)``: the bobs' positions of :func:`solve` as an unevaluated sum ``x + tail`` (``tail`` the last
+    correction, ``|tail| <~ eps |x|``; zero without hinges), which resolves the hinges' bends below ``eps x``."""
+    load = rhs - column(d, 0) * pivot if pivot else rhs
+    x = _banded(d, load)
+    step = np.zeros_like(x)
+    if d.hinge is None or not np.any(d.hinge):
+        return x, step
+    with np.errstate(over="ignore", under="ignore", invalid="ignore"):
+        for _ in range(REFINEMENTS):
+            x = x + step
+            u = np.concatenate((np.full((x.shape[0], 1), pivot, dtype=complex), x), axis=1)
+            step = _banded(d, residual(d.spring, d.hinge, d.lengths, d.inertia[:, 1:], u, rhs))
+            if not np.any(np.abs(step) > np.finfo(float).eps * np.abs(x)):
+                break
+    return x, step
+
+
+def solve(d: Dynamics, rhs: NDArray[np.complex128], *, pivot: float = 0.0) -> NDArray[np.complex128]:
+    """The bobs' positions ``x`` from ``Z[1:, 1:] x = rhs - Z[1:, 0] pivot`` at every frequency.
+
+    ``rhs`` has shape ``(len(omega), n)``, as the result; ``pivot`` is the pivot's (or the cart's) prescribed
+    position.  Banded LU; with hinges, refined (at most ``REFINEMENTS`` steps) against the residual of
+    :func:`pendpaper.response._compensated.residual`, formed element by element in double-double arithmetic,
+    which keeps the soft motion's relative accuracy however much stiffer than gravity the hinges are.
+    """
+    x, tail = refined(d, rhs, pivot=pivot)
+    return x + tail
 
 
 def column(d: Dynamics, c: int, rows: slice = slice(1, None)) -> NDArray[np.complex128]:

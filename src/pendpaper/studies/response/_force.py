@@ -9,20 +9,22 @@ from numpy.typing import ArrayLike, NDArray
 from ..._validation import positive
 from ...model import Chain
 from ._damping import Damping
-from ._dynamics import dissipation, driven, dynamics, finite, frequencies, scaled, solve
+from ._dynamics import dissipation, driven, dynamics, finite, frequencies, refined, scaled
 
 BOLTZMANN = scipy.constants.k
 """The Boltzmann constant, J/K (exact in the SI)."""
 
 
 def _receptance(chain: Chain, w: NDArray[np.float64], damping: Damping, at: int):
-    """The dynamics and the bobs' positions (reduced units, pivot first) under a unit force on bob ``at``."""
+    """The dynamics and the bobs' positions (reduced units, pivot first) under a unit force on bob ``at``, as the
+    unevaluated sum of the solve and its last correction (:func:`~pendpaper.response._dynamics.refined`)."""
     d = dynamics(chain, w, damping)
     force = np.zeros((w.size, chain.n), dtype=complex)
     force[:, at - 1] = 1.0
     with np.errstate(over="ignore", under="ignore", invalid="ignore"):
-        x = solve(d, force)
-    return d, np.concatenate((np.zeros((w.size, 1)), x), axis=1)
+        x, tail = refined(d, force)
+    zero = np.zeros((w.size, 1))
+    return d, np.concatenate((zero, x), axis=1), np.concatenate((zero, tail), axis=1)
 
 
 def force_response(
@@ -69,8 +71,8 @@ def force_response(
     b = driven(chain, damping, bob, ("fixed", "tilt"), "a force on a bob")
     a = driven(chain, damping, at, ("fixed", "tilt"), "a force on a bob", name="at")
     w = frequencies(omega, positive=False, unit=unit)
-    d, u = _receptance(chain, w, damping, a)
-    return finite(scaled(u[:, b], -int(d.units.mass[0] + 2 * d.units.time[0])), w)
+    d, u, tail = _receptance(chain, w, damping, a)
+    return finite(scaled(u[:, b] + tail[:, b], -int(d.units.mass[0] + 2 * d.units.time[0])), w)
 
 
 def thermal_noise(
@@ -123,8 +125,8 @@ def thermal_noise(
     b = driven(chain, damping, bob, ("fixed", "tilt"), "a thermal noise")
     t = positive("temperature", temperature)
     w = frequencies(omega, positive=True, unit=unit)
-    d, u = _receptance(chain, w, damping, b)
+    d, u, tail = _receptance(chain, w, damping, b)
     with np.errstate(over="ignore", under="ignore"):
-        loss = np.ldexp(dissipation(d, u), -int(d.units.mass[0] + 2 * d.units.time[0]))  # -Im(x_b / F_b), m/N
+        loss = np.ldexp(dissipation(d, u, tail), -int(d.units.mass[0] + 2 * d.units.time[0]))  # -Im(x_b / F_b), m/N
         out = np.sqrt(4 * BOLTZMANN * t * loss / w)
     return finite(out.astype(complex), w).real

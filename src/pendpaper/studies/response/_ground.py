@@ -67,7 +67,7 @@ def ground_transmissibility(
         return finite(follows(*ladder(d, _masses(chain, d), _reduced_w(w, d)), w, b)[0], w)
     with np.errstate(over="ignore", invalid="ignore"):
         # bobs free, pivot prescribed: Z_ff u = -Z_f0 x_0
-        return finite(solve(d, -column(d, 0))[:, b - 1], w)
+        return finite(solve(d, np.zeros((w.size, chain.n), dtype=complex), pivot=1.0)[:, b - 1], w)
 
 
 def cart_force_response(
