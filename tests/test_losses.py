@@ -85,37 +85,75 @@ def test_a_single_pendulum_with_a_dashpot():
     assert quality_factors(one, Dashpots(c))[0] == pytest.approx(np.sqrt(4 * m * k - c**2) / (2 * c), rel=1e-12)
 
 
-def _mp_quality(chain, damping):
-    """Q from mpmath's eigenvalues of the 40-digit matrices (the first-order system for viscous damping)."""
+def _mp_modes(chain, damping):
+    """``(frequency, Q)`` of every oscillating mode from mpmath's eigenvalues of the 40-digit matrices (the
+    first-order system for viscous damping), sorted as :func:`quality_factors` promises.
+
+    The frequency is ``|lambda|`` (viscous) or ``sqrt(Re omega^2)`` (structural).  A cart chain is solved whole,
+    the cart's row and column included; its free translation, the eigenvalue 0 (double in the first-order
+    system), is dropped.
+    """
     with mpmath.workdps(40):
-        n = chain.n
+        first = 0 if chain.pivot == "cart" else 1  # the cart is a degree of freedom, a fixed pivot is not
+        n = chain.n + 1 - first
         z0 = dynamic_stiffness(chain, 0.0, damping)
-        m = [mpmath.mpf(float(x)) for x in chain.masses]
+        m = ([mpmath.mpf(float(chain.cart_mass))] if first == 0 else []) + [mpmath.mpf(float(x)) for x in chain.masses]
+        oscillating = lambda lam: [x for x in lam if abs(x) > mpmath.mpf(10) ** -20 * max(abs(y) for y in lam)]  # noqa: E731
         if isinstance(damping, Structural):
             a = mpmath.matrix(n, n)
             for i in range(n):
                 for j in range(n):
-                    a[i, j] = z0[i + 1, j + 1] / m[i]
-            lam = sorted(mpmath.eig(a, left=False, right=False), key=lambda x: x.real)
-            return np.array([float(x.real / x.imag) for x in lam])
+                    a[i, j] = z0[i + first, j + first] / m[i]
+            lam = sorted(oscillating(mpmath.eig(a, left=False, right=False)), key=lambda x: x.real)
+            return np.array([(float(mpmath.sqrt(x.real)), float(x.real / x.imag)) for x in lam])
         z1 = dynamic_stiffness(chain, 1.0, damping)
         a = mpmath.matrix(2 * n, 2 * n)
         for i in range(n):
             a[i, n + i] = 1
             for j in range(n):
-                k = z0[i + 1, j + 1].real
-                c = (z1[i + 1, j + 1] - z0[i + 1, j + 1] + (1 if i == j else 0) * m[i]).imag
+                k = z0[i + first, j + first].real
+                c = (z1[i + first, j + first] - z0[i + first, j + first] + (1 if i == j else 0) * m[i]).imag
                 a[n + i, j], a[n + i, n + j] = -k / m[i], -c / m[i]
-        lam = sorted((x for x in mpmath.eig(a, left=False, right=False) if x.imag > 0), key=abs)
-        return np.array([float(abs(x.imag) / (2 * abs(x.real))) for x in lam])
+        lam = sorted((x for x in oscillating(mpmath.eig(a, left=False, right=False)) if x.imag > 0), key=abs)
+        return np.array([(float(abs(x)), float(abs(x.imag) / (2 * abs(x.real)))) for x in lam])
+
+
+def _mp_quality(chain, damping):
+    return _mp_modes(chain, damping)[:, 1]
+
+
+CART = pp.Chain.cart([1.0, 2.0, 0.5, 1.0], [0.7, 1.0, 1.3, 0.2], cart_mass=0.3)
 
 
 @pytest.mark.parametrize("damping", [Structural([1e-3, 4e-3, 2e-2, 1e-4]), ViscousLinks([0.05, 0, 1e-3, 0]),
-                                     Dashpots([20.0, 0.0, 0.0, 0.5])], ids=repr)
+                                     Dashpots([2.0, 0.0, 0.0, 0.5])], ids=repr)
 @pytest.mark.parametrize("chain", [QUAD, pp.Chain.tilt([1.0, 2.0, 0.5, 1.0], [0.7, 1.0, 1.3, 0.2],
-                                                       stiffness=[3.0, 0.5, 2.0, 0.0])], ids=lambda c: c.pivot)
+                                                       stiffness=[3.0, 0.5, 2.0, 0.0]), CART],
+                         ids=lambda c: c.pivot)
 def test_quality_factors_against_mpmath(chain, damping):
     assert np.allclose(quality_factors(chain, damping), _mp_quality(chain, damping), rtol=1e-9, atol=0)
+
+
+@pytest.mark.parametrize("cart_mass", [1e-3, 0.3, 1e3])
+@pytest.mark.parametrize("damping", [Structural([1e-3, 4e-3, 2e-2, 1e-4]), ViscousLinks([2e-3, 0, 1e-3, 1e-4]),
+                                     Dashpots([0.2, 0.0, 0.01, 0.05])], ids=repr)
+def test_a_cart_chains_q_are_its_oscillating_modes(cart_mass, damping):
+    """The free translation left out: one Q per oscillating mode, ordered as ``natural_frequencies(chain)[1:]``."""
+    chain = pp.Chain.cart([1.0, 2.0, 0.5, 1.0], [0.7, 1.0, 1.3, 0.2], cart_mass=cart_mass)
+    q = quality_factors(chain, damping)
+    assert q.shape == (chain.n,) and np.all(np.isfinite(q))
+    modes = _mp_modes(chain, damping)
+    assert np.allclose(q, modes[:, 1], rtol=1e-9, atol=0)
+    # light damping: each mode sits at its undamped frequency, the free translation (frequency 0) left out
+    w = pp.natural_frequencies(chain)
+    assert w[0] == 0 and w.size == chain.n + 1
+    assert np.allclose(modes[:, 0], w[1:], rtol=1e-4)
+
+
+@pytest.mark.parametrize("eta", [1e-9, 1e-3, 0.25])
+def test_a_cart_chain_with_a_single_eta_has_q_one_over_eta(eta):
+    assert np.array_equal(quality_factors(CART, Structural(eta)), np.full(CART.n, 1 / eta))
+    assert np.allclose(quality_factors(CART, Structural([eta, eta, eta, eta * (1 + 1e-12)])), 1 / eta, rtol=1e-9)
 
 
 def test_loss_on_one_stage_spares_the_modes_that_do_not_stretch_it():
@@ -130,8 +168,8 @@ def test_loss_on_one_stage_spares_the_modes_that_do_not_stretch_it():
     assert np.allclose(q, 1 / (1e-3 * share), rtol=1e-5)  # first order in eta
 
 
-def test_quality_factors_refuse_a_cart_and_overdamping():
-    with pytest.raises(ValueError, match="chain must have pivot in"):
-        quality_factors(pp.Chain.uniform(2, "cart"), Structural(1e-3))
+def test_quality_factors_refuse_overdamping():
     with pytest.raises(ValueError, match="damping must leave every mode underdamped"):
         quality_factors(pp.Chain.fixed([1.0], [1.0]), Dashpots(100.0))
+    with pytest.raises(ValueError, match="damping must leave every mode underdamped"):
+        quality_factors(pp.Chain.cart([1.0], [1.0], cart_mass=1.0), Dashpots(100.0))

@@ -29,7 +29,8 @@ slowly, and by input: driven by a ground translation (:func:`ground_transmissibi
 the bottom bob falls as ``omega^(-2 ceil(n/2))``, driven by the platform's tilt
 (:func:`tilt_transmissibility`, which acts on bob 1 only) as
 ``omega^(-2 (floor(n/2) + 1))``.  :func:`quality_factors` gives every mode's ``Q``
-from the complex eigenvalues of the damped chain.
+from the complex eigenvalues of the damped chain (a cart chain's: its oscillating modes,
+the free translation left out).
 
 The inputs: ground translation (:func:`ground_transmissibility`; the frame-mounted
 inertial sensor, :func:`inertial_sensor_response`, :func:`acceleration_sensitivity`), a

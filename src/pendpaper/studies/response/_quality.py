@@ -21,6 +21,26 @@ def _dense(band: NDArray[np.complex128], bands: int) -> NDArray[np.complex128]:
     return z[1:, 1:]
 
 
+def _mass(chain: Chain, masses: NDArray[np.float64], cart: float) -> NDArray[np.float64]:
+    """The bobs' mass matrix in their positions relative to the pivot's frame (reduced units).
+
+    On a fixed or tilting pivot ``diag(m)``.  On a cart the free translation is eliminated: with no net momentum
+    the cart moves as ``u_0 = -sum m_j q_j / M`` (``q_j = u_j - u_0``, ``M`` the whole system's mass) and the
+    kinetic energy is ``q'^T (diag(m) - m m^T / M) q' / 2``; every element acts on relative motion, so the
+    stiffness and the damping are the bobs' block of ``Z`` in ``q``.  The diagonal ``m_j (M - m_j) / M`` is
+    formed from the other masses' sum, without cancellation.
+    """
+    if chain.pivot != "cart":
+        return np.diag(masses)
+    above = np.concatenate(([0.0], np.cumsum(masses)[:-1]))
+    below = np.concatenate((np.cumsum(masses[::-1])[::-1][1:], [0.0]))
+    others = cart + above + below  # M - m_j
+    total = cart + np.sum(masses)
+    mass = -np.outer(masses, masses) / total
+    np.fill_diagonal(mass, masses * others / total)
+    return mass
+
+
 def quality_factors(chain: Chain, damping: Damping) -> NDArray[np.float64]:
     """The quality factor ``Q`` of every mode of the damped chain, lowest mode first.
 
@@ -45,20 +65,24 @@ def quality_factors(chain: Chain, damping: Damping) -> NDArray[np.float64]:
     Parameters
     ----------
     chain : Chain
-        A chain with a ``"fixed"`` or ``"tilt"`` pivot.
+        Any chain: a ``"fixed"``, ``"tilt"`` or ``"cart"`` pivot.
     damping : ViscousLinks, Structural or Dashpots
         The damping model.
 
     Returns
     -------
     ndarray, shape (n,)
-        The modes in ascending order of ``|lambda|`` (of ``Re omega^2`` for structural damping).
+        The ``n`` oscillating modes in ascending order of ``|lambda|`` (of ``Re omega^2`` for
+        structural damping).  A cart chain's free translation (its mode at frequency 0, which
+        no element stretches: undamped and not oscillating, so without a ``Q``) is left out:
+        its ``Q`` are aligned with ``natural_frequencies(chain)[1:]``, found with the
+        translation eliminated (the cart moving so that the system's momentum stays zero).
 
     Raises
     ------
     ValueError
-        For a chain with a cart, a bad damping model, or damping so heavy that a mode is
-        overdamped (its eigenvalues real: no ``Q``).
+        For a bad damping model, or damping so heavy that a mode is overdamped (its
+        eigenvalues real: no ``Q``).
 
     Examples
     --------
@@ -69,25 +93,34 @@ def quality_factors(chain: Chain, damping: Damping) -> NDArray[np.float64]:
     >>> one = pp.Chain.fixed([2.0], [0.5])  # k = m g / l = 39.24 N/m; Q = sqrt(4 m k - c^2) / (2 c)
     >>> f"{quality_factors(one, pp.response.Dashpots(0.1))[0]:.6f}", f"{np.sqrt(4 * 2 * 39.24 - 0.01) / 0.2:.6f}"
     ('88.587527', '88.587527')
+    >>> cart = pp.Chain.cart([2.0], [0.5], cart_mass=6.0)  # reduced mass m m_0 / (m + m_0) = 1.5 kg
+    >>> f"{quality_factors(cart, pp.response.Dashpots(0.1))[0]:.6f}", f"{np.sqrt(4 * 1.5 * 39.24 - 0.01) / 0.2:.6f}"
+    ('76.718642', '76.718642')
     """
-    driven(chain, damping, None, ("fixed", "tilt"), "quality factors")
-    masses = np.ldexp(chain.masses, -int(dynamics(chain, np.zeros(1), Structural(0.0)).units.mass[0]))
+    driven(chain, damping, None, ("fixed", "tilt", "cart"), "quality factors")
+    units = dynamics(chain, np.zeros(1), Structural(0.0)).units
+    masses = np.ldexp(chain.masses, -int(units.mass[0]))
+    mass = _mass(chain, masses, float(np.ldexp(chain.cart_mass or 0.0, -int(units.mass[0]))))
     if isinstance(damping, Structural):
         if damping.uniform():
             eta = float(np.asarray(damping.eta).flat[0])
             return np.full(chain.n, np.inf if eta == 0 else 1 / eta)
         d = dynamics(chain, np.zeros(1), damping)
-        w2 = scipy.linalg.eigvals(_dense(d.band[0], d.bands), np.diag(masses).astype(complex))
+        w2 = scipy.linalg.eigvals(_dense(d.band[0], d.bands), mass.astype(complex))
         w2 = w2[np.argsort(w2.real)]
         with np.errstate(divide="ignore"):
             return np.where(w2.imag > 0, w2.real / np.where(w2.imag > 0, w2.imag, 1.0), np.inf)
-    time = int(dynamics(chain, np.zeros(1), Structural(0.0)).units.time[0])
+    time = int(units.time[0])
     d = dynamics(chain, np.array([0.0, np.ldexp(1.0, time)]), damping)  # omega = 0 and omega = 1 in reduced units
     k, c = _dense(d.band[0], d.bands).real, _dense(d.band[1], d.bands).imag
     if not np.any(c):
         return np.full(chain.n, np.inf)
     n = chain.n
-    first_order = np.block([[np.zeros((n, n)), np.eye(n)], [-k / masses[:, None], -c / masses[:, None]]])
+    if chain.pivot == "cart":
+        k, c = np.linalg.solve(mass, k), np.linalg.solve(mass, c)
+    else:
+        k, c = k / masses[:, None], c / masses[:, None]
+    first_order = np.block([[np.zeros((n, n)), np.eye(n)], [-k, -c]])
     lam = scipy.linalg.eigvals(first_order)
     upper = lam[lam.imag > 0]
     if upper.size != n:
