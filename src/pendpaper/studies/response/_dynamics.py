@@ -30,7 +30,7 @@ from typing import NamedTuple
 
 import numpy as np
 from numpy.typing import NDArray
-from scipy.linalg import solve_banded
+from scipy.linalg import get_lapack_funcs, solve_banded
 
 from ..._frequency import check_unit, to_angular
 from ..._validation import chain as check_chain
@@ -125,6 +125,8 @@ def springs(chain: Chain) -> NDArray[np.float64]:
         return chain.g * hanging / chain.lengths
 
 
+_GBTRF, _GBTRS = get_lapack_funcs(("gbtrf", "gbtrs"), dtype=np.complex128)
+
 RESONANCE_ULPS = 16
 """An undamped drive within ``RESONANCE_ULPS n eps`` of a squared natural frequency (relative to it; to the highest
 for a tilt chain, whose banded solver is accurate relative to that) is taken to be at the resonance."""
@@ -217,20 +219,43 @@ def _banded(d: Dynamics, rhs: NDArray[np.complex128]) -> NDArray[np.complex128]:
     return out
 
 
+def _factored(d: Dynamics) -> list[tuple[NDArray[np.complex128], NDArray[np.int32], int]]:
+    """LAPACK's banded LU (``gbtrf``) of ``Z[1:, 1:]`` at every frequency, to be reused by :func:`_substituted`."""
+    b, size = d.bands, d.band.shape[2] - 1
+    work = np.zeros((3 * b + 1, size), dtype=complex)
+    out = []
+    for i in range(d.band.shape[0]):
+        work[b:] = d.band[i][:, 1:]
+        out.append(_GBTRF(work, b, b))
+    return out
+
+
+def _substituted(d: Dynamics, factors: list, rhs: NDArray[np.complex128]) -> NDArray[np.complex128]:
+    """``Z[1:, 1:]^-1 rhs`` at every frequency from :func:`_factored` (inf where ``Z`` is singular)."""
+    out = np.empty(rhs.shape, dtype=complex)
+    for i, (lu, pivots, info) in enumerate(factors):
+        out[i] = np.inf if info > 0 else _GBTRS(lu, d.bands, d.bands, rhs[i][:, None], pivots)[0][:, 0]
+    return out
+
+
 def refined(d: Dynamics, rhs: NDArray[np.complex128], *, pivot: float = 0.0
             ) -> tuple[NDArray[np.complex128], NDArray[np.complex128]]:
     """``(x, tail)``: the bobs' positions of :func:`solve` as an unevaluated sum ``x + tail`` (``tail`` the last
     correction, ``|tail| <~ eps |x|``; zero without hinges), which resolves the hinges' bends below ``eps x``."""
     load = rhs - column(d, 0) * pivot if pivot else rhs
-    x = _banded(d, load)
-    step = np.zeros_like(x)
     if d.hinge is None or not np.any(d.hinge):
-        return x, step
+        x = _banded(d, load)
+        return x, np.zeros_like(x)
     with np.errstate(over="ignore", under="ignore", invalid="ignore"):
+        factors = _factored(d)
+        x = _substituted(d, factors, load)
+        step = np.zeros_like(x)
         for _ in range(REFINEMENTS):
             x = x + step
             u = np.concatenate((np.full((x.shape[0], 1), pivot, dtype=complex), x), axis=1)
-            step = _banded(d, residual(d.spring, d.hinge, d.lengths, d.inertia[:, 1:], u, rhs))
+            step = _substituted(d, factors, residual(d.spring, d.hinge, d.lengths, d.inertia[:, 1:], u, rhs))
+            # where the double-double residual itself overflows (far beyond the chain's frequencies), no correction
+            step[~np.isfinite(step).all(axis=1)] = 0
             if not np.any(np.abs(step) > np.finfo(float).eps * np.abs(x)):
                 break
     return x, step
