@@ -89,6 +89,19 @@ def test_cart_moves_as_the_whole_system_slowly_and_alone_quickly():
     assert np.allclose(r[0], r[0, 0], rtol=1e-5)  # slowly, everything moves together
 
 
+@pytest.mark.parametrize("chain", [CHAINS[0], CHAINS[2]], ids=lambda c: c.pivot)
+def test_far_above_the_resonances_the_response_underflows_to_zero(chain):
+    """``-m omega^2`` swamps everything: the bobs stand still (0, not an overflow error or NaN), and the platform
+    sensor reads the frame turning beneath them (``-Lambda_b``); the hinged chain's refinement stays out of it."""
+    far = [1e200, 1e300]  # the receptance -1 / (m omega^2) itself below the double range
+    assert np.all(ground_transmissibility(chain, far, Structural(1e-3)) == 0)
+    assert np.all(pp.response.force_response(chain, far, Structural(1e-3)) == 0)
+    if chain.pivot == "tilt":
+        assert np.all(pp.response.tilt_transmissibility(chain, far, Structural(1e-3)) == 0)
+        reading = pp.response.tilt_sensor_reading(chain, [1e100, 1e150], Structural(1e-3))
+        assert np.allclose(reading, -chain.total_length, rtol=1e-15, atol=0)
+
+
 @pytest.mark.parametrize(
     ("call", "match"),
     [

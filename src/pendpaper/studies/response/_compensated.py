@@ -12,10 +12,15 @@ digits, on every platform) -- the link stretches ``u_j - u_{j-1}``, the angles
 ``theta_j = stretch / l_j``, the bends, the hinge torques and their sums on every
 bob -- and iterative refinement (``x <- x + Z^-1 r``, the correction solved in
 double) then carries the response to double precision, however stiff the hinges.
+The sums are the plain ("sloppy") double-double addition, whose error is about
+``eps^2`` times the terms' size: the residual's, relative to the forces it balances.
+Dekker's splitting overflows above ``~1e300 / 2**27``; a residual that overflows is
+not used (:func:`pendpaper.response._dynamics.refined`).
 """
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from typing import NamedTuple
 
 import numpy as np
@@ -89,12 +94,12 @@ class Complex(NamedTuple):
 def exact(z: NDArray[np.complex128]) -> Complex:
     """``z`` as a complex double-double (exact)."""
     zero = np.zeros(np.shape(z))
-    return Complex(DD(np.real(z).copy(), zero), DD(np.imag(z).copy(), zero.copy()))
+    return Complex(DD(np.real(z), zero), DD(np.imag(z), zero))
 
 
-def difference(x: NDArray[np.complex128], axis: int = -1) -> Complex:
-    """``x[..., 1:] - x[..., :-1]`` along ``axis``, exactly (TwoSum)."""
-    a, b = np.moveaxis(x, axis, -1)[..., 1:], np.moveaxis(x, axis, -1)[..., :-1]
+def difference(x: NDArray[np.complex128]) -> Complex:
+    """``x[..., 1:] - x[..., :-1]``, exactly (TwoSum)."""
+    a, b = x[..., 1:], x[..., :-1]
     return Complex(_two_sum(a.real, -b.real), _two_sum(a.imag, -b.imag))
 
 
@@ -109,12 +114,17 @@ def c_times(x: Complex, b: NDArray[np.complex128]) -> Complex:
     return Complex(add(times(x.re, br), negative(times(x.im, bi))), add(times(x.re, bi), times(x.im, br)))
 
 
+def c_scaled(x: Complex, b: NDArray[np.float64]) -> Complex:
+    """``x b`` for a real double ``b``."""
+    return Complex(times(x.re, b), times(x.im, b))
+
+
 def c_over(x: Complex, b: NDArray[np.float64]) -> Complex:
     """``x / b`` for a real double ``b``."""
     return Complex(over(x.re, b), over(x.im, b))
 
 
-def each(f, x: Complex) -> Complex:  # type: ignore[no-untyped-def]
+def each(f: Callable[[NDArray[np.float64]], NDArray[np.float64]], x: Complex) -> Complex:
     """``f`` (an array operation: slicing, padding) applied to every component of ``x``."""
     return Complex(DD(f(x.re.hi), f(x.re.lo)), DD(f(x.im.hi), f(x.im.lo)))
 
@@ -142,7 +152,7 @@ def residual(spring: NDArray[np.complex128], hinge: NDArray[np.complex128] | Non
             angle = c_over(stretch, lengths[None, :])
             torque = c_times(_bend(angle), hinge)
             force = c_add(force, c_over(c_add(torque, each(np.negative, _next(torque))), lengths[None, :]))
-        unbalanced = c_add(c_add(_next(force), each(np.negative, force)), c_times(exact(u[:, 1:]), inertia))
+        unbalanced = c_add(c_add(_next(force), each(np.negative, force)), c_scaled(exact(u[:, 1:]), inertia))
         return rounded(c_add(exact(rhs), unbalanced))
 
 
