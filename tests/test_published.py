@@ -6,9 +6,9 @@ import pytest
 
 import pendpaper as pp
 import pendpaper.errata
-from pendpaper.errata._errata import KINDS, published_label
 import pendpaper.published as pub
 import pendpaper.published._registry as registry
+from pendpaper.errata._errata import KINDS, published_label
 
 KNOWN_DISCREPANCIES = {
     "6.1.2-fig11-bottom",

@@ -29,7 +29,8 @@ slowly, and by input: driven by a ground translation (:func:`ground_transmissibi
 the bottom bob falls as ``omega^(-2 ceil(n/2))``, driven by the platform's tilt
 (:func:`tilt_transmissibility`, which acts on bob 1 only) as
 ``omega^(-2 (floor(n/2) + 1))``.  :func:`quality_factors` gives every mode's ``Q``
-from the complex eigenvalues of the damped chain.
+from the complex eigenvalues of the damped chain (a cart chain's: its oscillating modes,
+the free translation left out).
 
 The inputs: ground translation (:func:`ground_transmissibility`; the frame-mounted
 inertial sensor, :func:`inertial_sensor_response`, :func:`acceleration_sensitivity`), a
@@ -43,10 +44,13 @@ chain (:func:`ground_tilt_response`, :func:`ground_tilt_sensor_reading`,
 
 Every transfer function keeps its relative accuracy however small it gets: the
 hinge-less chain is solved as a ladder (a continued fraction, ``_ladder``), the others
-by banded LU on the element-wise ``Z``; sensor readings are solved for directly,
+by banded LU on the element-wise ``Z``, refined against the residual formed element by
+element in double-double arithmetic (``_compensated``: a hinge far stiffer than gravity
+bends by a tiny fraction of the angles it joins); sensor readings are solved for directly,
 relative to the frame, never as a difference of two responses.  The tests hold them
 to ``1e-12`` of a 40-digit solve from a thousandth of the lowest mode to 100 times
-the highest.  Everything is assembled in the reduced units of
+the highest, with hinges from 0 to ``10^12`` times their links' gravity stiffness.
+Everything is assembled in the reduced units of
 :func:`pendpaper.modal.reduced_chain` (powers of two: exact), so extreme masses,
 lengths or ``g`` do not overflow; a chain beyond the double range, or an ``omega`` at
 which the response itself overflows, raises a :class:`ValueError`.  A response that
