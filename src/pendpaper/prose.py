@@ -90,7 +90,12 @@ def _plain(value: Any) -> Any:
 def glue(
     key: str, value: Any, *, bound: tuple[float, float] | None = None, timing: tuple[float, float] | None = None
 ) -> None:
-    """Glue ``value`` under ``key`` for the page (not displayed in the cell), and remember it.
+    """Glue ``value`` under ``key`` for the page, and remember it.
+
+    In a kernel the cell also shows ``key:format = value`` for each use of the key in the
+    Markdown of the notebooks beside it (as :func:`check` prints them): JupyterLab shows
+    ``{glue:text}`` roles as markup, so a reader there reads the numbers under the cell
+    that computes them.  The book removes the cells that glue (tag ``remove-cell``).
 
     Parameters
     ----------
@@ -132,6 +137,55 @@ def glue(
         limits = (low, high)
     _GLUED[key] = _Glued(value, limits, timing is not None)
     myst_glue(key, value, display=False)
+    _show_beside(key)
+
+
+def _line(use: Use, glued: _Glued) -> str:
+    """The line :func:`check` prints for ``use``: the value as the page shows it, or its bound."""
+    if glued.bound is None:
+        return f"{use.label} = " + shown(use, plain_text(glued.value)).replace("\n", "\n" + CONTINUATION)
+    low, high = glued.bound
+    if glued.timing:
+        return f"{use.label} = a timing, make book checks it in [{low:g}, {high:g}]"
+    return f"{use.label} = machine-dependent, checked in [{low:g}, {high:g}]"
+
+
+_PAGES: dict[Path, tuple[float, list[Use]]] = {}
+
+
+def _uses_beside(key: str) -> list[Use]:
+    """Every use of ``key`` in the notebooks of the working directory (a running notebook's own folder)."""
+    uses = []
+    for path in sorted(Path.cwd().glob("*.ipynb")):
+        mtime = path.stat().st_mtime
+        if path not in _PAGES or _PAGES[path][0] != mtime:
+            try:
+                _PAGES[path] = (mtime, _notebook_uses(path))
+            except (OSError, ValueError, KeyError):
+                _PAGES[path] = (mtime, [])
+        uses += [u for u in _PAGES[path][1] if u.key == key]
+    return list(dict.fromkeys(uses))
+
+
+def _show_beside(key: str) -> None:
+    """In a kernel, show the glued value under the cell that glues it, as the page shows it.
+
+    JupyterLab renders ``{glue:text}`` roles as their source; this line lets a reader there read the number
+    next to the code that computes it.  The book removes these cells (``remove-cell``), so it shows the value in
+    the text only.
+    """
+    try:
+        from IPython import get_ipython
+    except ImportError:  # pragma: no cover - IPython comes with myst_nb
+        return
+    shell = get_ipython()
+    if shell is None or not hasattr(shell, "kernel"):
+        return
+    from IPython.display import display
+
+    glued = _GLUED[key]
+    uses = _uses_beside(key) or [Use(key, "", "text")]
+    display({"text/plain": "\n".join(_line(use, glued) for use in uses)}, raw=True)
 
 
 def page_uses(markdown: str) -> list[Use]:
@@ -189,16 +243,4 @@ def check(notebook: str | Path) -> None:
     unused = sorted(set(_GLUED) - {u.key for u in uses})
     if unused:
         raise ValueError(f"{notebook}: glued but never shown (remove them or show them): {unused}")
-    lines = []
-    for use in dict.fromkeys(uses):
-        glued = _GLUED[use.key]
-        if glued.bound is None:
-            text = shown(use, plain_text(glued.value)).replace("\n", "\n" + CONTINUATION)
-            lines.append(f"{use.label} = {text}")
-        else:
-            low, high = glued.bound
-            if glued.timing:
-                lines.append(f"{use.label} = a timing, make book checks it in [{low:g}, {high:g}]")
-            else:
-                lines.append(f"{use.label} = machine-dependent, checked in [{low:g}, {high:g}]")
-    print("\n".join(lines))
+    print("\n".join(_line(use, _GLUED[use.key]) for use in dict.fromkeys(uses)))
