@@ -1,0 +1,246 @@
+"""The notebooks in JupyterLab: opening and saving one changes no byte, running it gives the stored notebook, and
+a reader there can read every number the text refers to.
+
+JupyterLab renders ``{glue:text}`key:fmt``` as its source.  So each glued value is also shown under the cell that
+glues it, as ``key:fmt = value`` exactly as the page shows it (``pendpaper.prose.glue`` displays it in a kernel;
+the book removes those cells).  The browser tests start a real JupyterLab on 127.0.0.1 on a free port, on a
+temporary copy of ``book/``, with Chromium driving it.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import time
+from collections.abc import Iterator
+from pathlib import Path
+
+import nbformat
+import pytest
+from canonical import WALL_CLOCK, canonical
+from jupyter_client.kernelspec import KernelSpecManager
+
+from pendpaper.prose import page_uses
+
+ROOT = Path(__file__).resolve().parent.parent
+NOTEBOOKS = sorted((ROOT / "book").glob("*.ipynb"))
+JUPYTER = Path(sys.executable).with_name("jupyter")
+STARTUP = 120  # seconds for Lab to answer; a bound on a hang, not a timing assertion
+RUN = 1200  # seconds for Lab to run a notebook: a bound on a hang
+RUN_IN_LAB = "veering.ipynb"
+"""The notebook the run-and-save test runs in Lab (whole, as a reader would)."""
+
+
+def notebook(path: Path) -> dict:
+    return json.loads(path.read_text(encoding="utf-8"))
+
+
+def source(cell: dict) -> str:
+    return "".join(cell["source"])
+
+
+def guard_lines(nb: dict) -> list[str]:
+    """The guard cell's stored lines, multi-line values joined to their first line."""
+    last = [c for c in nb["cells"] if c["cell_type"] == "code"][-1]
+    text = "".join("".join(o.get("text", "")) for o in last["outputs"] if o["output_type"] == "stream")
+    lines: list[str] = []
+    for line in text.splitlines():
+        if line.startswith(" ") and lines:
+            lines[-1] += "\n" + line
+        else:
+            lines.append(line)
+    return lines
+
+
+@pytest.mark.parametrize("path", NOTEBOOKS, ids=lambda p: p.name)
+def test_the_kernelspec_is_the_one_lab_writes(path):
+    """Lab rewrites the kernelspec from the kernel it starts: its name, display name and language."""
+    kernelspec = notebook(path)["metadata"]["kernelspec"]
+    spec = KernelSpecManager().get_kernel_spec(kernelspec["name"])
+    assert kernelspec == {"display_name": spec.display_name, "language": spec.language, "name": kernelspec["name"]}
+
+
+def test_the_language_info_is_the_one_the_kernel_reports():
+    """Lab also rewrites language_info from the kernel's reply to kernel_info."""
+    from ipc_kernel import IPCKernelManager
+
+    names = {notebook(p)["metadata"]["kernelspec"]["name"] for p in NOTEBOOKS}
+    assert len(names) == 1
+    manager = IPCKernelManager(kernel_name=names.pop())
+    manager.start_kernel()
+    try:
+        client = manager.client()
+        client.start_channels()
+        reply = client.kernel_info(reply=True, timeout=STARTUP)
+        client.stop_channels()
+    finally:
+        manager.shutdown_kernel(now=True)
+    for path in NOTEBOOKS:
+        assert notebook(path)["metadata"]["language_info"] == reply["content"]["language_info"], path.name
+
+
+@pytest.mark.parametrize("path", NOTEBOOKS, ids=lambda p: p.name)
+def test_every_number_the_text_shows_is_shown_beside_its_glue(path):
+    """Under each glued value's cell: one line per use on the page, the guard's line (value as the page shows it)."""
+    nb = notebook(path)
+    uses = list(dict.fromkeys(page_uses("\n".join(source(c) for c in nb["cells"] if c["cell_type"] == "markdown"))))
+    guard = {line.split(" = ", 1)[0]: line for line in guard_lines(nb)}
+    beside = set()
+    timed = {u.key for u in uses if " = a timing, make book checks it in " in guard[u.label]}  # wall-clock cells:
+    for cell in nb["cells"]:  # their outputs are not stored
+        if cell["cell_type"] != "code" or WALL_CLOCK in cell["metadata"].get("tags", []):
+            continue
+        outputs = cell["outputs"]
+        for here, after in zip(outputs, [*outputs[1:], None], strict=False):
+            key = here.get("metadata", {}).get("scrapbook", {}).get("name")
+            if key is None:
+                continue
+            assert after is not None and after["output_type"] == "display_data", (path.name, key)
+            assert "remove-cell" in cell["metadata"].get("tags", []), (path.name, key)
+            shown = "".join(after["data"]["text/plain"])
+            assert shown == "\n".join(guard[u.label] for u in uses if u.key == key), (path.name, key)
+            beside.add(key)
+    missing = {u.key for u in uses} - beside - timed
+    assert not missing, f"{path.name}: shown in the text, never beside a glue call: {sorted(missing)}"
+
+
+# --- In a real JupyterLab -----------------------------------------------------------------------------------
+
+
+@pytest.fixture(scope="module")
+def lab(tmp_path_factory: pytest.TempPathFactory) -> Iterator[tuple[str, str, Path]]:
+    """JupyterLab on 127.0.0.1, a free port, serving a temporary copy of book/: (base URL, token, the copy)."""
+    tmp = tmp_path_factory.mktemp("lab")
+    root = tmp / "repo"
+    shutil.copytree(ROOT / "book", root / "book", ignore=shutil.ignore_patterns("_build", ".ipynb_checkpoints"))
+    runtime = tmp / "runtime"
+    env = {k: v for k, v in os.environ.items() if k not in {"DISPLAY", "WAYLAND_DISPLAY", "JUPYTER_PORT", "MPLBACKEND"}}
+    env |= {"JUPYTER_RUNTIME_DIR": str(runtime), "JUPYTER_CONFIG_DIR": str(tmp / "config"),
+            "PYTHONPATH": os.pathsep.join(filter(None, [str(ROOT / "src"), os.environ.get("PYTHONPATH")]))}
+    token = "pendpaper-lab-roundtrip"
+    command = [str(JUPYTER), "lab", "--ServerApp.ip=127.0.0.1", "--ServerApp.port=0", "--no-browser",
+               f"--ServerApp.root_dir={root}", f"--IdentityProvider.token={token}",
+               "--LabApp.expose_app_in_browser=True"]
+    if os.geteuid() == 0:
+        command.append("--allow-root")
+    log = (tmp / "lab.log").open("w")
+    proc = subprocess.Popen(command, cwd=root, env=env, stdout=log, stderr=subprocess.STDOUT, start_new_session=True)
+    try:
+        deadline = time.monotonic() + STARTUP
+        info = None
+        while info is None:
+            assert proc.poll() is None, f"jupyter lab exited with {proc.returncode}: see {log.name}"
+            assert time.monotonic() < deadline, f"no JupyterLab server info within {STARTUP} s"
+            found = next(runtime.glob("jpserver-*.json"), None) if runtime.is_dir() else None
+            try:
+                info = json.loads(found.read_text(encoding="utf-8")) if found else None
+            except ValueError:
+                info = None  # not yet written in full
+            time.sleep(0.2)
+        assert info["hostname"] == "127.0.0.1"
+        yield f"http://127.0.0.1:{info['port']}", token, root
+    finally:
+        os.killpg(proc.pid, signal.SIGTERM)
+        try:
+            proc.wait(timeout=60)
+        except subprocess.TimeoutExpired:
+            os.killpg(proc.pid, signal.SIGKILL)
+            proc.wait(timeout=30)
+        log.close()
+
+
+SETTLED = """async () => {
+    // The notebook open, its kernel started and Lab done with what it writes from the kernel: the kernelspec
+    // (from kernel.spec) and language_info (from kernel.info).  Lab's own handlers awaited these promises first,
+    // so they have run when ours resume.
+    const app = window.jupyterapp;
+    const panel = app.shell.currentWidget;
+    await panel.context.ready;
+    await panel.sessionContext.ready;
+    const kernel = panel.sessionContext.session.kernel;
+    await kernel.info;
+    await kernel.spec;
+    await new Promise(resolve => setTimeout(resolve, 0));
+    return kernel.name;
+}"""
+
+RUN_ALL = """async () => {
+    const app = window.jupyterapp;
+    const ok = await app.commands.execute('notebook:run-all-cells');
+    const panel = app.shell.currentWidget;
+    while (panel.sessionContext.session.kernel.status !== 'idle') {
+        await new Promise(resolve => panel.sessionContext.statusChanged.connect(function done() {
+            panel.sessionContext.statusChanged.disconnect(done); resolve(); }));
+    }
+    return ok;
+}"""
+
+SAVE = """async () => {
+    const app = window.jupyterapp;
+    await app.commands.execute('docmanager:save');
+    return app.shell.currentWidget.context.model.dirty;
+}"""
+
+
+def _open(chromium, lab, name: str):
+    base, token, _root = lab
+    context = chromium.new_context(viewport={"width": 1366, "height": 900})
+    context.set_default_timeout(STARTUP * 1000)
+    page = context.new_page()
+    page.goto(f"{base}/lab/tree/book/{name}?token={token}")
+    page.wait_for_function("() => window.jupyterapp && window.jupyterapp.shell.currentWidget "
+                           "&& window.jupyterapp.shell.currentWidget.sessionContext")
+    assert page.evaluate(SETTLED)
+    return context, page
+
+
+def _close(context, page) -> None:
+    page.evaluate("async () => { await window.jupyterapp.shell.currentWidget.sessionContext.shutdown(); }")
+    context.close()
+
+
+@pytest.mark.browser
+@pytest.mark.parametrize("path", NOTEBOOKS, ids=lambda p: p.name)
+def test_opening_and_saving_in_lab_changes_no_byte(chromium, lab, path):
+    context, page = _open(chromium, lab, path.name)
+    saved = lab[2] / "book" / path.name
+    before = saved.stat().st_mtime_ns
+    try:
+        assert page.evaluate(SAVE) is False
+    finally:
+        _close(context, page)
+    assert saved.stat().st_mtime_ns != before, "Lab did not write the file"
+    assert saved.read_bytes() == path.read_bytes(), f"{path.name}: JupyterLab's save changed the bytes"
+
+
+@pytest.mark.browser
+def test_running_and_saving_in_lab_gives_the_stored_notebook(chromium, lab):
+    """Run all in Lab, save: the canonical form of what Lab wrote is the committed notebook (to the tolerance
+    fresh_notebooks allows for the machine's bytes: PNG pixels, glued numbers' last digits), and Lab showed the
+    numbers of the text beside the cells that compute them."""
+    from fresh_notebooks import _same_showing, _stored
+
+    path = ROOT / "book" / RUN_IN_LAB
+    context, page = _open(chromium, lab, RUN_IN_LAB)
+    try:
+        page.set_default_timeout(RUN * 1000)
+        assert page.evaluate(RUN_ALL) is True
+        assert page.evaluate(SAVE) is False
+        shown = page.locator(".jp-OutputArea-output").all_inner_texts()
+    finally:
+        _close(context, page)
+    saved = lab[2] / "book" / RUN_IN_LAB
+    ran = nbformat.reads(canonical(saved), as_version=4)
+    committed = nbformat.read(path, as_version=4)
+    assert ran.metadata == committed.metadata
+    assert [c.source for c in ran.cells] == [c.source for c in committed.cells]
+    for number, (fresh, stored) in enumerate(zip(ran.cells, committed.cells, strict=True)):
+        if stored.cell_type == "code":
+            assert _stored(fresh) == _stored(stored) or _same_showing(fresh, stored), f"cell {number}"
+    text = "\n".join(shown)
+    for line in guard_lines(notebook(path)):
+        assert line in text, f"Lab does not show {line!r}"
