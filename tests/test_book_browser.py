@@ -7,7 +7,9 @@ from __future__ import annotations
 
 import json
 import re
+from html.parser import HTMLParser
 from pathlib import Path
+from typing import ClassVar
 
 import pytest
 from book_site import PAGES, ROOT, SCREENSHOTS, build_status, checked_page, toc_pages, visit
@@ -92,3 +94,39 @@ def test_notebooks_are_downloadable(book: Path) -> None:
         assert f'href="../_sources/{doc}.ipynb"' in html, doc
         notebook = json.loads((book / "_sources" / f"{doc}.ipynb").read_text(encoding="utf-8"))
         assert notebook["nbformat"] == 4, doc
+
+
+class _ShownText(HTMLParser):
+    """The text of a built page a reader sees as prose: without code blocks, inline code, scripts and styles."""
+
+    SKIP: ClassVar[frozenset[str]] = frozenset({"pre", "code", "script", "style", "kbd", "samp"})
+
+    def __init__(self) -> None:
+        super().__init__(convert_charrefs=True)
+        self.depth, self.parts = 0, []
+
+    def handle_starttag(self, tag, attrs):
+        if tag in self.SKIP:
+            self.depth += 1
+
+    def handle_endtag(self, tag):
+        if tag in self.SKIP and self.depth:
+            self.depth -= 1
+
+    def handle_data(self, data):
+        if not self.depth:
+            self.parts.append(data)
+
+
+RAW_MARKUP = re.compile(r"\{(?:ref|doc|numref|eq|glue(?::\w+)?|cite(?::\w+)?|func|mod|class|meth|attr|obj|data|math"
+                        r"|term|download|any)\}|<erratum-[\w.-]+>|```\{|^\s*\([\w.:-]+\)=\s*$", re.MULTILINE)
+"""MyST syntax that rendered as text: a role's name, an erratum label, a directive fence, a target."""
+
+
+@pytest.mark.parametrize("doc", PAGES)
+def test_page_text_shows_no_raw_markup(book: Path, doc: str) -> None:
+    """No role, directive, target or glue reference left unrendered in the prose of any built page."""
+    parser = _ShownText()
+    parser.feed((book / f"{doc}.html").read_text(encoding="utf-8"))
+    found = sorted({m.group(0) for m in RAW_MARKUP.finditer("".join(parser.parts))})
+    assert not found, f"{doc}: raw MyST markup in the text: {found}"

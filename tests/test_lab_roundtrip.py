@@ -9,6 +9,7 @@ temporary copy of ``book/``, with Chromium driving it.
 
 from __future__ import annotations
 
+import difflib
 import json
 import os
 import shutil
@@ -153,12 +154,14 @@ def lab(tmp_path_factory: pytest.TempPathFactory) -> Iterator[tuple[str, str, Pa
         log.close()
 
 
-SETTLED = """async () => {
+PANEL = """(path) => [...window.jupyterapp.shell.widgets('main')].find(w => w.context && w.context.path === path)"""
+"""The notebook's panel in Lab's main area, found by its path (not the current widget: Lab may restore others)."""
+
+SETTLED = """async (path) => {
     // The notebook open, its kernel started and Lab done with what it writes from the kernel: the kernelspec
     // (from kernel.spec) and language_info (from kernel.info).  Lab's own handlers awaited these promises first,
     // so they have run when ours resume.
-    const app = window.jupyterapp;
-    const panel = app.shell.currentWidget;
+    const panel = (PANEL_FN)(path);
     await panel.context.ready;
     await panel.sessionContext.ready;
     const kernel = panel.sessionContext.session.kernel;
@@ -166,24 +169,25 @@ SETTLED = """async () => {
     await kernel.spec;
     await new Promise(resolve => setTimeout(resolve, 0));
     return kernel.name;
-}"""
+}""".replace("PANEL_FN", PANEL)
 
-RUN_ALL = """async () => {
+RUN_ALL = """async (path) => {
     const app = window.jupyterapp;
+    const panel = (PANEL_FN)(path);
+    app.shell.activateById(panel.id);
     const ok = await app.commands.execute('notebook:run-all-cells');
-    const panel = app.shell.currentWidget;
     while (panel.sessionContext.session.kernel.status !== 'idle') {
         await new Promise(resolve => panel.sessionContext.statusChanged.connect(function done() {
             panel.sessionContext.statusChanged.disconnect(done); resolve(); }));
     }
-    return ok;
-}"""
+    return ok !== false;
+}""".replace("PANEL_FN", PANEL)
 
-SAVE = """async () => {
-    const app = window.jupyterapp;
-    await app.commands.execute('docmanager:save');
-    return app.shell.currentWidget.context.model.dirty;
-}"""
+SAVE = """async (path) => {
+    const panel = (PANEL_FN)(path);
+    await panel.context.save();
+    return panel.context.model.dirty;
+}""".replace("PANEL_FN", PANEL)
 
 
 def _open(chromium, lab, name: str):
@@ -191,15 +195,15 @@ def _open(chromium, lab, name: str):
     context = chromium.new_context(viewport={"width": 1366, "height": 900})
     context.set_default_timeout(STARTUP * 1000)
     page = context.new_page()
-    page.goto(f"{base}/lab/tree/book/{name}?token={token}")
-    page.wait_for_function("() => window.jupyterapp && window.jupyterapp.shell.currentWidget "
-                           "&& window.jupyterapp.shell.currentWidget.sessionContext")
-    assert page.evaluate(SETTLED)
+    page.goto(f"{base}/lab/tree/book/{name}?reset&token={token}")  # reset: no tabs restored from a workspace
+    page.wait_for_function(f"(path) => window.jupyterapp && ({PANEL})(path) && ({PANEL})(path).sessionContext",
+                           arg=f"book/{name}")
+    assert page.evaluate(SETTLED, f"book/{name}")
     return context, page
 
 
-def _close(context, page) -> None:
-    page.evaluate("async () => { await window.jupyterapp.shell.currentWidget.sessionContext.shutdown(); }")
+def _close(context, page, name: str) -> None:
+    page.evaluate(f"async (path) => {{ await ({PANEL})(path).sessionContext.shutdown(); }}", f"book/{name}")
     context.close()
 
 
@@ -210,11 +214,17 @@ def test_opening_and_saving_in_lab_changes_no_byte(chromium, lab, path):
     saved = lab[2] / "book" / path.name
     before = saved.stat().st_mtime_ns
     try:
-        assert page.evaluate(SAVE) is False
+        assert page.evaluate(SAVE, f"book/{path.name}") is False
     finally:
-        _close(context, page)
+        _close(context, page, path.name)
     assert saved.stat().st_mtime_ns != before, "Lab did not write the file"
-    assert saved.read_bytes() == path.read_bytes(), f"{path.name}: JupyterLab's save changed the bytes"
+    committed, written = path.read_bytes(), saved.read_bytes()
+    if written != committed:
+        first = next(i for i, (a, b) in enumerate(zip(committed, written, strict=False)) if a != b)
+        lines = (committed.decode().splitlines(), written.decode().splitlines())
+        diff = list(difflib.unified_diff(*lines, lineterm="", n=0))
+        pytest.fail(f"{path.name}: JupyterLab's save changed the bytes ({len(committed)} -> {len(written)} bytes, "
+                    f"first difference at byte {first}):\n" + "\n".join(diff[:20]))
 
 
 @pytest.mark.browser
@@ -228,11 +238,11 @@ def test_running_and_saving_in_lab_gives_the_stored_notebook(chromium, lab):
     context, page = _open(chromium, lab, RUN_IN_LAB)
     try:
         page.set_default_timeout(RUN * 1000)
-        assert page.evaluate(RUN_ALL) is True
-        assert page.evaluate(SAVE) is False
+        assert page.evaluate(RUN_ALL, f"book/{RUN_IN_LAB}") is True
+        assert page.evaluate(SAVE, f"book/{RUN_IN_LAB}") is False
         shown = page.locator(".jp-OutputArea-output").all_inner_texts()
     finally:
-        _close(context, page)
+        _close(context, page, RUN_IN_LAB)
     saved = lab[2] / "book" / RUN_IN_LAB
     ran = nbformat.reads(canonical(saved), as_version=4)
     committed = nbformat.read(path, as_version=4)
