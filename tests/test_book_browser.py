@@ -97,24 +97,29 @@ def test_notebooks_are_downloadable(book: Path) -> None:
 
 
 class _ShownText(HTMLParser):
-    """The text of a built page a reader sees as prose: without code blocks, inline code, scripts and styles."""
+    """The text of a built page a reader sees as prose: without code, scripts, styles and math (MathJax source)."""
 
     SKIP: ClassVar[frozenset[str]] = frozenset({"pre", "code", "script", "style", "kbd", "samp"})
+    VOID: ClassVar[frozenset[str]] = frozenset({"area", "base", "br", "col", "embed", "hr", "img", "input", "link",
+                                                "meta", "source", "track", "wbr"})
 
     def __init__(self) -> None:
         super().__init__(convert_charrefs=True)
-        self.depth, self.parts = 0, []
+        self.stack: list[bool] = []
+        self.parts: list[str] = []
 
     def handle_starttag(self, tag, attrs):
-        if tag in self.SKIP:
-            self.depth += 1
+        if tag in self.VOID:
+            return
+        classes = (dict(attrs).get("class") or "").split()
+        self.stack.append(tag in self.SKIP or "math" in classes or (bool(self.stack) and self.stack[-1]))
 
     def handle_endtag(self, tag):
-        if tag in self.SKIP and self.depth:
-            self.depth -= 1
+        if tag not in self.VOID and self.stack:
+            self.stack.pop()
 
     def handle_data(self, data):
-        if not self.depth:
+        if not (self.stack and self.stack[-1]):
             self.parts.append(data)
 
 
