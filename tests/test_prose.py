@@ -99,7 +99,7 @@ def _page(tmp_path: Path, factor: str) -> Path:
         {"cell_type": "code", "id": "glue", "metadata": {}, "execution_count": None, "outputs": [],
          "source": [f"from pendpaper._prose import glue\nglue('v', 2 / 3 * {factor})"]},
         {"cell_type": "code", "id": "guard", "metadata": {}, "execution_count": None, "outputs": [],
-         "source": ["# NBVAL_CHECK_OUTPUT\nfrom pendpaper import prose\nprose.check('page.ipynb')"]},
+         "source": ["# NBVAL_CHECK_OUTPUT\nfrom pendpaper import _prose as prose\nprose.check('page.ipynb')"]},
     ]
     meta = {"kernelspec": {"name": "python3", "display_name": "Python 3", "language": "python"}}
     path = tmp_path / "page.ipynb"
