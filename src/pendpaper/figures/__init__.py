@@ -37,7 +37,10 @@ MODULES = ("schematics", "translation", "tilt")
 
 @dataclass(frozen=True)
 class FigureSpec:
-    """One paper figure: its number, a short title, the paper's caption and the function drawing it."""
+    """One paper figure: its number, a short title, the paper's caption and the function drawing it.
+
+    :attr:`plotted` and :attr:`alt` describe the figure as the book draws it (caption and alt text).
+    """
 
     number: int
     title: str
@@ -48,6 +51,20 @@ class FigureSpec:
     def id(self) -> str:
         """``"figNN"``, two digits."""
         return f"fig{self.number:02d}"
+
+    @property
+    def plotted(self) -> str:
+        """The book's caption: what is plotted against what, with units, in the paper's symbols (MyST math)."""
+        from .descriptions import describe
+
+        return describe(self.number)[0]
+
+    @property
+    def alt(self) -> str:
+        """The image's alt text: what the figure shows, in plain words, for a reader who cannot see it."""
+        from .descriptions import describe
+
+        return describe(self.number)[1]
 
     @property
     def label(self) -> str:

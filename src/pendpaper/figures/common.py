@@ -23,7 +23,7 @@ from ..modal import natural_frequencies
 from ..model import Chain
 from ..paper.published import Record, records
 from ..studies.sweep import chain_at, grow, vary
-from .style import mode_legend, new_figure, plot_modes
+from .style import MIN_FONT_PT, OMEGA_LABEL, hz_axis, mode_legend, new_figure, plot_modes
 
 # The sweep grids the paper's studies share (Figs. 8-50).
 LENGTHS = np.linspace(0.1, 3.0, 117)
@@ -128,7 +128,8 @@ def plot_growth(
     ax.plot(chain.n + counts, tracked, marker="o", markersize=3.5)
     ax.xaxis.set_major_locator(MaxNLocator(integer=True))
     ax.set_xlabel(f"number of pendulums $n$ (links added {where})")
-    ax.set_ylabel(r"angular frequency $\omega$ (rad/s)")
+    ax.set_ylabel(OMEGA_LABEL)
+    hz_axis(ax)
     ax.set_title(title or f"selected pendulum, {PIVOT_NAME[chain.pivot]}")
     if published is not None:
         mark_published(ax, published_points(published, chain, f"links_{where}"))
@@ -228,6 +229,7 @@ def mark_published(ax: Axes, points: Sequence[tuple[float, float, Record]]) -> N
     if not points:
         return
     mid = np.mean(ax.get_xlim())
+    ax.set_ymargin(0.1)  # room above the top marker for its value, below the title
     seen = set()
     for x, y, rec in points:
         style, label = PUBLISHED_STYLE[rec.expected]
@@ -239,7 +241,7 @@ def mark_published(ax: Axes, points: Sequence[tuple[float, float, Record]]) -> N
         else:
             left = x > mid
             text, offset, ha, va = rec.printed, (-5 if left else 5, 4), "right" if left else "left", "bottom"
-        ax.annotate(text, (x, y), xytext=offset, textcoords="offset points", ha=ha, va=va, fontsize=7.5,
+        ax.annotate(text, (x, y), xytext=offset, textcoords="offset points", ha=ha, va=va, fontsize=MIN_FONT_PT,
                     color=style["color"])
     if ax.get_legend() is not None:
         count = sum(line.get_label().startswith(r"$\omega_") for line in ax.get_lines())

@@ -321,4 +321,4 @@ def growth_legend(ax: Axes) -> None:
     handles = [Line2D([], [], color=ADDED, lw=2.2, marker="o", markersize=7, markeredgecolor=INK, label="added links"),
                Line2D([], [], ls="", marker="o", markersize=8, color=HIGHLIGHT, markeredgecolor=INK,
                       label="selected pendulum")]
-    ax.legend(handles=handles, loc="lower left", frameon=False, fontsize=9)
+    ax.legend(handles=handles, loc="lower left", frameon=False)

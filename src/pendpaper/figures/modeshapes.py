@@ -30,7 +30,7 @@ from .._validation import finite, integer
 from ..modal import modes
 from ..model import Chain
 from ..nonlinear import bob_positions
-from .style import mode_colors, new_figure, paper_style
+from .style import MIN_FONT_PT, mode_colors, new_figure, paper_style
 
 PIVOT_TITLE = {"fixed": "fixed pivot", "cart": "cart (translating pivot)", "tilt": "tilting pivot"}
 SUBSCRIPT = str.maketrans("0123456789", "₀₁₂₃₄₅₆₇₈₉")
@@ -134,12 +134,14 @@ def _grid(chains: Sequence[Chain], amplitude: float, still: bool) -> tuple[Figur
             panel = _Panel(ax, chain, colors[mode], -shapes[:, j] if still else None)
             panel.show(shapes[:, j])
             symbol = f"ω{str(mode).translate(SUBSCRIPT)}"
-            value = f": rigid body, {symbol} = 0" if mode == 0 else f": {symbol} = {omega[j]:.3f} rad/s"
+            hz = omega[j] / (2 * np.pi)
+            value = (f"\nrigid body\n{symbol} = 0" if mode == 0 else
+                     f"\n{symbol} = {omega[j]:.3f} rad/s\n= {hz:.3f} Hz")
             # plain text (no mathtext) at a fixed title position: cheap to redraw
-            ax.set_title(f"mode {mode}{value if still else ''}", fontsize=8.5, y=1.0)
+            ax.set_title(f"mode {mode}{value if still else ''}", fontsize=MIN_FONT_PT, y=1.0)
             panels.append((panel, shapes[:, j]))
         row[0].text(-0.02, 0.5, PIVOT_TITLE[chain.pivot], transform=row[0].transAxes, rotation=90, ha="right",
-                    va="center", fontsize=9)
+                    va="center", fontsize=MIN_FONT_PT)
     return fig, panels
 
 

@@ -12,7 +12,7 @@ from matplotlib.figure import Figure
 
 from ..model import Chain
 from .draw import draw_chain, finish_axes, growth_legend, panel_arrow
-from .style import new_figure
+from .style import MIN_FONT_PT, new_figure
 
 DEG = np.pi / 180
 TILT = 14 * DEG
@@ -132,6 +132,7 @@ def mode_sketch(chain: Chain, amplitude: float = 0.35) -> Figure:
         ax.plot([0, 0], [0, -chain.total_length], color="0.7", lw=1.0, zorder=0)
         draw_chain(ax, chain, q, labels=False)
         mode = j if cart else j + 1
-        ax.set_title(rf"mode {mode}: $\omega_{{{mode}}}$ = {omega[j]:.3f} rad/s", fontsize=9)
+        ax.set_title(rf"mode {mode}" "\n" rf"$\omega_{{{mode}}}$ = {omega[j]:.3f} rad/s" "\n"
+                     f"= {omega[j] / (2 * np.pi):.3f} Hz", fontsize=MIN_FONT_PT)
     finish_axes(axes)
     return fig

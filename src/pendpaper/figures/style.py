@@ -2,10 +2,21 @@
 
 Frequencies are angular frequencies in rad/s and curves are the normal modes
 ``omega_1 < omega_2 < ...`` -- what the paper calls "the frequency of the k-th
-pendulum".
+pendulum"; every frequency axis has a twin in Hz, ``f = omega / (2 pi)``
+(:func:`hz_axis`).
+
+Every figure is drawn for the book's text column: :data:`COLUMN_IN` wide, its
+smallest text :data:`MIN_FONT_PT`.  A phone shows the column about
+:data:`PHONE_COLUMN_PX` CSS pixels wide, where that text is
+``MIN_FONT_PT / 72 * PHONE_COLUMN_PX / COLUMN_IN`` = 9.5 px high (at least 9 px,
+the smallest a reader reads without zooming); the notebooks write PNGs at
+150 dpi, about 690 px wide, sharp on a phone's 2x screen and at their natural
+size in a desktop's column.
 """
 
 from __future__ import annotations
+
+import re
 
 from collections.abc import Iterator, Sequence
 from contextlib import contextmanager
@@ -14,23 +25,40 @@ import matplotlib as mpl
 import numpy as np
 from matplotlib.axes import Axes
 from matplotlib.figure import Figure
+from matplotlib.text import Text
+from matplotlib.transforms import ScaledTranslation
 from numpy.typing import ArrayLike
 
 from .._validation import one_of
 
 OMEGA_LABEL = r"angular frequency $\omega$ (rad/s)"
-WIDTH_IN = {"single": 5.0, "wide": 7.2}
+HZ_LABEL = r"frequency $f = \omega/2\pi$ (Hz)"
+COLUMN_IN = 4.5
+"""Width of every figure, inches: the text column (the saved PNG is cropped to what is drawn)."""
+MIN_FONT_PT = 9.0
+"""The smallest font size of any text in a figure, points."""
+PHONE_COLUMN_PX = 342
+"""CSS pixels a 390 px wide phone gives the text column (and so a figure)."""
+LEGEND_COLUMNS = 5
+"""Entries in a row of a legend below the axes."""
+LEGEND_DROP_IN = 0.42
+"""How far below the axes a legend starts, inches: below the tick labels and the x label."""
+WIDTH_IN = {"single": COLUMN_IN, "wide": COLUMN_IN}
+"""Figure widths by name: both the column width ("wide": panels side by side, each narrower)."""
+WIDE_HEIGHT_IN = 7.2
+"""The length a "wide" figure's ``aspect`` multiplies, inches (the width such figures had before)."""
 
 RC = {
     "figure.dpi": 110,
     "savefig.dpi": 200,
     "savefig.bbox": "tight",
     "font.size": 10,
-    "axes.titlesize": 10.5,
+    "axes.titlesize": 10,
     "axes.labelsize": 10,
-    "legend.fontsize": 8.5,
-    "xtick.labelsize": 9,
-    "ytick.labelsize": 9,
+    "legend.fontsize": MIN_FONT_PT,
+    "xtick.labelsize": MIN_FONT_PT,
+    "ytick.labelsize": MIN_FONT_PT,
+    "legend.handlelength": 1.5,
     "axes.grid": True,
     "grid.alpha": 0.3,
     "grid.linewidth": 0.6,
@@ -53,13 +81,18 @@ def paper_style() -> Iterator[None]:
 def new_figure(width: str = "single", aspect: float = 0.68, ncols: int = 1) -> tuple[Figure, np.ndarray]:
     """A figure in the book's style with ``ncols`` axes side by side (returned as an array).
 
-    The figure is a bare :class:`~matplotlib.figure.Figure`, not registered with
-    pyplot: a notebook shows it once (as the cell's value), and nothing leaks when
-    many figures are written from the command line.
+    Every figure is the column's width, :data:`COLUMN_IN`.  Its height is
+    ``aspect`` times the width, or for ``width="wide"`` (several panels, or a
+    plot that needs height) ``aspect`` times :data:`WIDE_HEIGHT_IN`, divided by
+    ``ncols / 1.6`` for several panels.  The figure is a bare
+    :class:`~matplotlib.figure.Figure`, not registered with pyplot: a notebook
+    shows it once (as the cell's value), and nothing leaks when many figures are
+    written from the command line.
     """
     w = WIDTH_IN[one_of("width", width, sorted(WIDTH_IN))]
+    basis = WIDE_HEIGHT_IN if width == "wide" else w
     with paper_style():
-        fig = Figure(figsize=(w, w * aspect * (1 if ncols == 1 else 1.6 / ncols)), layout="constrained")
+        fig = Figure(figsize=(w, basis * aspect * (1 if ncols == 1 else 1.6 / ncols)), layout="constrained")
         axes = fig.subplots(1, ncols, squeeze=False)
     return fig, axes[0]
 
@@ -122,6 +155,7 @@ def plot_modes(
         lines += ax.plot(x, omega[:, j], **kw)
     ax.set_xlabel(xlabel)
     ax.set_ylabel(OMEGA_LABEL)
+    hz_axis(ax)
     if title:
         ax.set_title(title)
     mode_legend(ax, omega.shape[1], first_mode=first_mode, legend=legend)
@@ -131,31 +165,113 @@ def plot_modes(
 def mode_legend(ax: Axes, count: int, *, first_mode: int = 1, legend: bool | None = None) -> None:
     """The legend of ``count`` mode curves (and of every other labelled artist on ``ax``).
 
-    The legend goes to the right of the axes, where it hides no curve.  With
+    The legend goes below the axes, under the x label, in rows of up to
+    :data:`LEGEND_COLUMNS` entries: there it hides no curve and leaves the
+    column's width to the plot (the right side holds the Hz axis).  With
     ``legend`` false (default: more than 13 modes) a note naming the lowest and
-    highest mode is written instead.  Calling it again with ``legend=True``
+    highest mode is written there instead.  Calling it again with ``legend=True``
     rebuilds the legend after more labelled artists were drawn.
     """
     if legend is None:
         legend = count <= 13
+    below = ax.transAxes + ScaledTranslation(0.0, -LEGEND_DROP_IN, ax.get_figure().dpi_scale_trans)
     if legend:
-        entries = len(ax.get_legend_handles_labels()[1])
-        ax.legend(frameon=False, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0,
-                  ncols=1 if entries <= 13 else 2, columnspacing=1.0)
+        labels = ax.get_legend_handles_labels()[1]
+        ax.legend(frameon=False, loc="upper center", bbox_to_anchor=(0.5, 0.0), bbox_transform=below,
+                  borderaxespad=0.0, ncols=legend_columns(labels), columnspacing=1.0)
     else:
         last = first_mode + count - 1
         note = rf"modes $\omega_{{{first_mode}}}$ (lowest curve) to $\omega_{{{last}}}$ (highest)"
-        ax.text(0.99, 0.01, note, transform=ax.transAxes, ha="right", va="bottom", fontsize=8)
+        ax.text(0.5, 0.0, note, transform=below, ha="center", va="top", fontsize=MIN_FONT_PT)
+
+
+def legend_columns(labels: Sequence[str], width_em: float = 34.0) -> int:
+    """How many legend entries fit in a row ``width_em`` legend-font ems wide (at most :data:`LEGEND_COLUMNS`).
+
+    An entry's width is estimated from what its label shows: mathtext commands
+    and markup (``$``, ``_``, braces) count as one character or none, a
+    character as 0.6 em, plus 3.3 em of handle and spacing.
+    """
+    def shown(label: str) -> int:
+        longest = max(label.split("\n"), key=len)
+        plain = re.sub(r"\\[a-zA-Z]+", "x", longest)
+        return len(re.sub(r"[${}_^]", "", plain))
+
+    widths = [3.3 + 0.6 * shown(label) for label in labels] or [0.0]
+    for ncols in range(min(len(widths), LEGEND_COLUMNS), 0, -1):
+        rows = [widths[i:i + ncols] for i in range(0, len(widths), ncols)]
+        columns = [max(row[j] for row in rows if j < len(row)) for j in range(ncols)]
+        if sum(columns) <= width_em:
+            return ncols
+    return 1
+
+
+def hz_axis(ax: Axes, which: str = "y") -> Axes:
+    """Give the frequency axis ``which`` ("x" or "y") of ``ax``, in rad/s, a twin in Hz: ``f = omega / (2 pi)``.
+
+    The twin (a :meth:`~matplotlib.axes.Axes.secondary_yaxis` on the right, or a
+    :meth:`~matplotlib.axes.Axes.secondary_xaxis` on top) follows the axis's
+    limits and scale (linear or log); calling it again for the same axis returns
+    the twin already there.
+
+    Returns
+    -------
+    Axes
+        The twin axis.
+    """
+    which = one_of("which", which, ("x", "y"))
+    for child in ax.child_axes:
+        if getattr(child, "_pendpaper_hz", None) == which:
+            return child
+    functions = (lambda w: w / (2 * np.pi), lambda f: f * 2 * np.pi)
+    if which == "y":
+        twin = ax.secondary_yaxis("right", functions=functions)
+        twin.set_ylabel(HZ_LABEL)
+    else:
+        twin = ax.secondary_xaxis("top", functions=functions)
+        twin.set_xlabel(HZ_LABEL)
+    twin._pendpaper_hz = which
+    return twin
+
+
+def hz_axes(fig: Figure) -> None:
+    """:func:`hz_axis` for every axis of ``fig`` labelled in rad/s that has no Hz twin yet."""
+    for ax in fig.axes:
+        for which in ("x", "y"):
+            label = ax.get_xlabel() if which == "x" else ax.get_ylabel()
+            if "rad/s" in label and "Hz" not in label:
+                hz_axis(ax, which)
+
+
+def readable(fig: Figure) -> Figure:
+    """Make ``fig`` read on a phone: no text smaller than :data:`MIN_FONT_PT`, a Hz twin on each rad/s axis.
+
+    Text drawn with an explicit smaller ``fontsize`` is enlarged to
+    :data:`MIN_FONT_PT`; :func:`hz_axes` adds the Hz twins.  Returns ``fig``.
+    The notebooks' figures pass through it when shown (:func:`notebook_setup`).
+    """
+    hz_axes(fig)
+    for text in fig.findobj(Text):
+        if text.get_fontsize() < MIN_FONT_PT:
+            text.set_fontsize(MIN_FONT_PT)
+    return fig
 
 
 def notebook_setup(dpi: int = 150) -> None:
-    """Make notebooks show the book's figures: PNG at ``dpi``, the book's rc applied.
+    """Make notebooks show the book's figures: PNG at ``dpi``, the book's rc applied, each made :func:`readable`.
 
     Figures are bare :class:`~matplotlib.figure.Figure` objects (see
     :func:`new_figure`), so IPython needs a formatter for them; call this once at
     the top of a notebook.
     """
+    from IPython import get_ipython
     from matplotlib_inline.backend_inline import set_matplotlib_formats
 
     mpl.rcParams.update(RC)
     set_matplotlib_formats("png", dpi=dpi, bbox_inches="tight")
+    shell = get_ipython()
+    if shell is None:
+        return
+    png = shell.display_formatter.formatters["image/png"]
+    draw_png = png.lookup_by_type(Figure)
+    png.for_type(Figure, lambda fig: draw_png(readable(fig)))
