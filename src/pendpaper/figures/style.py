@@ -17,7 +17,6 @@ size in a desktop's column.
 from __future__ import annotations
 
 import re
-
 from collections.abc import Iterator, Sequence
 from contextlib import contextmanager
 
