@@ -71,7 +71,8 @@ sphinx:
       - navigation               # book/_ext/navigation.py: the menu and contents buttons open their drawers
     bibtex_reference_style: author_year   # {cite:t} -> "Bondada and Nair (2023)"
     html_static_path: [book/_static]
-    html_css_files: [reading.css]  # phone layout, wrapping text outputs, captions (book/_static/reading.css)
+    html_css_files: [reading.css, zoom.css]  # phone layout, wrapping text outputs, captions (book/_static/reading.css)
+    html_js_files: [zoom.js]       # a tap on a figure opens it full screen, zoomable (book/_static/zoom.js, zoom.css)
     html_context:
       default_mode: light        # pydata-sphinx-theme: without it a first visit logs "Got invalid theme mode"
     paper_numbers_last:

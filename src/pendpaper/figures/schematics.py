@@ -126,7 +126,8 @@ def mode_sketch(chain: Chain, amplitude: float = 0.35) -> Figure:
 
     omega, shapes = scaled_modes(chain, amplitude)
     cart = chain.pivot == "cart"
-    fig, axes = new_figure(width="wide", aspect=0.6 if chain.ndof <= 3 else 0.5, ncols=chain.ndof)
+    fig, axes = new_figure(width="wide", aspect=0.6 if chain.ndof <= 3 else 0.5, ncols=chain.ndof,
+                           stack=False)
     for j, ax in enumerate(axes):
         q = shapes[:, j]
         ax.plot([0, 0], [0, -chain.total_length], color="0.7", lw=1.0, zorder=0)
