@@ -23,3 +23,39 @@ def test_page_reads_on_a_phone(phone: BrowserContext, server: str, doc: str) -> 
     assert not problems, f"{doc} on a phone:\n  " + "\n  ".join(problems)
 
 
+
+
+ZOOM_PAGE = "06-1-translating-pivot.html"  # the chapter with the most figures
+
+
+def test_a_tap_on_a_figure_opens_the_zoomable_view(phone: BrowserContext, server: str) -> None:
+    """Tap a figure: the full-resolution image opens over the page (book/_static/zoom.js); pinch zooms; Esc closes."""
+    from book_site import visit
+
+    with visit(phone, server, ZOOM_PAGE) as (report, page):
+        link = page.locator("figure a.image-reference").first
+        link.scroll_into_view_if_needed()
+        href = link.get_attribute("href")
+        alt = link.locator("img").get_attribute("alt")
+        assert alt and "/" not in alt.replace("rad/s", "").replace("m/rad", ""), f"the figure's alt is {alt!r}"
+        link.locator("img").tap()
+        view = page.locator(".pp-zoom img")
+        view.wait_for(state="visible")
+        assert page.url.endswith(ZOOM_PAGE), "the tap navigated away instead of opening the view"
+        assert view.get_attribute("src") == link.evaluate("a => a.href") and href
+        assert view.get_attribute("alt") == alt
+        cdp = phone.new_cdp_session(page)  # a two-finger pinch, spreading from 30 to 190 px
+
+        def touch(kind: str, points: list[tuple[float, float]]) -> None:
+            cdp.send("Input.dispatchTouchEvent",
+                     {"type": kind, "touchPoints": [{"x": x, "y": y, "id": i} for i, (x, y) in enumerate(points)]})
+
+        touch("touchStart", [(180, 420), (210, 420)])
+        for d in range(40, 200, 10):
+            touch("touchMove", [(195 - d / 2, 420), (195 + d / 2, 420)])
+        touch("touchEnd", [])
+        scale = view.evaluate("i => new DOMMatrix(getComputedStyle(i).transform).a")
+        assert scale > 2, f"the pinch zoomed the figure {scale}x"
+        page.keyboard.press("Escape")
+        page.locator(".pp-zoom").wait_for(state="detached")
+        assert not report.page_errors, report.page_errors

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import re
 from functools import cache
 from pathlib import Path
 
@@ -148,8 +149,13 @@ def test_fig45_decrease_is_passed_on_from_mode_9_to_mode_8():
 def test_notebook_quotes_every_caption_and_labels_every_figure():
     nb = json.loads((BOOK / "06-2-tilting-pivot.ipynb").read_text(encoding="utf-8"))
     markdown = "".join("".join(c["source"]) for c in nb["cells"] if c["cell_type"] == "markdown")
+    # the quotes write the paper's symbols in math: m_1 -> $m_1$, k_{r_2} -> $k_{r2}$ (as in Figs. 46-47)
+    def plain(text: str) -> str:
+        return re.sub(r"k_\{r_(\d)\}", r"k_{r\1}", text.replace("$", "").replace(r"\theta", "θ"))
+
+    markdown = plain(markdown)
     names = [c["metadata"].get("mystnb", {}).get("figure", {}).get("name") for c in nb["cells"]
              if c["cell_type"] == "code"]
     for number in NUMBERS:
-        assert CAPTIONS[number] in markdown, number
+        assert plain(CAPTIONS[number]) in markdown, number
         assert names.count(f"paper-fig-{number}") == 1, number

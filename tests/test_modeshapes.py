@@ -33,9 +33,9 @@ def test_mode_figure_draws_every_mode_in_its_column():
     titles = [ax.get_title() for ax in fig.axes]
     assert len(fig.axes) == 9
     # fixed: omega^2 = (g/l)(2 -+ sqrt 2), f = omega / (2 pi): 2.3972 rad/s = 0.3815 Hz, 5.7874 rad/s = 0.9211 Hz
-    assert titles[:3] == ["", "mode 1\nω₁ = 2.397 rad/s\n= 0.382 Hz", "mode 2\nω₂ = 5.787 rad/s\n= 0.921 Hz"]
-    assert titles[3:6] == ["mode 0\nrigid body\nω₀ = 0", "mode 1\nω₁ = 3.527 rad/s\n= 0.561 Hz",
-                           "mode 2\nω₂ = 6.813 rad/s\n= 1.084 Hz"]
+    assert titles[:3] == ["", "mode 1\n2.397 rad/s\n0.382 Hz", "mode 2\n5.787 rad/s\n0.921 Hz"]
+    assert titles[3:6] == ["mode 0\nrigid body\nω₀ = 0", "mode 1\n3.527 rad/s\n0.561 Hz",
+                           "mode 2\n6.813 rad/s\n1.084 Hz"]
     # the moving line of the cart's mode-1 panel is the displaced chain
     line = next(ln for ln in fig.axes[4].lines if ln.get_marker() == "o" and ln.get_alpha() is None)
     x, y = bob_positions(chains[1], ms.scaled_modes(chains[1])[1][:, 1])

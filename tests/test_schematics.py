@@ -226,7 +226,7 @@ def test_mode_sketch_draws_each_mode_scaled_to_the_amplitude(pivot):
         np.testing.assert_allclose(drawn_bobs(ax), eq21(chain, q), atol=1e-12)
         mode = j if pivot == "cart" else j + 1
         hz = omega[j] / (2 * np.pi)  # f = omega / (2 pi)
-        title = rf"mode {mode}" "\n" rf"$\omega_{{{mode}}}$ = {omega[j]:.3f} rad/s" "\n" f"= {hz:.3f} Hz"
+        title = f"mode {mode}\n{omega[j]:.3f} rad/s\n{hz:.3f} Hz"
         assert ax.get_title() == title
     with pytest.raises(ValueError, match="amplitude"):
         schematics.mode_sketch(chain, amplitude=2.0)

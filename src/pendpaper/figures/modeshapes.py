@@ -134,9 +134,8 @@ def _grid(chains: Sequence[Chain], amplitude: float, still: bool) -> tuple[Figur
             panel = _Panel(ax, chain, colors[mode], -shapes[:, j] if still else None)
             panel.show(shapes[:, j])
             symbol = f"ω{str(mode).translate(SUBSCRIPT)}"
-            hz = omega[j] / (2 * np.pi)
-            value = (f"\nrigid body\n{symbol} = 0" if mode == 0 else
-                     f"\n{symbol} = {omega[j]:.3f} rad/s\n= {hz:.3f} Hz")
+            hz = omega[j] / (2 * np.pi)  # short lines: up to 23 columns share the column's width
+            value = f"\nrigid body\n{symbol} = 0" if mode == 0 else f"\n{omega[j]:.3f} rad/s\n{hz:.3f} Hz"
             # plain text (no mathtext) at a fixed title position: cheap to redraw
             ax.set_title(f"mode {mode}{value if still else ''}", fontsize=MIN_FONT_PT, y=1.0)
             panels.append((panel, shapes[:, j]))

@@ -52,7 +52,7 @@ def fig01() -> Figure:
 def fig02() -> Figure:
     """Double pendulum on a tilting platform: angles ``theta_k`` before the tilt, ``theta'_k`` after it."""
     chain, after = CONFIGURATIONS["fig02"]
-    fig, axes = new_figure(width="wide", aspect=0.55, ncols=2)
+    fig, axes = new_figure(width="wide", aspect=0.55, ncols=2, stack=False)
     draw_chain(axes[0], chain, BEFORE_TILT, labels=("angles", "lengths", "masses"))
     draw_chain(axes[1], chain, after, alpha=TILT, labels=("angles", "lengths", "masses"))
     axes[0].set_title("before tilt")
@@ -93,7 +93,7 @@ def _growth(where: str) -> Figure:
     (before, q0), (after, q1) = growth_chains(where)
     new = range(1, ADDED_LINKS + 1) if where == "above" else range(3, 3 + ADDED_LINKS)
     selected = SELECTED + ADDED_LINKS if where == "above" else SELECTED
-    fig, axes = new_figure(width="wide", aspect=0.85, ncols=2)
+    fig, axes = new_figure(width="wide", aspect=0.85, ncols=2, stack=False)
     draw_chain(axes[0], before, q0, labels=("masses",), highlight=[SELECTED])
     draw_chain(axes[1], after, q1, labels=("masses",), highlight=[selected], added=new)
     axes[0].set_title(f"before: $n = {before.n}$, selected $k = {SELECTED}$")
@@ -119,8 +119,8 @@ def mode_sketch(chain: Chain, amplitude: float = 0.35) -> Figure:
 
     Each mode shape (paper coordinates, see :func:`pendpaper.modal.modes`) is scaled so that its largest
     angle, or the cart's displacement over the mean link length, is ``amplitude``; the thin grey line is
-    the equilibrium.  Panels are titled with the mode number (0 for a cart's rigid-body translation)
-    and its angular frequency.
+    the equilibrium.  Panels are titled with the mode number (0 for a cart's rigid-body translation),
+    its angular frequency (rad/s) and its frequency (Hz).
     """
     from .modeshapes import scaled_modes
 
@@ -133,7 +133,6 @@ def mode_sketch(chain: Chain, amplitude: float = 0.35) -> Figure:
         ax.plot([0, 0], [0, -chain.total_length], color="0.7", lw=1.0, zorder=0)
         draw_chain(ax, chain, q, labels=False)
         mode = j if cart else j + 1
-        ax.set_title(rf"mode {mode}" "\n" rf"$\omega_{{{mode}}}$ = {omega[j]:.3f} rad/s" "\n"
-                     f"= {omega[j] / (2 * np.pi):.3f} Hz", fontsize=MIN_FONT_PT)
+        ax.set_title(f"mode {mode}\n{omega[j]:.3f} rad/s\n{omega[j] / (2 * np.pi):.3f} Hz", fontsize=MIN_FONT_PT)
     finish_axes(axes)
     return fig

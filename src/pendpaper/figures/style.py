@@ -44,8 +44,8 @@ LEGEND_DROP_IN = 0.42
 """How far below the axes a legend starts, inches: below the tick labels and the x label."""
 WIDTH_IN = {"single": COLUMN_IN, "wide": COLUMN_IN}
 """Figure widths by name: both the column width ("wide": panels side by side, each narrower)."""
-STACK_ABOVE = 3
-"""From this many panels on, :func:`new_figure` stacks them one above the other."""
+STACK_ABOVE = 2
+"""From this many panels on, :func:`new_figure` stacks them one above the other (each the column's width)."""
 STACKED_ASPECT = 0.62
 """The largest height / width of a stacked panel."""
 WIDE_HEIGHT_IN = 7.2
@@ -87,21 +87,21 @@ def new_figure(width: str = "single", aspect: float = 0.68, ncols: int = 1,
 
     Every figure is the column's width, :data:`COLUMN_IN`.  One panel is
     ``aspect`` times the width high, or for ``width="wide"`` ``aspect`` times
-    :data:`WIDE_HEIGHT_IN`; two panels stand side by side, each
-    ``1.6 * aspect`` times its own width high (for ``"wide"``); three or more are
-    stacked one above the other (from :data:`STACK_ABOVE` panels on, or as
-    ``stack`` says), each at most :data:`STACKED_ASPECT` times the width high,
-    so that each keeps the column's width; ``stack=False`` keeps narrow panels
-    (drawings of a chain) side by side.  The figure is a bare :class:`~matplotlib.figure.Figure`, not
-    registered with pyplot: a notebook shows it once (as the cell's value), and
-    nothing leaks when many figures are written from the command line.
+    :data:`WIDE_HEIGHT_IN`.  Several panels are stacked one above the other,
+    each the column's width and ``1.6 * aspect`` times the width it had side by
+    side (at most :data:`STACKED_ASPECT` times the column) high; with
+    ``stack=False`` they stand side by side instead, each ``1 / ncols`` of the
+    column (for drawings of a chain, narrow and tall).  The figure is a bare
+    :class:`~matplotlib.figure.Figure`, not registered with pyplot: a notebook
+    shows it once (as the cell's value), and nothing leaks when many figures are
+    written from the command line.
     """
     w = WIDTH_IN[one_of("width", width, sorted(WIDTH_IN))]
     basis = WIDE_HEIGHT_IN if width == "wide" else w
     stack = ncols >= STACK_ABOVE if stack is None else stack
     rows, cols = (ncols, 1) if stack and ncols > 1 else (1, ncols)
     if rows > 1:
-        height = rows * w * min(1.6 * aspect * basis / w, STACKED_ASPECT)
+        height = rows * w * min(1.6 * aspect, STACKED_ASPECT)
     else:
         height = basis * aspect * (1 if ncols == 1 else 1.6 / ncols)
     with paper_style():
