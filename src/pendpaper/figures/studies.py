@@ -96,7 +96,7 @@ class Study:
     xlabel : str
         The x-axis label for the paper's own chain ("" for the parameter's label).
     wide : bool
-        Drawn wide (for a two-column legend).
+        Drawn at ``style.WIDTH_IN["wide"]`` (today the column's width, as every figure).
     fixed_limit : bool
         Dashed lines at the fixed-pivot frequencies (the cart chain's limit as ``m_0 -> infinity``).
     """
