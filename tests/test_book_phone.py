@@ -25,7 +25,7 @@ def test_page_reads_on_a_phone(phone: BrowserContext, server: str, doc: str) -> 
 
 
 
-ZOOM_PAGE = "06-1-translating-pivot.html"  # the chapter with the most figures
+ZOOM_PAGE = "book/06-1-translating-pivot.html"  # the chapter with the most figures
 
 
 def test_a_tap_on_a_figure_opens_the_zoomable_view(phone: BrowserContext, server: str) -> None:
