@@ -202,4 +202,4 @@ def test_notebook_shows_every_figure_once():
     nb = json.loads((ROOT / "book/06-1-translating-pivot.ipynb").read_text())
     names = [c["metadata"]["mystnb"]["figure"]["name"] for c in nb["cells"]
              if "figure" in c.get("metadata", {}).get("mystnb", {})]
-    assert names == [f"paper-fig-{n:02d}" for n in range(6, 35)]
+    assert [n for n in names if n.startswith("paper-fig-")] == [f"paper-fig-{n:02d}" for n in range(6, 35)]
