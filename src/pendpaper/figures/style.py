@@ -204,6 +204,14 @@ def legend_columns(labels: Sequence[str], width_em: float = 34.0) -> int:
     An entry's width is estimated from what its label shows: mathtext commands
     and markup (``$``, ``_``, braces) count as one character or none, a
     character as 0.6 em, plus 3.3 em of handle and spacing.
+
+    Examples
+    --------
+    >>> from pendpaper.figures.style import legend_columns
+    >>> legend_columns([rf"$\\omega_{{{k}}}$" for k in range(1, 9)])
+    5
+    >>> legend_columns(["a long label that takes a row of its own"] * 3)
+    1
     """
     def shown(label: str) -> int:
         longest = max(label.split("\n"), key=len)
@@ -227,10 +235,34 @@ def hz_axis(ax: Axes, which: str = "y") -> Axes:
     limits and scale (linear or log); calling it again for the same axis returns
     the twin already there.
 
+    Parameters
+    ----------
+    ax : Axes
+        Axes whose ``which`` axis shows an angular frequency in rad/s.
+    which : {"y", "x"}
+        The frequency axis.
+
     Returns
     -------
     Axes
         The twin axis.
+
+    Raises
+    ------
+    ValueError
+        If ``which`` is not "x" or "y".
+
+    Examples
+    --------
+    >>> from pendpaper.figures.style import hz_axis, new_figure
+    >>> fig, (ax,) = new_figure()
+    >>> _ = ax.set_ylim(0.0, 2 * np.pi)
+    >>> twin = hz_axis(ax)
+    >>> fig.draw_without_rendering()
+    >>> [round(float(f), 12) for f in twin.get_ylim()]
+    [0.0, 1.0]
+    >>> hz_axis(ax) is twin
+    True
     """
     which = one_of("which", which, ("x", "y"))
     for child in ax.child_axes:
@@ -260,8 +292,29 @@ def readable(fig: Figure) -> Figure:
     """Make ``fig`` read on a phone: no text smaller than :data:`MIN_FONT_PT`, a Hz twin on each rad/s axis.
 
     Text drawn with an explicit smaller ``fontsize`` is enlarged to
-    :data:`MIN_FONT_PT`; :func:`hz_axes` adds the Hz twins.  Returns ``fig``.
-    The notebooks' figures pass through it when shown (:func:`notebook_setup`).
+    :data:`MIN_FONT_PT`; :func:`hz_axes` adds the Hz twins.  The notebooks'
+    figures pass through it when shown (:func:`notebook_setup`).
+
+    Parameters
+    ----------
+    fig : Figure
+        The figure, changed in place.
+
+    Returns
+    -------
+    Figure
+        ``fig``.
+
+    Examples
+    --------
+    >>> from pendpaper.figures.style import new_figure, readable
+    >>> fig, (ax,) = new_figure()
+    >>> note = ax.text(0.5, 0.5, "small", fontsize=6)
+    >>> ax.set_ylabel("angular frequency (rad/s)")  # doctest: +ELLIPSIS
+    Text(...)
+    >>> _ = readable(fig)
+    >>> note.get_fontsize(), ["(Hz)" in child.get_ylabel() for child in ax.child_axes]
+    (9.0, [True])
     """
     hz_axes(fig)
     for text in fig.findobj(Text):
