@@ -61,7 +61,7 @@ def full_spectrum_row(pivot: str, n: int, dense_repeats: int) -> dict[str, Any]:
     t_values, lam = best_time(lambda: scipy.linalg.eigh(k_mat, m_mat, eigvals_only=True), dense_repeats)
     t_vectors, _ = best_time(lambda: scipy.linalg.eigh(k_mat, m_mat), dense_repeats)
     dense = np.sqrt(np.clip(lam, 0.0, None))
-    t_struct, omega = best_time(lambda: pp.natural_frequencies(chain), 7)
+    t_struct, omega = best_time(lambda: pp.natural_frequencies(chain, workers=2), 7)
     arrays = ChainArrays.from_chain(chain)
     gram_d, gram_e = (a[0] for a in link_gram(arrays if pivot != "tilt" else ChainArrays.from_chain(
         chain.replace(pivot="fixed"))))

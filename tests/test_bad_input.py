@@ -189,3 +189,36 @@ def test_a_diverging_state_is_refused_naming_it():
     with pytest.raises(ValueError, match=r"q and qdot must keep the accelerations finite, got .*1\.e\+200"):
         nonlinear.simulate(pp.Chain.uniform(2, "fixed"), [0.1, 0.1], [1e200, 0.0], t_end=1.0, samples=11)
 
+
+
+# ------------------------------------------------------------ a wrong type is a TypeError, a wrong value a ValueError
+WRONG_TYPES = [
+    (lambda: pp.natural_frequencies("chain"), "chain must be a pendpaper.Chain, got 'chain'"),
+    (lambda: pp.natural_frequencies(pp.Chain.uniform(2, "cart"), k=1.0), "k must be an integer in 1..3, got 1.0"),
+    (lambda: pp.Chain.fixed("ab", [1.0]), "masses must be a sequence of real numbers, got 'ab'"),
+    (lambda: pp.Chain.uniform(2, 3), r"pivot must be one of \('fixed', 'cart', 'tilt'\), got 3"),
+    (lambda: pp.Chain.cart([1.0], [1.0], cart_mass="1"), "cart_mass must be a real number, got '1'"),
+    (lambda: sweep.vary(pp.Chain.uniform(2, "cart"), "mass", [1, 2], link=1.5), "link must be a link number"),
+    (lambda: response.ground_transmissibility([1.0], [1.0], response.Structural(0.1)),
+     "chain must be a pendpaper"),
+    (lambda: pp.nonlinear.simulate(pp.Chain.uniform(2, "fixed"), [0.1, 0.0], t_end="1"), "t_end must be"),
+]
+WRONG_VALUES = [
+    (lambda: pp.natural_frequencies(pp.Chain.uniform(2, "cart"), k=4), "k must be an integer in 1..3, got 4"),
+    (lambda: pp.Chain.uniform(2, "hinged"), "pivot must be one of"),
+    (lambda: pp.Chain.fixed([-1.0], [1.0]), "masses must be > 0"),
+    (lambda: pp.natural_frequencies(pp.Chain.uniform(2, "cart"), method="fast"), "method must be one of"),
+]
+
+
+@pytest.mark.parametrize(("call", "message"), WRONG_TYPES)
+def test_a_wrong_type_raises_type_error_naming_the_argument(call, message):
+    with pytest.raises(TypeError, match=message):
+        call()
+
+
+@pytest.mark.parametrize(("call", "message"), WRONG_VALUES)
+def test_a_wrong_value_raises_value_error_and_not_type_error(call, message):
+    with pytest.raises(ValueError, match=message) as caught:
+        call()
+    assert not isinstance(caught.value, TypeError)

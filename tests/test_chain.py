@@ -68,8 +68,9 @@ def test_arrays_are_read_only_copies():
         (lambda: pp.Chain("fixed", [1], [1], cart_mass=1.0), "cart_mass applies only to pivot='cart'"),
         (lambda: pp.Chain("cart", [1], [1], cart_mass=1.0, stiffness=1.0), "stiffness applies only to pivot='tilt'"),
         (lambda: pp.Chain.uniform(0, "cart"), "n must be an integer >= 1, got 0"),
-        (lambda: pp.Chain.uniform(2.5), "n must be an integer >= 1, got 2.5"),
-        (lambda: pp.Chain.uniform(2, mass=-1), "mass must be > 0, got -1"),
+        (lambda: pp.Chain.uniform(2.5, "cart"), "n must be an integer >= 1, got 2.5"),
+        (lambda: pp.Chain.uniform(2, "hinged"), "pivot must be one of"),
+        (lambda: pp.Chain.uniform(2, "cart", mass=-1), "mass must be > 0, got -1"),
     ],
 )
 def test_bad_input_is_rejected_with_its_name_and_value(call, message):
@@ -122,3 +123,9 @@ def test_repr_names_the_parameters():
     assert repr(pp.Chain.uniform(2, "cart")) == (
         "Chain(pivot='cart', masses=[1., 1.], lengths=[1., 1.], cart_mass=1.0, g=9.81)"
     )
+
+
+def test_uniform_needs_its_pivot():
+    """No silent default: the paper's baseline exists on each pivot (issue 19)."""
+    with pytest.raises(TypeError, match="pivot"):
+        pp.Chain.uniform(2)  # type: ignore[call-arg]

@@ -136,14 +136,24 @@ def test_every_image_has_a_descriptive_alt_and_reads_on_a_phone(cell, outputs):
             assert 9.0 / 72 * PHONE_PX / width_in >= LEAST_PX, f"a {width_in:.2f} in wide figure: 9 pt under 9 px"
 
 
-@pytest.mark.parametrize(("cell", "outputs"), list(image_cells()))
+def captioned_quantities() -> list[tuple[object, object]]:
+    """The image cells with a caption, but for the drawings of chains (which show no quantity, so no unit)."""
+    out = []
+    for param in image_cells():
+        figure = param.values[0].metadata.get("mystnb", {}).get("figure", {})
+        if figure.get("caption") is not None and figure.get("name") not in DRAWINGS:
+            out.append(param)
+    return out
+
+
+def test_only_the_drawings_are_left_out_of_the_unit_check():
+    names = {p.values[0].metadata.get("mystnb", {}).get("figure", {}).get("name") for p in image_cells()}
+    assert DRAWINGS <= names  # the exemption names real figures
+
+
+@pytest.mark.parametrize(("cell", "outputs"), captioned_quantities())
 def test_every_caption_names_its_units(cell, outputs):
-    figure = cell.metadata.get("mystnb", {}).get("figure", {})
-    caption = figure.get("caption")
-    if caption is None:
-        pytest.skip("an image without a caption (the text around it introduces it)")
-    if figure.get("name") in DRAWINGS:
-        pytest.skip("a drawing of chains that shows no quantity")
+    caption = cell.metadata["mystnb"]["figure"]["caption"]
     assert UNITS.search(caption), f"caption names no unit: {caption!r}"
 
 

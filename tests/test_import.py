@@ -17,3 +17,20 @@ def test_import_loads_numpy_and_scipy_only():
     info = json.loads(out.stdout)
     assert info["heavy"] == []
     assert {"Chain", "natural_frequencies", "modes"} <= set(info["all"])
+
+
+DEFERRED = """
+import json, threading
+import pendpaper
+from pendpaper.claims import _claims
+from pendpaper.published import _registry
+from pendpaper._linalg import lapack
+print(json.dumps({"claims": _claims._catalogue.cache_info().currsize,
+                  "registry": _registry._records.cache_info().currsize,
+                  "lapack": lapack.routine.cache_info().currsize, "threads": threading.active_count()}))
+"""
+
+
+def test_import_parses_no_file_loads_no_lapack_routine_and_starts_no_thread():
+    out = subprocess.run([sys.executable, "-c", DEFERRED], capture_output=True, text=True, check=True)
+    assert json.loads(out.stdout) == {"claims": 0, "registry": 0, "lapack": 0, "threads": 1}

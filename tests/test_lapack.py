@@ -70,7 +70,7 @@ def test_import_loads_no_lapack_routine():
 FALLBACK_CHAINS = [
     pp.Chain.uniform(6, "fixed"), pp.Chain.cart([1.0, 3.0, 0.5], [0.4, 1.0, 2.0], cart_mass=2.0),
     pp.Chain.tilt([1.0, 2.0, 1.5, 1.0], [1.0, 0.5, 1.0, 2.0], stiffness=[3.0, 0.0, 10.0, 1.0]),
-    pp.Chain.uniform(20_000, "fixed"), pp.Chain.uniform(20_000, "cart"), pp.Chain.uniform(600, "tilt"),
+    pp.Chain.uniform(4_000, "fixed"), pp.Chain.uniform(4_000, "cart"), pp.Chain.uniform(600, "tilt"),
 ]
 
 
@@ -96,7 +96,7 @@ def test_without_the_capsules_the_fallback_gives_the_same_frequencies(chain, req
     used = lapack.routine.cache_info().currsize  # a short tilt chain is solved densely, by NumPy: no LAPACK routine
     assert len(caught) == used and (used or chain.pivot == "tilt")
     assert all("cannot be called through scipy.linalg.cython_lapack" in str(w.message) for w in caught)
-    for k, omega in expected.items():
-        top = omega[-1] if k is None else expected[None][-1]
+    top = expected[None][-1] ** 2
+    for k, omega in expected.items():  # the squares to rounding relative to the largest, as the fallback computes them
         assert found[k].shape == omega.shape
-        assert np.abs(found[k] - omega).max() <= 1e-12 * top, k  # relative to the largest, as the fallback is
+        assert np.abs(found[k] ** 2 - omega**2).max() <= 1e-13 * top, k

@@ -1,4 +1,9 @@
-"""Argument checks shared by the package: each returns the value normalized or raises a ValueError.
+"""Argument checks shared by the package: each returns the value normalized, or raises naming the argument.
+
+A value of the wrong type (a string for a number, a float for a count, a list for a chain) raises
+:class:`ArgumentTypeError`, a :class:`TypeError` as numpy and scipy raise for it (and, for code written against
+the package's older behaviour, also a :class:`ValueError`); a value of the right type that is out of range raises
+a :class:`ValueError`.
 
 Every message names the parameter and quotes the bad value, e.g.
 ``k must be a link number in 1..3, got 4`` or
@@ -24,6 +29,11 @@ if TYPE_CHECKING:
     from .model._chain import Chain
 
 T = TypeVar("T")
+
+
+class ArgumentTypeError(TypeError, ValueError):
+    """An argument of the wrong type: a :class:`TypeError` (and a :class:`ValueError`, as numpy's ``AxisError`` is
+    both a ``ValueError`` and an ``IndexError``), whose message names the argument and quotes the value."""
 
 
 def _scalar(value: object) -> object:
@@ -66,14 +76,15 @@ def integer(name: str, value: object, *, low: int | None = None, high: int | Non
     2
     """
     x = _scalar(value)
-    if not _is_number(x, numbers.Integral) or (low is not None and x < low) or (high is not None and x > high):
+    wrong_type = not _is_number(x, numbers.Integral)
+    if wrong_type or (low is not None and x < low) or (high is not None and x > high):
         if low is not None and high is not None:
             bound = f" in {low}..{high}"
         elif low is not None or high is not None:
             bound = f" >= {low}" if low is not None else f" <= {high}"
         else:
             bound = ""
-        raise ValueError(f"{name} must be {what}{bound}, got {value!r}")
+        raise (ArgumentTypeError if wrong_type else ValueError)(f"{name} must be {what}{bound}, got {value!r}")
     return int(x)  # type: ignore[call-overload]
 
 
@@ -82,13 +93,14 @@ def finite(name: str, value: object) -> float:
 
     Raises
     ------
+    ArgumentTypeError
+        ``"{name} must be a real number, got ..."`` (a string, ``bool``, complex, ...).
     ValueError
-        ``"{name} must be a real number, got ..."`` (a string, ``bool``, complex, ...)
-        or ``"{name} must be finite, got ..."`` (``nan``, ``inf``).
+        ``"{name} must be finite, got ..."`` (``nan``, ``inf``).
     """
     x = _scalar(value)
     if not _is_number(x, numbers.Real):
-        raise ValueError(f"{name} must be a real number, got {value!r}")
+        raise ArgumentTypeError(f"{name} must be a real number, got {value!r}")
     out = float(x)  # type: ignore[arg-type]
     if not np.isfinite(out):
         raise ValueError(f"{name} must be finite, got {value!r}")
@@ -120,13 +132,13 @@ def finite_array(name: str, value: object) -> NDArray[np.float64]:
         gives its index).
     """
     if isinstance(value, (str, bytes)):
-        raise ValueError(f"{name} must be a sequence of real numbers, got {value!r}")
+        raise ArgumentTypeError(f"{name} must be a sequence of real numbers, got {value!r}")
     try:
         arr = np.asarray(value)
     except (ValueError, TypeError) as exc:  # ragged input
         raise ValueError(f"{name} must be a sequence of real numbers, got {value!r}") from exc
     if arr.dtype == bool or not (np.issubdtype(arr.dtype, np.integer) or np.issubdtype(arr.dtype, np.floating)):
-        raise ValueError(f"{name} must be a sequence of real numbers, got {value!r}")
+        raise ArgumentTypeError(f"{name} must be a sequence of real numbers, got {value!r}")
     if arr.ndim != 1:
         raise ValueError(f"{name} must be one-dimensional (one value per link), got shape {arr.shape}: {value!r}")
     arr = arr.astype(np.float64)
@@ -180,7 +192,10 @@ def one_of(name: str, value: T, choices: Sequence[T]) -> T:
         ``"{name} must be one of {choices}, got {value!r}"``.
     """
     if not isinstance(value, Hashable) or value not in choices:
-        raise ValueError(f"{name} must be one of {tuple(choices)}, got {value!r}")
+        kinds = {type(c) for c in choices}
+        wrong_type = len(kinds) == 1 and not isinstance(value, next(iter(kinds)))  # e.g. a number for a name
+        error = ArgumentTypeError if wrong_type else ValueError
+        raise error(f"{name} must be one of {tuple(choices)}, got {value!r}")
     return value
 
 
@@ -196,7 +211,7 @@ def chain(name: str, value: object, *, pivots: Sequence[str] | None = None) -> C
     from .model._chain import Chain
 
     if not isinstance(value, Chain):
-        raise ValueError(f"{name} must be a pendpaper.Chain, got {value!r}")
+        raise ArgumentTypeError(f"{name} must be a pendpaper.Chain, got {value!r}")
     if pivots is not None and value.pivot not in pivots:
         raise ValueError(f"{name} must have pivot in {tuple(pivots)}, got pivot={value.pivot!r}")
     return value

@@ -138,8 +138,12 @@ def routine(name: str) -> Callable[..., None] | None:
 
 
 def _golub_kahan_values(d: Array, e: Array, count: int) -> Array:
-    """The ``count`` lowest singular values of the bidiagonal ``(d, e)``, by bisection on its Golub-Kahan form."""
+    """The ``count`` lowest singular values of the bidiagonal ``(d, e)``: all, from the eigenvalues of ``B^T B``
+    (``dsterf``); fewer, by bisection on its Golub-Kahan form (``dstebz``, ``O(N count)``)."""
     size = d.size
+    if count == size:
+        gram = scipy.linalg.eigvalsh_tridiagonal(d**2 + np.r_[0.0, e**2], d[:-1] * e, lapack_driver="sterf")
+        return np.sqrt(np.clip(gram, 0.0, None))
     interleaved = np.zeros(2 * size - 1)
     interleaved[0::2], interleaved[1::2] = np.abs(d), np.abs(e)
     values = scipy.linalg.eigvalsh_tridiagonal(np.zeros(2 * size), interleaved, select="i",

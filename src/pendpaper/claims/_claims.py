@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import tomllib
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterator, MutableMapping, Sequence
 from functools import cache
 from importlib.resources import files
 from typing import Any
@@ -51,6 +51,7 @@ def _claim(raw: dict[str, Any]) -> Claim:
                  raw.get("proof", ""), raw.get("conclusion", True))
 
 
+@cache
 def _catalogue() -> dict[str, Claim]:
     raw = tomllib.loads(files("pendpaper").joinpath("data/claims.toml").read_text(encoding="utf-8"))["claim"]
     claims = [_claim(c) for c in raw]
@@ -59,8 +60,30 @@ def _catalogue() -> dict[str, Claim]:
     return {c.id: c for c in claims}
 
 
-CLAIMS: dict[str, Claim] = _catalogue()
-"""Every claim, by id, in the order of ``data/claims.toml``."""
+class _Catalogue(MutableMapping[str, Claim]):
+    """The claims by id, read from ``data/claims.toml`` when first looked at (not at import)."""
+
+    def __getitem__(self, key: str) -> Claim:
+        return _catalogue()[key]
+
+    def __setitem__(self, key: str, value: Claim) -> None:
+        _catalogue()[key] = value
+
+    def __delitem__(self, key: str) -> None:
+        del _catalogue()[key]
+
+    def __iter__(self) -> Iterator[str]:
+        return iter(_catalogue())
+
+    def __len__(self) -> int:
+        return len(_catalogue())
+
+    def __repr__(self) -> str:
+        return f"CLAIMS({', '.join(map(repr, self))})"
+
+
+CLAIMS: MutableMapping[str, Claim] = _Catalogue()
+"""Every claim, by id, in the order of ``data/claims.toml`` (read on first use)."""
 
 
 @set_module("pendpaper.claims")

@@ -10,8 +10,6 @@ Golub-Kahan form.
 
 from __future__ import annotations
 
-from concurrent.futures import ThreadPoolExecutor
-
 import numpy as np
 import scipy.linalg
 import scipy.linalg.lapack as lapack
@@ -22,6 +20,7 @@ from .._linalg.lapack import bidiagonal_singular_values, tridiagonal_count_below
 from ..model._chain import Chain, ChainArrays
 from ._forms import bidiagonal, golub_kahan_path, link_gram, link_springs
 from ._shapes import INVERSE_ITERATION_MAX, Modes, _paper_shapes
+from ._workers import side_by_side
 
 Array = NDArray[np.float64]
 SLICE = 2.0**-10
@@ -42,7 +41,7 @@ def spectrum_cut(diagonal: Array, offdiagonal: Array) -> float:
     return SLICE * float(np.max(diagonal + radius))
 
 
-def _sliced(arrays: ChainArrays) -> Array | None:
+def _sliced(arrays: ChainArrays, workers: int = 1) -> Array | None:
     """Every frequency of one long chain, in two slices computed side by side; see :func:`bidiagonal_frequencies`.
 
     ``None`` when the chain is short, or too much of its spectrum lies below the cut.
@@ -55,17 +54,16 @@ def _sliced(arrays: ChainArrays) -> Array | None:
     if tridiagonal_count_below(gram_d, gram_e, cut) > SLICED_MAX_SHARE * n:
         return None
     d, e = (a[0] for a in bidiagonal(arrays))
-    with ThreadPoolExecutor(max_workers=1) as pool:  # dsterf releases the GIL; dqds takes it between its steps
-        below = pool.submit(lowest_singular_values, d, e, below=np.sqrt(cut))
-        lam = tridiagonal_eigenvalues(gram_d, gram_e)
-        lower = below.result()
+    # dsterf releases the GIL; dqds takes it between its steps
+    lower, lam = side_by_side(workers, lambda: lowest_singular_values(d, e, below=np.sqrt(cut)),
+                              lambda: tridiagonal_eigenvalues(gram_d, gram_e))
     rigid = int(arrays.cart_mass is not None)  # C C^T holds the elastic modes only
     return np.concatenate((lower, np.sqrt(lam[lower.size - rigid :])))[None]
 
 
-def bidiagonal_frequencies(arrays: ChainArrays) -> Array:
+def bidiagonal_frequencies(arrays: ChainArrays, workers: int = 1) -> Array:
     """Every frequency of each fixed or cart chain of a batch (rad/s, ascending); see :func:`.batch_frequencies`."""
-    omega = _sliced(arrays)
+    omega = _sliced(arrays, workers)
     if omega is None:
         omega = bidiagonal_singular_values(*bidiagonal(arrays))
     if arrays.pivot == "cart":
@@ -73,11 +71,11 @@ def bidiagonal_frequencies(arrays: ChainArrays) -> Array:
     return omega
 
 
-def _bidiagonal_lowest(arrays: ChainArrays, count: int) -> Array:
+def _bidiagonal_lowest(arrays: ChainArrays, count: int, workers: int = 1) -> Array:
     """The ``count`` lowest frequencies of one fixed or cart chain: dqds stopped early, ``O(n count)``."""
     size = arrays.masses.shape[1] + (arrays.cart_mass is not None)
     if count > SLICED_MAX_SHARE * size:
-        return bidiagonal_frequencies(arrays)[0, :count]
+        return bidiagonal_frequencies(arrays, workers)[0, :count]
     omega = lowest_singular_values(*(a[0] for a in bidiagonal(arrays)), count=count)
     if arrays.pivot == "cart":
         omega[0] = 0.0

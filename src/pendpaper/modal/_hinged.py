@@ -9,8 +9,6 @@ The banded eigensolver is accurate relative to the highest frequency; the
 
 from __future__ import annotations
 
-from concurrent.futures import ThreadPoolExecutor
-
 import numpy as np
 import scipy.linalg
 import scipy.sparse.linalg
@@ -21,6 +19,7 @@ from .._linalg.lapack import banded_eigenvalues
 from ..model._chain import Chain, ChainArrays
 from ._forms import flexibility, hinged_band
 from ._shapes import INVERSE_ITERATION_MAX, Modes, _paper_shapes
+from ._workers import side_by_side
 
 Array = NDArray[np.float64]
 LANCZOS_MIN_LINKS = 1500
@@ -42,7 +41,7 @@ def _hinged_eigenvalues(band: Array) -> Array:
     return np.array([banded_eigenvalues(b) for b in band]).reshape(p, n)
 
 
-def _sliced_hinged(arrays: ChainArrays) -> Array:
+def _sliced_hinged(arrays: ChainArrays, workers: int = 1) -> Array:
     """Every frequency of one long tilt chain: the banded solver beside Lanczos for the lowest.
 
     See :func:`hinged_frequencies`.
@@ -50,10 +49,10 @@ def _sliced_hinged(arrays: ChainArrays) -> Array:
     assert arrays.stiffness is not None
     n = arrays.masses.shape[1]
     chain = arrays.chain()
-    with ThreadPoolExecutor(max_workers=1) as pool:  # dsbevd releases the GIL; Lanczos is NumPy on short vectors
-        lowest = pool.submit(_lanczos, chain, min(LANCZOS_MAX_MODES, n), False)
-        lam = banded_eigenvalues(hinged_band(arrays)[0])
-        low = lowest.result().frequencies ** 2
+    # dsbevd releases the GIL; Lanczos is NumPy on short vectors
+    lowest, lam = side_by_side(workers, lambda: _lanczos(chain, min(LANCZOS_MAX_MODES, n), False),
+                               lambda: banded_eigenvalues(hinged_band(arrays)[0]))
+    low = lowest.frequencies ** 2
     # each mode from the solver with the smaller error: Lanczos eps lam / lam_1, banded eps lam_max / lam
     taken = int(np.count_nonzero(low < np.sqrt(lam[-1] * low[0])))
     if np.any(np.abs(low[:taken] - lam[:taken]) > 64 * n * np.finfo(np.float64).eps * lam[-1]):
@@ -62,11 +61,11 @@ def _sliced_hinged(arrays: ChainArrays) -> Array:
     return np.sqrt(np.clip(lam, 0.0, None))[None]  # positive definite; clip rounding only
 
 
-def hinged_frequencies(arrays: ChainArrays) -> Array:
+def hinged_frequencies(arrays: ChainArrays, workers: int = 1) -> Array:
     """Every frequency of each tilt chain of a batch (rad/s, ascending); see :func:`.batch_frequencies`."""
     p, n = arrays.masses.shape
     if p == 1 and n >= LANCZOS_MIN_LINKS:
-        return _sliced_hinged(arrays)
+        return _sliced_hinged(arrays, workers)
     return np.sqrt(np.clip(_hinged_eigenvalues(hinged_band(arrays)), 0.0, None))  # positive definite
 
 

@@ -16,6 +16,7 @@ from ._dense import _dense
 from ._hinged import _hinged_modes, _lanczos, _lanczos_pays, hinged_frequencies
 from ._shapes import INVERSE_ITERATION_MAX, Modes, _signed
 from ._units import reduced, restored_frequencies
+from ._workers import check_workers
 
 Array = NDArray[np.float64]
 METHODS = ("auto", "structured", "dense")
@@ -36,14 +37,14 @@ def _check(chain: Chain, k: int | None, method: str, vectors: bool, unit: str = 
     return count
 
 
-def batch_frequencies(arrays: ChainArrays) -> Array:
+def batch_frequencies(arrays: ChainArrays, *, workers: int = 1) -> Array:
     """Every natural frequency (rad/s, ascending) of each chain of a batch, by the structured solver.
 
     Fixed and cart chains: the singular values of the bidiagonal ``C``, by dqds
     (LAPACK ``dlasq1``), to high relative accuracy.  For one long chain (at least
     ``SLICED_MIN_LINKS``) the spectrum is cut at ``SLICE`` times the Gershgorin
-    bound ``G`` of the tridiagonal ``C C^T``, and the two sides are computed at
-    once on two threads: above the cut by LAPACK's ``dsterf`` on ``C C^T``, whose
+    bound ``G`` of the tridiagonal ``C C^T``, and the two sides are computed
+    (at once, on two threads, with ``workers=2``): above the cut by LAPACK's ``dsterf`` on ``C C^T``, whose
     error is of order ``eps G`` and so at most ``eps / SLICE`` (``2e-13``) relative
     to each ``omega^2`` there; below it, the ``omega`` by dqds stopped at the cut
     (:mod:`pendpaper._linalg.dqds`).  The cut is low, so that the dqds side ends well
@@ -54,7 +55,7 @@ def batch_frequencies(arrays: ChainArrays) -> Array:
     dqds takes them all.
     Tilt chains: the pentadiagonal ``M^{-1/2} K M^{-1/2}`` by LAPACK's banded
     eigensolver ``dsbevd``, accurate relative to the highest frequency; for one
-    chain of at least ``LANCZOS_MIN_LINKS`` links, beside it on a second thread,
+    chain of at least ``LANCZOS_MIN_LINKS`` links, beside it (on a second thread with ``workers=2``),
     the ``LANCZOS_MAX_MODES`` lowest by Lanczos, which replace the banded values
     wherever their error bound ``eps omega^2 / omega_1^2`` is the smaller of the
     two (below ``omega^2 = omega_1 omega_max``): at 3000 links the lowest mode's
@@ -68,6 +69,8 @@ def batch_frequencies(arrays: ChainArrays) -> Array:
     ----------
     arrays : ChainArrays
         ``p`` chains of one pivot and one length.
+    workers : int, default 1
+        Threads for the two halves of one long chain's spectrum (``-1``: every core); the results are the same.
 
     Returns
     -------
@@ -82,27 +85,27 @@ def batch_frequencies(arrays: ChainArrays) -> Array:
         :func:`pendpaper.modal.restored_frequencies`).
     """
     unit, units = reduced(arrays)
-    return restored_frequencies(arrays, units, _spectrum(unit))
+    return restored_frequencies(arrays, units, _spectrum(unit, check_workers(workers)))
 
 
-def _spectrum(arrays: ChainArrays) -> Array:
+def _spectrum(arrays: ChainArrays, workers: int = 1) -> Array:
     """:func:`batch_frequencies` of chains already in reduced units (or in units that keep the arithmetic in range)."""
-    return (hinged_frequencies if arrays.pivot == "tilt" else bidiagonal_frequencies)(arrays)
+    return (hinged_frequencies if arrays.pivot == "tilt" else bidiagonal_frequencies)(arrays, workers)
 
 
-def _structured(chain: Chain, count: int, vectors: bool) -> Modes:
+def _structured(chain: Chain, count: int, vectors: bool, workers: int = 1) -> Modes:
     if _lanczos_pays(chain, count):
         return _lanczos(chain, count, vectors)
     if chain.pivot != "tilt":
         if vectors:
             return _bidiagonal_modes(chain, count)
-        return Modes(_bidiagonal_lowest(ChainArrays.from_chain(chain), count), np.empty((chain.ndof, 0)))
+        return Modes(_bidiagonal_lowest(ChainArrays.from_chain(chain), count, workers), np.empty((chain.ndof, 0)))
     if not vectors:
-        return Modes(_spectrum(ChainArrays.from_chain(chain))[0, :count], np.empty((chain.ndof, 0)))
+        return Modes(_spectrum(ChainArrays.from_chain(chain), workers)[0, :count], np.empty((chain.ndof, 0)))
     return _hinged_modes(chain, count)
 
 
-def _solve(chain: Chain, count: int, method: str, vectors: bool) -> Modes:
+def _solve(chain: Chain, count: int, method: str, vectors: bool, workers: int = 1) -> Modes:
     """The ``count`` lowest modes, solved in reduced units (:func:`pendpaper.modal.reduced`) and scaled back.
 
     Angles scale with ``1 / sqrt(m l^2)`` and the cart's travel with ``1 / sqrt(m)`` (M-normalization).
@@ -110,7 +113,8 @@ def _solve(chain: Chain, count: int, method: str, vectors: bool) -> Modes:
     arrays = ChainArrays.from_chain(chain)
     unit, units = reduced(arrays)
     with np.errstate(**({"all": "ignore"} if vectors else {})):  # shapes beyond the double range are refused below
-        found = (_dense if method == "dense" else _structured)(unit.chain(), count, vectors)
+        found = _dense(unit.chain(), count, vectors) if method == "dense" else _structured(unit.chain(), count, vectors,
+                                                                                           workers)
     omega = restored_frequencies(arrays, units, found.frequencies[None])[0]
     if not vectors:
         return Modes(omega, found.shapes)
@@ -128,7 +132,8 @@ def _solve(chain: Chain, count: int, method: str, vectors: bool) -> Modes:
 
 
 @set_module("pendpaper.modal")
-def natural_frequencies(chain: Chain, k: int | None = None, method: str = "auto", *, unit: str = "rad/s") -> Array:
+def natural_frequencies(chain: Chain, k: int | None = None, method: str = "auto", *, unit: str = "rad/s",
+                        workers: int = 1) -> Array:
     """Natural frequencies of a chain, ascending: angular frequencies in rad/s, or in Hz with ``unit="Hz"``.
 
     Parameters
@@ -145,6 +150,11 @@ def natural_frequencies(chain: Chain, k: int | None = None, method: str = "auto"
     unit : {"rad/s", "Hz"}
         The unit of the result: angular frequency ``omega`` (the default) or
         ordinary frequency ``f = omega / (2 pi)``.
+    workers : int, default 1
+        Threads, as in SciPy: the full spectrum of a long chain is computed in two
+        slices, side by side with ``workers >= 2`` (``-1``: every core), one after
+        the other with 1.  The frequencies are the same; no thread is started
+        otherwise.
 
     Returns
     -------
@@ -161,7 +171,8 @@ def natural_frequencies(chain: Chain, k: int | None = None, method: str = "auto"
         stiffness (relative to ``m g l``) beyond ``1e+-307``, squared frequencies
         overflowing in the reduced units, or a frequency in rad/s beyond the double
         range.  ``method="dense"`` may also refuse a chain whose paper matrices are
-        not numerically positive definite; a ``unit`` other than ``"rad/s"`` or ``"Hz"``.
+        not numerically positive definite; a ``unit`` other than ``"rad/s"`` or ``"Hz"``;
+        ``workers`` not an integer >= 1 or -1.
     MemoryError
         Before anything is allocated, if the solve would need more memory than is
         available (see ``pendpaper._memory``: about 320 bytes a link for a fixed or
@@ -183,7 +194,7 @@ def natural_frequencies(chain: Chain, k: int | None = None, method: str = "auto"
     array([0.    , 0.5613, 1.0844])
     """
     count = _check(chain, k, method, False, unit)
-    return from_angular(_solve(chain, count, method, vectors=False).frequencies, unit)
+    return from_angular(_solve(chain, count, method, vectors=False, workers=check_workers(workers)).frequencies, unit)
 
 
 @set_module("pendpaper.modal")

@@ -144,7 +144,7 @@ class Chain:
     def uniform(
         cls,
         n: int,
-        pivot: str = "cart",
+        pivot: Pivot,
         *,
         mass: float = 1.0,
         length: float = 1.0,
@@ -159,8 +159,8 @@ class Chain:
         n : int
             Number of links, >= 1.
         pivot : {"fixed", "cart", "tilt"}
-            The pivot. ``cart_mass`` is used only for ``"cart"`` and ``stiffness``
-            only for ``"tilt"``.
+            The pivot (required: the paper's baseline exists for each). ``cart_mass`` is used
+            only for ``"cart"`` and ``stiffness`` only for ``"tilt"``.
 
         Raises
         ------
@@ -169,6 +169,7 @@ class Chain:
             available (about 50 bytes a link), naming what it would need.
         """
         n = integer("n", n, low=1)
+        one_of("pivot", pivot, PIVOTS)
         mass = positive("mass", mass)
         length = positive("length", length)
         affordable(f"a chain of {n:,} links", CHAIN_BYTES_PER_LINK * n)
