@@ -82,20 +82,18 @@ def uniform_chain(
     cart_mass: float | None = None,
     g: float = STANDARD_GRAVITY,
 ) -> Chain:
-    """``n`` equal links of length ``total_length / n``, each carrying a mass ``total_mass / n``.
+    """``n`` equal links of length ``total_length / n``, each carrying a mass ``total_mass / n``: the chain of
+    :meth:`~pendpaper.model.Chain.uniform` for a given whole length and mass (the continuum limit's parameters).
 
     ``pivot`` is ``"fixed"`` or ``"cart"`` (then ``cart_mass`` in kg is required).
     """
     n = integer("n", n, low=1)
     length, mass = positive("total_length", total_length), positive("total_mass", total_mass)
-    masses, lengths = np.full(n, mass / n), np.full(n, length / n)
-    if one_of("pivot", pivot, ("fixed", "cart")) == "fixed":
-        if cart_mass is not None:
-            raise ValueError(f"cart_mass applies only to pivot='cart', got {cart_mass!r}")
-        return Chain.fixed(masses, lengths, g=g)
-    if cart_mass is None:
+    if one_of("pivot", pivot, ("fixed", "cart")) == "fixed" and cart_mass is not None:
+        raise ValueError(f"cart_mass applies only to pivot='cart', got {cart_mass!r}")
+    if pivot == "cart" and cart_mass is None:
         raise ValueError("cart_mass is required for pivot='cart', got None")
-    return Chain.cart(masses, lengths, cart_mass, g=g)
+    return Chain.uniform(n, pivot, mass=mass / n, length=length / n, cart_mass=cart_mass or 1.0, g=g)
 
 
 class Convergence(NamedTuple):

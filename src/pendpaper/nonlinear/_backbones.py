@@ -72,8 +72,7 @@ def backbone(
 ) -> Backbone:
     """Backbone curve of mode ``mode``: frequency, Floquet multipliers and stability against amplitude.
 
-    Supersedes ``pendpaper.simulate.backbone`` (same signature and first three fields).  The family
-    is followed from ``A = 0`` at zero tilt (module text) in steps of at most :data:`MAX_STEP` rad, at most
+    The family is followed from ``A = 0`` at zero tilt (module text) in steps of at most :data:`MAX_STEP` rad, at most
     a quarter of the way to where a multiplier would reach +1 or -1, or two multipliers of opposite Krein
     signature would meet; each crossing and each Krein collision is located to about 1e-10 rad, and the
     family branching at each crossing of +1 classified by the half-period map (:data:`FAMILIES`).

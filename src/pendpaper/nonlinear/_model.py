@@ -15,7 +15,7 @@ from .._namespace import set_module
 from .._validation import chain as check_chain
 from .._validation import finite
 from ..model._chain import Chain
-from ..model._matrices import hinge_difference
+from ..model._matrices import angle_mass_matrix, hinge_difference
 
 Alpha = float | Callable[[float], float]
 """A platform tilt: a constant angle in rad, or a function of time ``alpha(t)``."""
@@ -54,12 +54,11 @@ class _Model:
     """
 
     def __init__(self, chain: Chain) -> None:
-        idx = np.arange(chain.n)
         tail = chain.hanging_mass
         self.cart = int(chain.pivot == "cart")
         self.ndof = chain.ndof
         self.lengths = chain.lengths
-        self.inertia = np.outer(chain.lengths, chain.lengths) * tail[np.maximum.outer(idx, idx)]
+        self.inertia = angle_mass_matrix(chain)  # the linear M's angle block: M(q) is it times cos(theta_i - theta_j)
         self.moment = chain.lengths * tail  # l_j T_j
         self.weight = chain.g * self.moment  # g l_j T_j
         self.total = (chain.cart_mass or 0.0) + chain.total_mass

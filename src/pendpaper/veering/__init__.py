@@ -8,10 +8,15 @@ two sorted branches come close and turn away again -- a veering, or avoided
 crossing -- the two modes exchange their shapes; :func:`veering_points` finds the
 closest approach and gives the MAC evidence of the exchange.
 
-For the pendulum chains of the paper the sorted branches can never actually cross:
-in horizontal positions (:mod:`pendpaper.model`) the problem is a symmetric
-tridiagonal (Jacobi) matrix with non-zero off-diagonal, whose eigenvalues are
-always simple.  Every near-crossing of a chain is a veering.
+On a fixed or translating pivot the sorted branches can never actually cross: in
+horizontal positions (:mod:`pendpaper.model`) the problem is a symmetric tridiagonal
+(Jacobi) matrix with non-zero off-diagonal, whose eigenvalues are always simple, so
+every near-crossing is a veering.  The hinges of a tilting pivot couple each bob to
+the one two links up as well: the matrix is pentadiagonal, and that argument no
+longer applies.  Two eigenvalues of a real symmetric family coincide only where two
+conditions hold at once (von Neumann and Wigner), so along one parameter a tilt
+chain's near-crossings are still veerings unless a symmetry decouples the two modes;
+the MAC evidence of :func:`veering_points` tells which.
 """
 
 
