@@ -113,6 +113,8 @@ def test_gallery_links_each_thumbnail_to_its_figure_with_its_verdict(site):
         (img,) = re.findall(r"<img [^>]*>", item)
         attributes = dict(re.findall(r'(\w+)="([^"]*)"', img))
         assert attributes["loading"] == "lazy" and attributes["class"] == "paper-gallery-thumb"
+        spec = __import__("pendpaper.figures", fromlist=["FIGURES"]).FIGURES[f"fig{number}"]
+        assert html_module.unescape(attributes["alt"]) == f"Fig. {number}: {spec.alt}"  # what it shows, in words
         assert attributes["src"] == f"_images/gallery/fig{number}.png"  # a thumbnail made for the gallery
         with Image.open(site / attributes["src"]) as thumb:  # its size, as the page declares it
             assert (int(attributes["width"]), int(attributes["height"])) == thumb.size

@@ -98,7 +98,11 @@ def public_homes() -> dict[int, str]:
         for name in getattr(module, "__all__", ()):
             obj = getattr(module, name)
             if isinstance(obj, type) or inspect.isroutine(inspect.unwrap(obj)):
-                homes.setdefault(id(obj), f"{public}.{name}")
+                defined = getattr(obj, "__module__", "") or ""
+                if defined.startswith(public + ".") and "._" not in defined:  # a public module's own (figNN)
+                    homes.setdefault(id(obj), f"{defined}.{obj.__qualname__}")
+                else:
+                    homes.setdefault(id(obj), f"{public}.{name}")
     return homes
 
 

@@ -194,7 +194,7 @@ def build_gallery(app: Sphinx, doctree: nodes.document, docname: str) -> None:
             continue
         path, width, height = _thumbnail(app, source, key)
         state = states[spec.number]
-        thumb = _thumbnail_html(_uri(app, docname, path), f"Fig. {spec.number}: {spec.title}", width, height)
+        thumb = _thumbnail_html(_uri(app, docname, path), f"Fig. {spec.number}: {spec.alt}", width, height)
         target = app.builder.get_relative_uri(docname, found[0]) + "#" + found[1]
         item = nodes.container(classes=["paper-gallery-item"])
         item += nodes.raw("", f'<a class="reference internal" href="{html.escape(target)}">{thumb}</a>', format="html")

@@ -1,7 +1,7 @@
 """The paper's fifty figures, regenerated: ``fig01`` ... ``fig50``.
 
-Each ``figNN()`` returns a :class:`matplotlib.figure.Figure`.  :data:`FIGURES`
-maps ``"figNN"`` to a :class:`FigureSpec` (number, title, the paper's caption,
+Each ``figNN()`` returns a :class:`matplotlib.figure.Figure`.  ``FIGURES``
+maps ``"figNN"`` to a ``FigureSpec`` (number, title, the paper's caption,
 the function).  Figures 1-7 (schematics) live in :mod:`.schematics`, 8-34
 (translating and fixed pivots) in :mod:`.translation`, 35-50 (tilting pivot) in
 :mod:`.tilt`.

@@ -29,7 +29,7 @@ class FigureData:
 
     Attributes
     ----------
-    study : Study
+    study : pendpaper.figures.studies.Study
         The figure (its number, parameter and defaults).
     chain : Chain
         The chain swept, or grown by the links added.

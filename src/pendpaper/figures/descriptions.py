@@ -1,6 +1,6 @@
 """What each of the paper's fifty figures shows, in words: the book's caption and the image's alt text.
 
-The paper's own captions (:data:`~pendpaper.figures.CAPTIONS`) name what is swept;
+The paper's own captions (``pendpaper.figures.captions.CAPTIONS``) name what is swept;
 the book's captions say what is plotted against what, with units, in the paper's
 symbols (MyST math: ``$l_3$``, ``$k_{r1}$``); the alt text says the same in plain
 words (Unicode subscripts) for a reader who cannot see the image, with the

@@ -3,7 +3,7 @@
 Every data figure sweeps one parameter of a chain -- a bob mass, a link length,
 a hinge stiffness, the cart mass, all masses together -- or adds links to it,
 and plots natural frequencies (rad/s) against it.  The file ``studies.toml``
-beside this module declares each figure once (a :class:`~pendpaper.figures.Study`): its default
+beside this module declares each figure once (a :class:`~pendpaper.figures.studies.Study`): its default
 chain (the paper's), the parameter swept and its default values, the link, the
 modes drawn thicker, and the notes on the paper's caption and errata.  From
 each entry this module builds
@@ -162,11 +162,11 @@ def _load() -> dict[str, Study]:
 
 
 STUDIES: dict[str, Study] = _load()
-"""The paper's data figures: ``"figNN"`` -> :class:`~pendpaper.figures.Study`, Figs. 8-50 in order."""
+"""The paper's data figures: ``"figNN"`` -> :class:`~pendpaper.figures.studies.Study`, Figs. 8-50 in order."""
 
 
 def study(ref: int | str) -> Study:
-    """The :class:`~pendpaper.figures.Study` of a data figure, by number (``12``) or id (``"fig12"``)."""
+    """The :class:`~pendpaper.figures.studies.Study` of a data figure, by number (``12``) or id (``"fig12"``)."""
     key = ref if isinstance(ref, str) else f"fig{integer('figure', ref):02d}"
     if key not in STUDIES:
         raise ValueError(f"figure must be a data figure 8-50 or id 'fig08'..'fig50' (Figs. 1-7 are schematics), "

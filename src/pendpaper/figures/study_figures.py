@@ -1,6 +1,6 @@
 """The data figures' functions ``figNN(chain=None, values=None, ...)``, built from their study.
 
-:func:`define` makes them from each :class:`~pendpaper.figures.Study` (see :mod:`pendpaper.figures.studies`);
+:func:`define` makes them from each :class:`~pendpaper.figures.studies.Study` (see :mod:`pendpaper.figures.studies`);
 :func:`draw` plots a :class:`~pendpaper.figures.FigureData`.
 """
 
