@@ -300,16 +300,53 @@ def located(target: str) -> Any:
     return None
 
 
+def private_object(target: str) -> Any:
+    """The object ``pendpaper.<namespace>.<name>`` names in one of the namespace's private modules (a name that
+    is not public: ``pendpaper.modal.reduced`` is ``pendpaper.modal._units.reduced``), or None."""
+    namespace, _, name = target.rpartition(".")
+    try:
+        module = importlib.import_module(namespace)
+    except ImportError:
+        return None
+    for info in pkgutil.iter_modules(getattr(module, "__path__", [])):
+        if PRIVATE.fullmatch(info.name):
+            found = getattr(importlib.import_module(f"{namespace}.{info.name}"), name, None)
+            if found is not None:
+                return found
+    return None
+
+
 def package_alias(app: Sphinx, env: BuildEnvironment, node: Any, contnode: nodes.Element) -> nodes.Element | None:
-    """Resolve a name the package re-exports (``pendpaper.Chain``), or a private path to a public object (a type
-    hint's ``pendpaper.model._chain.Chain``), to the object's entry, ``pendpaper.model.Chain``."""
+    """Resolve a reference to an object of the package that has no entry under the name written.
+
+    A name the package re-exports (``pendpaper.Chain``), a type hint's private path (``pendpaper.model._chain.Chain``)
+    or a name relative to the docstring's module resolve to the object's entry (``pendpaper.model.Chain``).  An
+    object that exists but is private (``pendpaper.modal.reduced``, a solver's tunable) is shown as code, unlinked:
+    the API pages document what is public.  Anything else is left to Sphinx, which warns: a reference to nothing.
+    """
     target = node.get("reftarget", "")
-    if node.get("refdomain") != "py" or not target.startswith(PACKAGE + "."):
+    if node.get("refdomain") != "py":
         return None
-    home = public_homes().get(id(located(target)))
-    if home is None or home == target:
-        return None
-    return env.get_domain("py").resolve_xref(env, node["refdoc"], app.builder, node["reftype"], home, node, contnode)
+    module, cls = node.get("py:module"), node.get("py:class")
+    candidates = [target]
+    if module and not target.startswith(PACKAGE + "."):
+        candidates += [f"{module}.{cls}.{target}"] * bool(cls) + [f"{module}.{target}"]
+    for candidate in candidates:
+        if not candidate.startswith(PACKAGE + "."):
+            continue
+        obj = located(candidate)
+        if obj is None or (isinstance(obj, ModuleType) and obj.__name__ != candidate):
+            obj = private_object(candidate)
+        if obj is None:
+            continue
+        home = public_homes().get(id(obj))
+        if home is not None and home != candidate:
+            resolved = env.get_domain("py").resolve_xref(env, node["refdoc"], app.builder, node["reftype"], home,
+                                                         node, contnode)
+            if resolved is not None:
+                return resolved
+        return contnode
+    return None
 
 
 def setup(app: Sphinx) -> dict[str, Any]:
