@@ -93,6 +93,7 @@ sphinx:
       Axes: matplotlib.axes.Axes
       ArrayLike: numpy.typing.ArrayLike
       NDArray: numpy.typing.NDArray
+      Pivot: pendpaper.model.Pivot
     numpydoc_show_class_members: false   # autodoc documents members (`members: true`); numpydoc's tables repeat them
     numpydoc_attributes_as_param_list: true  # Attributes: a list of the fields (NamedTuple accessors skipped)
     numpydoc_xref_param_type: true       # docstring types become cross-references, and -n checks them

@@ -9,7 +9,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from .._namespace import set_module
 from .._validation import one_of, positive, positive_array
-from ..model._chain import STANDARD_GRAVITY, Chain
+from ..model._chain import STANDARD_GRAVITY, Chain, Pivot
 from ._homotopy import all_solutions
 
 Array = NDArray[np.float64]
@@ -231,7 +231,7 @@ def chain_for(
     frequencies: ArrayLike,
     masses: ArrayLike,
     *,
-    pivot: str = "fixed",
+    pivot: Pivot = "fixed",
     cart_mass: float | None = None,
     g: float = STANDARD_GRAVITY,
 ) -> Chain:
@@ -299,7 +299,7 @@ def solutions(
     frequencies: ArrayLike,
     masses: ArrayLike,
     *,
-    pivot: str = "fixed",
+    pivot: Pivot = "fixed",
     cart_mass: float | None = None,
     g: float = STANDARD_GRAVITY,
 ) -> list[Chain]:

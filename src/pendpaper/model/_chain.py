@@ -72,7 +72,7 @@ class Chain:
     (2, 3)
     """
 
-    pivot: str
+    pivot: Pivot
     masses: NDArray[np.float64]
     lengths: NDArray[np.float64]
     cart_mass: float | None = None
@@ -333,7 +333,7 @@ class ChainArrays(NamedTuple):
     g : ndarray, shape (p,)
     """
 
-    pivot: str
+    pivot: Pivot
     masses: Array
     lengths: Array
     cart_mass: Array | None

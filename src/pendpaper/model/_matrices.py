@@ -58,6 +58,19 @@ def mass_matrix(chain: Chain) -> NDArray[np.float64]:
     return out
 
 
+def gravity_stiffness(chain: Chain) -> NDArray[np.float64]:
+    """``g l_j T_j``, the gravity stiffness of each link angle (eq. 44's diagonal), shape ``(n,)``."""
+    return chain.g * chain.lengths * chain.hanging_mass
+
+
+def hinge_stiffness(chain: Chain) -> NDArray[np.float64] | None:
+    """``D^T diag(k_r) D`` over the link angles (eq. 77), or None for a chain without hinges."""
+    if chain.stiffness is None:
+        return None
+    d = hinge_difference(chain.n)
+    return d.T @ (chain.stiffness[:, None] * d)
+
+
 def stiffness_matrix(chain: Chain) -> NDArray[np.float64]:
     """The paper's linearized stiffness matrix (eqs. 40, 44 for the cart; 77 for tilt).
 
@@ -66,11 +79,10 @@ def stiffness_matrix(chain: Chain) -> NDArray[np.float64]:
     ndarray, shape (ndof, ndof)
         Symmetric positive semidefinite (singular for the cart: the rigid-body mode).
     """
-    k_theta = np.diag(chain.g * chain.lengths * chain.hanging_mass)
-    if chain.pivot == "tilt":
-        assert chain.stiffness is not None
-        d = hinge_difference(chain.n)
-        k_theta = k_theta + d.T @ (chain.stiffness[:, None] * d)
+    k_theta = np.diag(gravity_stiffness(chain))
+    hinges = hinge_stiffness(chain)
+    if hinges is not None:
+        k_theta = k_theta + hinges
     if chain.pivot != "cart":
         return k_theta
     out = np.zeros((chain.n + 1, chain.n + 1))

@@ -36,7 +36,7 @@ from .._validation import chain as check_chain
 from .._validation import integer, positive, vector
 from ..modal import modes as linear_modes
 from ..model._chain import Chain
-from ..model._matrices import hinge_difference
+from ..model._matrices import hinge_stiffness
 from ._integration import _mode_index
 from ._krein import KREIN_TOL, _signed
 from ._model import _Model, bob_positions
@@ -95,8 +95,7 @@ class _Orbits:
     def __init__(self, chain: Chain, omega: float, rtol: float, atol: float) -> None:
         self.chain, self.omega, self.rtol, self.atol = chain, omega, rtol, atol
         self.model, self.nd, self.cart = _Model(chain), chain.ndof, int(chain.pivot == "cart")
-        d, k = hinge_difference(chain.n), chain.stiffness
-        self.hinge = None if k is None else d.T @ (k[:, None] * d)
+        self.hinge = hinge_stiffness(chain)
         self.reverse = {"brake": np.repeat([1.0, -1.0], self.nd), "odd": np.repeat([-1.0, 1.0], self.nd)}
 
     def jacobian(self, y: NDArray[np.float64]) -> tuple[NDArray[np.float64], NDArray[np.float64]]:

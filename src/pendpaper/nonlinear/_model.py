@@ -15,7 +15,7 @@ from .._namespace import set_module
 from .._validation import chain as check_chain
 from .._validation import finite
 from ..model._chain import Chain
-from ..model._matrices import angle_mass_matrix, hinge_difference
+from ..model._matrices import angle_mass_matrix, gravity_stiffness, hinge_stiffness
 
 Alpha = float | Callable[[float], float]
 """A platform tilt: a constant angle in rad, or a function of time ``alpha(t)``."""
@@ -169,11 +169,11 @@ def stiffness_matrix_at(chain: Chain, q: ArrayLike) -> NDArray[np.float64]:
     q = _configurations(chain, q)
     cart = int(chain.pivot == "cart")
     out = np.zeros((*q.shape[:-1], chain.ndof, chain.ndof))
-    if chain.stiffness is not None:
-        d = hinge_difference(chain.n)
-        out[..., cart:, cart:] = d.T @ (chain.stiffness[:, None] * d)
+    hinges = hinge_stiffness(chain)
+    if hinges is not None:
+        out[..., cart:, cart:] = hinges
     idx = np.arange(cart, chain.ndof)
-    out[..., idx, idx] += chain.g * chain.lengths * chain.hanging_mass * np.cos(q[..., cart:])
+    out[..., idx, idx] += gravity_stiffness(chain) * np.cos(q[..., cart:])
     return out
 
 

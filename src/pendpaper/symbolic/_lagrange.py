@@ -24,6 +24,7 @@ from typing import TypeVar
 import sympy as sp
 
 from .._namespace import set_module
+from ..model._chain import Pivot
 from ._series import taylor_polynomial
 from ._symbols import ChainSymbols, Triple, chain_symbols, check_arguments
 
@@ -91,7 +92,7 @@ def euler_lagrange(
                                for q, qd, _ in coordinates])
 
 
-def pivot_position(pivot: str, n: int) -> Point:
+def pivot_position(pivot: Pivot, n: int) -> Point:
     """Where the top link hangs: ``(theta_0, 0)`` on the cart, the origin otherwise."""
     s = chain_symbols(pivot, n)
     return (s.q[0] if pivot == "cart" else sp.Integer(0), sp.Integer(0))
@@ -99,7 +100,7 @@ def pivot_position(pivot: str, n: int) -> Point:
 
 @set_module("pendpaper.symbolic")
 @_derivation
-def positions(pivot: str, n: int) -> tuple[Point, ...]:
+def positions(pivot: Pivot, n: int) -> tuple[Point, ...]:
     """Bob positions ``(x_i, y_i)``, ``i = 1 ... n``, y upward (eqs. 21, 60)."""
     s = chain_symbols(pivot, n)
     x, y = pivot_position(pivot, n)
@@ -116,7 +117,7 @@ def _chains(s: ChainSymbols) -> tuple[Triple, ...]:
 
 @set_module("pendpaper.symbolic")
 @_derivation
-def velocities(pivot: str, n: int) -> tuple[Point, ...]:
+def velocities(pivot: Pivot, n: int) -> tuple[Point, ...]:
     """Bob velocities ``(xdot_i, ydot_i)`` (eqs. 22, 61)."""
     s = chain_symbols(pivot, n)
     return tuple((time_derivative(x, _chains(s)), time_derivative(y, _chains(s))) for x, y in positions(pivot, n))
@@ -124,7 +125,7 @@ def velocities(pivot: str, n: int) -> tuple[Point, ...]:
 
 @set_module("pendpaper.symbolic")
 @_derivation
-def kinetic_energy(pivot: str, n: int) -> sp.Expr:
+def kinetic_energy(pivot: Pivot, n: int) -> sp.Expr:
     """``1/2 sum m_i v_i^2``, plus ``1/2 m_0 thetadot_0^2`` for the cart (eqs. 23, 62)."""
     s = chain_symbols(pivot, n)
     bobs = sum(m * (xd**2 + yd**2) for m, (xd, yd) in zip(s.masses, velocities(pivot, n), strict=True)) / 2
@@ -132,7 +133,7 @@ def kinetic_energy(pivot: str, n: int) -> sp.Expr:
 
 
 @_derivation
-def gravitational_energy(pivot: str, n: int) -> sp.Expr:
+def gravitational_energy(pivot: Pivot, n: int) -> sp.Expr:
     """``g sum m_i y_i`` (eqs. 24, 66); the pivot (and cart) at height 0."""
     s = chain_symbols(pivot, n)
     return s.g * sum(m * y for m, (_, y) in zip(s.masses, positions(pivot, n), strict=True))
@@ -146,7 +147,7 @@ def hinge_bending(n: int) -> tuple[sp.Expr, ...]:
 
 
 @_derivation
-def hinge_energy(pivot: str, n: int) -> sp.Expr:
+def hinge_energy(pivot: Pivot, n: int) -> sp.Expr:
     """``1/2 sum k_ri (bending_i)^2`` for the tilt pivot (eq. 65); 0 for the others."""
     if pivot != "tilt":
         return sp.Integer(0)
@@ -155,20 +156,20 @@ def hinge_energy(pivot: str, n: int) -> sp.Expr:
 
 
 @set_module("pendpaper.symbolic")
-def potential_energy(pivot: str, n: int) -> sp.Expr:
+def potential_energy(pivot: Pivot, n: int) -> sp.Expr:
     """Gravity plus hinge springs (eqs. 6, 24, 55, 67)."""
     return gravitational_energy(pivot, n) + hinge_energy(pivot, n)
 
 
 @set_module("pendpaper.symbolic")
-def lagrangian(pivot: str, n: int) -> sp.Expr:
+def lagrangian(pivot: Pivot, n: int) -> sp.Expr:
     """``L = T - V`` (eqs. 7, 13, 25, 56, 68)."""
     return kinetic_energy(pivot, n) - potential_energy(pivot, n)
 
 
 @set_module("pendpaper.symbolic")
 @_derivation
-def equations_of_motion(pivot: str, n: int) -> sp.ImmutableMatrix:
+def equations_of_motion(pivot: Pivot, n: int) -> sp.ImmutableMatrix:
     """The nonlinear Euler-Lagrange equations, ``expression_k = 0`` for each coordinate (eqs. 9-10, 15-17, 35)."""
     s = chain_symbols(pivot, n)
     return euler_lagrange(lagrangian(pivot, n), s.coordinates, s.prescribed)
@@ -176,7 +177,7 @@ def equations_of_motion(pivot: str, n: int) -> sp.ImmutableMatrix:
 
 @set_module("pendpaper.symbolic")
 @_derivation
-def quadratic_lagrangian(pivot: str, n: int) -> sp.Expr:
+def quadratic_lagrangian(pivot: Pivot, n: int) -> sp.Expr:
     """Second-order Taylor polynomial of :func:`lagrangian` about rest (eqs. 28, 70).
 
     Coordinates, rates and (tilt) ``alpha`` and its rate all count as small of first order.
@@ -187,7 +188,7 @@ def quadratic_lagrangian(pivot: str, n: int) -> sp.Expr:
 
 @set_module("pendpaper.symbolic")
 @_derivation
-def linearized_equations(pivot: str, n: int) -> sp.ImmutableMatrix:
+def linearized_equations(pivot: Pivot, n: int) -> sp.ImmutableMatrix:
     """The equations of motion to first order about rest (eqs. 11-12, 18-20, 36, 74), ``expression_k = 0``.
 
     The first-order Taylor polynomial of :func:`equations_of_motion` is the Euler-Lagrange
@@ -201,7 +202,7 @@ def linearized_equations(pivot: str, n: int) -> sp.ImmutableMatrix:
 
 @set_module("pendpaper.symbolic")
 @_derivation
-def linearized_matrices(pivot: str, n: int) -> tuple[sp.ImmutableMatrix, sp.ImmutableMatrix, dict[str, object]]:
+def linearized_matrices(pivot: Pivot, n: int) -> tuple[sp.ImmutableMatrix, sp.ImmutableMatrix, dict[str, object]]:
     """The paper's ``M`` and ``K`` as Hessians of the energies at rest (eqs. 42-43, 75-76).
 
     Parameters
@@ -243,7 +244,7 @@ def linearized_matrices(pivot: str, n: int) -> tuple[sp.ImmutableMatrix, sp.Immu
 
 
 @_derivation
-def linearized_forcing(pivot: str, n: int) -> sp.ImmutableMatrix:
+def linearized_forcing(pivot: Pivot, n: int) -> sp.ImmutableMatrix:
     """``f`` in the linearized equations ``M qddot + K q = f``: what the prescribed tilt drives.
 
     Zero for the fixed and cart pivots; ``k_r1 alpha`` on ``theta'_1`` for the tilt pivot.

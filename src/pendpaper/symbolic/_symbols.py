@@ -19,7 +19,7 @@ import sympy as sp
 
 from .._namespace import set_module
 from .._validation import integer, one_of
-from ..model._chain import PIVOTS
+from ..model._chain import PIVOTS, Pivot
 
 if TYPE_CHECKING:
     from ..model._chain import Chain
@@ -52,7 +52,7 @@ class ChainSymbols:
         ``(alpha, alphadot, alphaddot)``, the prescribed platform tilt, for the tilt pivot, else None.
     """
 
-    pivot: str
+    pivot: Pivot
     n: int
     q: tuple[sp.Symbol, ...]
     qd: tuple[sp.Symbol, ...]
@@ -138,7 +138,7 @@ def _triple(base: str, index: int | None = None) -> Triple:
 
 
 @set_module("pendpaper.symbolic")
-def chain_symbols(pivot: str, n: int) -> ChainSymbols:
+def chain_symbols(pivot: Pivot, n: int) -> ChainSymbols:
     """The symbols for a chain of ``n`` links on ``pivot`` (cached; equal calls return the same object).
 
     Raises
