@@ -70,6 +70,7 @@ logger = logging.getLogger(__name__)
 
 PACKAGE = "pendpaper"
 NAMEDTUPLE_FIELD = re.compile(r"Alias for field number \d+")
+FIGURE = re.compile(r"fig\d\d")  # the paper's figures, documented in the modules that draw them
 PRIVATE = re.compile(r"_[a-z]\w*")  # the implementation modules of a namespace package (not __main__)
 
 
@@ -99,7 +100,7 @@ def public_homes() -> dict[int, str]:
             obj = getattr(module, name)
             if isinstance(obj, type) or inspect.isroutine(inspect.unwrap(obj)):
                 defined = getattr(obj, "__module__", "") or ""
-                if defined.startswith(public + ".") and "._" not in defined:  # a public module's own (figNN)
+                if FIGURE.fullmatch(name) and defined.startswith(public + "."):  # figNN: in the module drawing it
                     homes.setdefault(id(obj), f"{defined}.{obj.__qualname__}")
                 else:
                     homes.setdefault(id(obj), f"{public}.{name}")
