@@ -135,6 +135,7 @@ def brute_force_finds_none(target, masses, starts=300):
     return True
 
 
+@pytest.mark.slow
 def test_beyond_the_uniform_chain_no_lengths_exist():
     """Equal links of equal masses are a double root, on the edge of the realizable set: nudged one way their
     frequencies are realized (and checked), the other way no lengths exist although the ratio test passes."""

@@ -170,6 +170,7 @@ def test_an_unstated_sweep_end_is_solved_for_and_the_group_judged_together():
     assert pub.reproduce(ids=["6.2.4-fig46-top-k10"])[0].status == "discrepancy"
 
 
+@pytest.mark.slow  # nine seconds of root finding: the full run, not `make check`
 def test_the_interval_of_a_parameter_record_is_where_its_printed_digits_hold():
     """Independently: on a fine grid of k_r1, the modes within one unit of the last printed digit."""
     import numpy as np

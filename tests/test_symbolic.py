@@ -99,6 +99,7 @@ def test_linearization_via_quadratic_lagrangian_equals_linearizing_the_equations
         assert zero(direct - sym.linearized_equations(pivot, n))
 
 
+@pytest.mark.slow
 def test_the_tilt_drops_out_of_M_and_K_and_is_a_forcing():
     for n in N:
         s = sym.chain_symbols("tilt", n)
