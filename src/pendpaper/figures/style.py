@@ -131,6 +131,7 @@ def plot_modes(
     *,
     first_mode: int = 1,
     xlabel: str = "",
+    ylabel: str = OMEGA_LABEL,
     title: str = "",
     legend: bool | None = None,
     highlight: Sequence[int] = (),
@@ -151,6 +152,9 @@ def plot_modes(
         Mode number of the first column.
     highlight : sequence of int
         Mode numbers drawn thicker (e.g. the mode a figure's text discusses).
+    ylabel : str
+        The y axis's label; a Hz twin is added only when it is in rad/s (the default): a branch of, say, percent
+        changes has no frequency axis.
     legend : bool, optional
         Default: a legend for up to 13 modes, a colour bar-like note beyond.
     """
@@ -167,8 +171,9 @@ def plot_modes(
             kw["linewidth"] = 2.6
         lines += ax.plot(x, omega[:, j], **kw)
     ax.set_xlabel(xlabel)
-    ax.set_ylabel(OMEGA_LABEL)
-    hz_axis(ax)
+    ax.set_ylabel(ylabel)
+    if "rad/s" in ylabel:
+        hz_axis(ax)
     if title:
         ax.set_title(title)
     mode_legend(ax, omega.shape[1], first_mode=first_mode, legend=legend)
