@@ -131,7 +131,7 @@ def plot_modes(
     *,
     first_mode: int = 1,
     xlabel: str = "",
-    ylabel: str = OMEGA_LABEL,
+    ylabel: str | None = None,
     title: str = "",
     legend: bool | None = None,
     highlight: Sequence[int] = (),
@@ -152,9 +152,9 @@ def plot_modes(
         Mode number of the first column.
     highlight : sequence of int
         Mode numbers drawn thicker (e.g. the mode a figure's text discusses).
-    ylabel : str
-        The y axis's label; a Hz twin is added only when it is in rad/s (the default): a branch of, say, percent
-        changes has no frequency axis.
+    ylabel : str, optional
+        The y axis's label, by default the angular frequency in rad/s (``OMEGA_LABEL``); a Hz twin is added only
+        to a label in rad/s: a branch of, say, percent changes has no frequency axis.
     legend : bool, optional
         Default: a legend for up to 13 modes, a colour bar-like note beyond.
     """
@@ -170,6 +170,7 @@ def plot_modes(
         if k in highlight:
             kw["linewidth"] = 2.6
         lines += ax.plot(x, omega[:, j], **kw)
+    ylabel = OMEGA_LABEL if ylabel is None else ylabel
     ax.set_xlabel(xlabel)
     ax.set_ylabel(ylabel)
     if "rad/s" in ylabel:
