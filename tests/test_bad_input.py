@@ -202,6 +202,8 @@ WRONG_TYPES = [
     (lambda: response.ground_transmissibility([1.0], [1.0], response.Structural(0.1)),
      "chain must be a pendpaper"),
     (lambda: pp.nonlinear.simulate(pp.Chain.uniform(2, "fixed"), [0.1, 0.0], t_end="1"), "t_end must be"),
+    (lambda: response.thermal_noise(pp.Chain.uniform(2, "fixed"), 1.0, 0.1), "damping must be a ViscousLinks"),
+    (lambda: chain_for([("pivot", "cart")]), "system must be a dict"),
 ]
 WRONG_VALUES = [
     (lambda: pp.natural_frequencies(pp.Chain.uniform(2, "cart"), k=4), "k must be an integer in 1..3, got 4"),

@@ -131,6 +131,17 @@ def test_the_notebooks_extra_installs_every_module_the_package_imports():
 
 
 @pytest.mark.slow
+def stop_server(proc: subprocess.Popen) -> None:
+    """Stop a server started in its own process group: SIGTERM, then SIGKILL if it has not gone in 30 s."""
+    if proc.poll() is None:
+        os.killpg(proc.pid, signal.SIGTERM)
+        try:
+            proc.wait(timeout=30)
+        except subprocess.TimeoutExpired:
+            os.killpg(proc.pid, signal.SIGKILL)
+            proc.wait(timeout=30)
+
+
 def test_jupyterlab_is_the_pinned_version():
     jupyter = Path(sys.executable).with_name("jupyter")
     done = subprocess.run([str(jupyter), "lab", "--version"], capture_output=True, text=True, timeout=120, check=True)
@@ -235,13 +246,7 @@ def test_make_lab_serves_the_book_on_localhost_with_the_project_kernels(tmp_path
             pass  # the server may close the connection as it stops
         assert proc.wait(timeout=60) == 0
     finally:
-        if proc.poll() is None:
-            os.killpg(proc.pid, signal.SIGTERM)
-            try:
-                proc.wait(timeout=30)
-            except subprocess.TimeoutExpired:
-                os.killpg(proc.pid, signal.SIGKILL)
-                proc.wait(timeout=30)
+        stop_server(proc)
         log.close()
 
 

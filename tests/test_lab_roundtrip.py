@@ -13,7 +13,6 @@ import difflib
 import json
 import os
 import shutil
-import signal
 import subprocess
 import sys
 import time
@@ -24,6 +23,7 @@ import nbformat
 import pytest
 from canonical import WALL_CLOCK, canonical
 from jupyter_client.kernelspec import KernelSpecManager
+from test_lab import stop_server
 
 from pendpaper._prose import page_uses
 
@@ -145,12 +145,7 @@ def lab(tmp_path_factory: pytest.TempPathFactory) -> Iterator[tuple[str, str, Pa
         assert info["hostname"] == "127.0.0.1"
         yield f"http://127.0.0.1:{info['port']}", token, root
     finally:
-        os.killpg(proc.pid, signal.SIGTERM)
-        try:
-            proc.wait(timeout=60)
-        except subprocess.TimeoutExpired:
-            os.killpg(proc.pid, signal.SIGKILL)
-            proc.wait(timeout=30)
+        stop_server(proc)
         log.close()
 
 

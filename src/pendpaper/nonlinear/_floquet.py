@@ -32,8 +32,8 @@ from numpy.typing import ArrayLike, NDArray
 from scipy.linalg.lapack import dposv, dpotrs
 
 from .._namespace import set_module
+from .._validation import ArgumentTypeError, integer, positive, vector
 from .._validation import chain as check_chain
-from .._validation import integer, positive, vector
 from ..modal import modes as linear_modes
 from ..model._chain import Chain
 from ..model._matrices import hinge_stiffness
@@ -321,7 +321,8 @@ def branching_family(
     """
     chain = check_chain("chain", chain)
     if not isinstance(point, BranchPoint) or np.shape(point.q0) != (chain.ndof,):
-        raise ValueError(f"point must be a BranchPoint of this chain (from backbone().branch_points), got {point!r}")
+        error = ArgumentTypeError if not isinstance(point, BranchPoint) else ValueError
+        raise error(f"point must be a BranchPoint of this chain (from backbone().branch_points), got {point!r}")
     if point.kind != 1 or point.family not in FAMILIES[:3]:
         raise ValueError(f"point must be a crossing of +1 (kind = 1), got kind = {point.kind!r}")
     ds = largest = positive("step", step)

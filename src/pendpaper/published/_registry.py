@@ -15,7 +15,7 @@ import scipy.optimize
 
 from .._checking import Column, Report
 from .._namespace import set_module
-from .._validation import integer
+from .._validation import ArgumentTypeError, integer
 from ..modal import natural_frequencies
 from ..model._chain import STANDARD_GRAVITY, Chain
 from ..sweep._vary import chain_at, extremum
@@ -38,7 +38,9 @@ def chain_for(system: dict[str, Any]) -> Chain:
     may be scalars (every link) or lists (top first); anything unlisted is the
     paper's baseline (1 kg, 1 m, cart 1 kg, k_r = 1 N m/rad, g = 9.81 m/s^2).
     """
-    if not isinstance(system, dict) or "pivot" not in system or "n" not in system:
+    if not isinstance(system, dict):
+        raise ArgumentTypeError(f"system must be a dict with at least 'pivot' and 'n', got {system!r}")
+    if "pivot" not in system or "n" not in system:
         raise ValueError(f"system must be a dict with at least 'pivot' and 'n', got {system!r}")
     unknown = set(system) - {"pivot", "n", *_BASELINE}
     if unknown:

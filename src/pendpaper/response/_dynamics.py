@@ -33,8 +33,8 @@ from numpy.typing import NDArray
 from scipy.linalg import get_lapack_funcs, solve_banded
 
 from .._frequency import check_unit, to_angular
+from .._validation import ArgumentTypeError, integer
 from .._validation import chain as check_chain
-from .._validation import integer
 from ..modal import natural_frequencies
 from ..modal._units import Units, reduced_chain
 from ..model._chain import Chain
@@ -60,10 +60,10 @@ def frequencies(omega: object, *, positive: bool, unit: str = "rad/s") -> NDArra
 
 
 def check(chain: Chain, damping: object) -> None:
-    """A ValueError unless ``chain`` is a Chain and ``damping`` one of the damping models."""
+    """A TypeError (an :class:`ArgumentTypeError`) unless ``chain`` is a Chain and ``damping`` a damping model."""
     check_chain("chain", chain)
     if not isinstance(damping, DAMPING_MODELS):
-        raise ValueError(f"damping must be a ViscousLinks, Structural or Dashpots model, got {damping!r}")
+        raise ArgumentTypeError(f"damping must be a ViscousLinks, Structural or Dashpots model, got {damping!r}")
 
 
 def driven(chain: Chain, damping: object, bob: int | None, pivots: tuple[str, ...], what: str,
