@@ -48,6 +48,7 @@ parts:
           - file: book/api/published
           - file: book/api/errata
           - file: book/api/claims
+          - file: book/api/testing
           - file: book/api/figures
           - file: book/api/symbolic
           - file: book/api/internals

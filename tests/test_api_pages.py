@@ -23,7 +23,8 @@ PAGES = {  # namespace -> its page, relative to book/
     "pendpaper.continuum": "api/continuum", "pendpaper.response": "api/response",
     "pendpaper.nonlinear": "api/nonlinear", "pendpaper.parametric": "api/parametric",
     "pendpaper.feedback": "api/feedback", "pendpaper.published": "api/published", "pendpaper.errata": "api/errata",
-    "pendpaper.claims": "api/claims", "pendpaper.figures": "api/figures", "pendpaper.symbolic": "api/symbolic",
+    "pendpaper.claims": "api/claims", "pendpaper.testing": "api/testing", "pendpaper.figures": "api/figures",
+    "pendpaper.symbolic": "api/symbolic",
 }
 INTERNALS = {"pendpaper._prose": "api/internals"}  # not public: the book's tooling, last
 MAX_BYTES = 400_000

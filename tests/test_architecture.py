@@ -35,13 +35,14 @@ LAYERS = {  # top-level part of pendpaper -> rank; a module may import from its 
     "modal": 2,
     "sweep": 3, "veering": 3, "continuum": 3, "design": 3, "response": 3, "nonlinear": 3,  # the studies
     "parametric": 3, "feedback": 3,  # the paper's future work (Sect. 8): a vertically driven pivot, control
+    "testing": 3,  # independent mpmath references for the solvers
     "published": 4, "errata": 4, "claims": 4,  # the paper's bookkeeping
     "figures": 5, "symbolic": 5, "_prose": 5, "cli": 5, "__main__": 5, "__init__": 5,
 }
 SHARED = {"_namespace", "_memory", "_checking", "_validation", "_frequency", "_linalg", "_prose"}
 """The package's shared internals: private top-level modules that any namespace may import (README)."""
 PUBLIC = ["model", "modal", "sweep", "design", "veering", "continuum", "response", "nonlinear", "parametric",
-          "feedback", "published", "errata", "claims", "figures", "symbolic"]
+          "feedback", "testing", "published", "errata", "claims", "figures", "symbolic"]
 
 
 def modules() -> list[Path]:

@@ -15,7 +15,7 @@ import scipy.optimize
 import pendpaper as pp
 from pendpaper import nonlinear as bb
 from pendpaper import nonlinear as sm
-from pendpaper.nonlinear._backbones import simple_pendulum_ratio
+from pendpaper.nonlinear import simple_pendulum_ratio
 from pendpaper.nonlinear._floquet import MIN_STEP, BranchPoint, _Orbits, branching_family
 from pendpaper.nonlinear._model import equations_of_motion
 

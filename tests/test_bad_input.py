@@ -47,14 +47,14 @@ from pendpaper._validation import (
     real_array,
     strings,
 )
-from pendpaper.continuum._hanging_chain import uniform_chain
+from pendpaper.continuum import uniform_chain
 from pendpaper.figures.draw import draw_chain
 from pendpaper.figures.style import new_figure
-from pendpaper.nonlinear._floquet import branching_family
+from pendpaper.nonlinear import branching_family
 from pendpaper.nonlinear._model import equations_of_motion
 from pendpaper.published._registry import chain_for
 from pendpaper.symbolic._series import taylor_polynomial
-from pendpaper.veering._veering import link_mode
+from pendpaper.veering import link_mode
 
 NUMPY_INTEGERS = [np.int64(2), np.int32(2), np.uint8(2), np.array(2)]
 FIXED, CART, TILT = pp.Chain.uniform(2, "fixed"), pp.Chain.uniform(2, "cart"), pp.Chain.uniform(2, "tilt")

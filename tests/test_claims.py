@@ -16,10 +16,9 @@ from profiles import examples
 
 import pendpaper as pp
 from pendpaper import claims
-from pendpaper.claims import _claims
-from pendpaper.claims._checks import tilt_middle_mass_rule
+from pendpaper.claims import VERDICTS, _claims, tilt_middle_mass_rule
 from pendpaper.claims._claims import evaluate_all
-from pendpaper.claims._framework import VERDICTS, Family, Witness, describe_chain, random_chains, verdict
+from pendpaper.claims._framework import Family, Witness, describe_chain, random_chains, verdict
 
 IDS = list(claims.CLAIMS)
 

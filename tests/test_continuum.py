@@ -5,8 +5,13 @@ import pytest
 from scipy.special import j0, j1, jn_zeros
 
 import pendpaper as pp
-from pendpaper.continuum import convergence, hanging_chain_frequencies, hanging_chain_roots, hanging_chain_shape
-from pendpaper.continuum._hanging_chain import uniform_chain
+from pendpaper.continuum import (
+    convergence,
+    hanging_chain_frequencies,
+    hanging_chain_roots,
+    hanging_chain_shape,
+    uniform_chain,
+)
 from pendpaper.model import horizontal_displacements
 
 COUNTS = [100, 200, 400, 800, 1600]

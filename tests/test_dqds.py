@@ -27,9 +27,9 @@ from pendpaper._linalg.lapack import (
 from pendpaper.modal._bidiagonal import SLICE, SLICED_MAX_SHARE, SLICED_MIN_LINKS, spectrum_cut
 from pendpaper.modal._forms import bidiagonal
 from pendpaper.modal._hinged import FLEXIBLE_MODES, LANCZOS_MIN_LINKS, _tridiagonal_frequencies, tridiagonal_error
-from pendpaper.modal._multiprecision import reference_frequencies
 from pendpaper.modal._solve import batch_frequencies
 from pendpaper.model import ChainArrays
+from pendpaper.testing import reference_frequencies
 
 EPS = np.finfo(float).eps
 

@@ -27,11 +27,11 @@ from pendpaper.modal._forms import (
     stiffness_pivots,
 )
 from pendpaper.modal._hinged import LANCZOS_MIN_LINKS, flexibility_error
-from pendpaper.modal._multiprecision import hanging_chain_limit, long_chain_reference, reference_frequencies
 from pendpaper.modal._solve import batch_frequencies, frequency_error
 from pendpaper.model import ChainArrays
 from pendpaper.sweep import vary
 from pendpaper.sweep._vary import chain_at, grow
+from pendpaper.testing import hanging_chain_limit, long_chain_reference, reference_frequencies
 
 PIVOTS = ("fixed", "cart", "tilt")
 

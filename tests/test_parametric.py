@@ -211,7 +211,7 @@ def test_lift_zero_and_force_zero_change_nothing():
 def test_a_force_on_the_cart_is_the_rate_of_the_horizontal_momentum():
     cart = pp.Chain.uniform(2, "cart")
     run = pp.nonlinear.simulate(cart, [0.0, 0.2, 0.1], t_end=1.0, samples=11, force=lambda t, y: 2.5)
-    from pendpaper.nonlinear._model import mass_matrix_at
+    from pendpaper.nonlinear import mass_matrix_at
 
     momentum = np.einsum("sj,sj->s", mass_matrix_at(cart, run.q)[:, 0, :], run.qdot)
     np.testing.assert_allclose(momentum, 2.5 * run.t, atol=1e-9)

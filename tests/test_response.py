@@ -5,7 +5,7 @@ import pytest
 from scipy.linalg import eigh
 
 import pendpaper as pp
-from pendpaper.continuum._hanging_chain import uniform_chain
+from pendpaper.continuum import uniform_chain
 from pendpaper.model import horizontal_displacements
 from pendpaper.model._coordinates import dof_masses, mass_spring_line
 from pendpaper.response import Structural, ViscousLinks, cart_force_response, ground_transmissibility

@@ -11,9 +11,9 @@ from profiles import examples
 
 import pendpaper as pp
 from pendpaper import sweep
-from pendpaper.modal._multiprecision import reference_frequencies
 from pendpaper.sweep._sensitivity import CLUSTER_RTOL
 from pendpaper.sweep._vary import chain_at
+from pendpaper.testing import reference_frequencies
 
 PIVOTS = ("fixed", "cart", "tilt")
 

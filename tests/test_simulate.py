@@ -10,7 +10,7 @@ from scipy.optimize import fsolve
 
 import pendpaper as pp
 from pendpaper import nonlinear as sm
-from pendpaper.nonlinear._backbones import simple_pendulum_ratio
+from pendpaper.nonlinear import simple_pendulum_ratio
 from pendpaper.nonlinear._model import equations_of_motion, mass_matrix_at, potential_energy, stiffness_matrix_at
 
 PIVOTS = ("fixed", "cart", "tilt")

@@ -18,6 +18,7 @@ The package is layered; each layer uses only the ones above it in this list:
   :mod:`pendpaper.claims`;
 * the paper's future work (Sect. 8), loaded on first use -- :mod:`pendpaper.parametric` (the chain on a
   vertically driven pivot) and :mod:`pendpaper.feedback` (control from the cart, with python-control);
+* :mod:`pendpaper.testing`, loaded on first use: independent mpmath references to check a solver against;
 * :mod:`pendpaper.figures` (matplotlib) and :mod:`pendpaper.symbolic` (sympy), loaded
   on first use, and the command line, ``python -m pendpaper``.
 
@@ -36,9 +37,9 @@ from ._validation import ArgumentTypeError
 from .modal import modes, natural_frequencies
 from .model import Chain, Pivot
 
-_LAZY = ("feedback", "figures", "parametric", "symbolic")
+_LAZY = ("feedback", "figures", "parametric", "symbolic", "testing")
 """Namespaces imported when first used, so ``import pendpaper`` stays light: those that need matplotlib, sympy or
-python-control, and the chain on a vertically driven pivot."""
+python-control, the chain on a vertically driven pivot, and the mpmath references."""
 
 __all__ = [
     "ArgumentTypeError",
@@ -62,6 +63,7 @@ __all__ = [
     "response",
     "sweep",
     "symbolic",
+    "testing",
     "veering",
 ]
 __version__ = "0.1.0"

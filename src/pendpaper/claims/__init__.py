@@ -31,12 +31,16 @@ partly"`` -- in between.
 """
 
 
+from ._checks import tilt_middle_mass_rule
 from ._claims import CLAIMS, check, evaluate
-from ._framework import ClaimResult
+from ._framework import N_MAX, VERDICTS, ClaimResult
 
 __all__ = [
     "CLAIMS",
+    "N_MAX",
+    "VERDICTS",
     "ClaimResult",
     "check",
     "evaluate",
+    "tilt_middle_mass_rule",
 ]

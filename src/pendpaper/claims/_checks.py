@@ -12,6 +12,7 @@ from itertools import pairwise
 import numpy as np
 from numpy.typing import NDArray
 
+from .._namespace import set_module
 from ..model import Chain
 from ..sweep import chain_at
 from ._framework import N_MAX, RTOL, Witness, _elastic, _sweep, describe_chain
@@ -142,6 +143,7 @@ def _tilt_top_mass(chain: Chain) -> Witness | None:
     return _end_to_end(chain, "mass", 1, MASS_FACTOR, {1: "rise", **_all_modes(chain, "fall", skip=(1,))})
 
 
+@set_module("pendpaper.claims")
 def tilt_middle_mass_rule(n: int, k: int) -> dict[int, str]:
     """Sect. 6.2.2's rule for raising m_k (1 < k < n) under tilt: mode -> "rise" / "fall".
 

@@ -18,7 +18,7 @@ from ..model import PIVOTS, Chain
 from ..sweep import vary
 
 VERDICTS = ("holds", "holds for the paper's chains, not in general", "holds only partly", "does not hold")
-"""From no contradiction to at least half the systems contradicting; see :func:`verdict`."""
+"""The verdicts, from no system contradicting a claim to at least half of them contradicting it."""
 SEED = 20230917
 """Seed of the random systems, fixed so that the verdicts and counterexamples are reproducible."""
 N_MAX = 25

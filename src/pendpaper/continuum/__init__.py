@@ -20,11 +20,18 @@ frequencies with an error of order ``1 / N``; :func:`convergence` measures it.
 """
 
 
-from ._hanging_chain import convergence, hanging_chain_frequencies, hanging_chain_roots, hanging_chain_shape
+from ._hanging_chain import (
+    convergence,
+    hanging_chain_frequencies,
+    hanging_chain_roots,
+    hanging_chain_shape,
+    uniform_chain,
+)
 
 __all__ = [
     "convergence",
     "hanging_chain_frequencies",
     "hanging_chain_roots",
     "hanging_chain_shape",
+    "uniform_chain",
 ]

@@ -96,6 +96,7 @@ def hanging_chain_shape(height: ArrayLike, omega: float, g: float = STANDARD_GRA
     return np.where(np.isinf(z), 0.0, j0(z))  # |J0(z)| < sqrt(2 / (pi z)): 0 to any precision beyond the range
 
 
+@set_module("pendpaper.continuum")
 def uniform_chain(
     n: int,
     total_length: float,

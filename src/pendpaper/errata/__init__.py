@@ -12,9 +12,12 @@ computation is shown, so the errata chapter links to it.
 """
 
 
-from ._errata import Erratum, collect
+from ._errata import KINDS, Erratum, collect, errors, published_label
 
 __all__ = [
+    "KINDS",
     "Erratum",
     "collect",
+    "errors",
+    "published_label",
 ]

@@ -58,6 +58,7 @@ class Erratum:
     summary: str = ""
 
 
+@set_module("pendpaper.errata")
 def published_label(section: str) -> str:
     """The MyST target of the checked cell for a paper section: ``"6.1.2"`` -> ``"published-check-6-1"``."""
     return "published-check-" + "-".join(section.split(".")[:2])
@@ -128,6 +129,7 @@ def collect() -> list[Erratum]:
     return items
 
 
+@set_module("pendpaper.errata")
 def errors() -> list[Erratum]:
     """The errata that are errors in the paper: every kind but ``"scope"`` (claims that only overreach)."""
     return [e for e in collect() if e.kind != "scope"]

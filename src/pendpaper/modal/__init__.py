@@ -46,8 +46,8 @@ The modules behind it: ``_solve`` (this API and its dispatch), ``_dense`` (the
 paper's method), ``_bidiagonal`` (fixed and cart chains), ``_hinged`` (tilt
 chains), ``_forms`` (the factored forms they solve), ``_shapes`` (mode shapes in
 the paper's coordinates), ``_units`` (reduced units: the chain rescaled by
-powers of two) and ``_multiprecision`` (an independent mpmath solver, the
-reference the tests compare against).
+powers of two).  The independent mpmath solver the tests compare against is
+:mod:`pendpaper.testing`.
 """
 
 from ._shapes import Modes

@@ -36,22 +36,26 @@ passes +1, classified by the half-period map, :func:`branching_family`) and ``_k
 (:func:`krein_signatures`: which multipliers on the unit circle can collide and leave it).
 """
 
-from ._backbones import Backbone, backbone
-from ._floquet import floquet_multipliers
+from ._backbones import Backbone, backbone, simple_pendulum_ratio
+from ._floquet import branching_family, floquet_multipliers
 from ._integration import Trajectory, excite_modes, simulate
 from ._krein import krein_signatures
-from ._model import energy
+from ._model import energy, mass_matrix_at, stiffness_matrix_at
 from ._spectra import peak_frequencies, spectrum
 
 __all__ = [
     "Backbone",
     "Trajectory",
     "backbone",
+    "branching_family",
     "energy",
     "excite_modes",
     "floquet_multipliers",
     "krein_signatures",
+    "mass_matrix_at",
     "peak_frequencies",
+    "simple_pendulum_ratio",
     "simulate",
     "spectrum",
+    "stiffness_matrix_at",
 ]

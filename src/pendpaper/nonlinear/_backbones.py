@@ -35,6 +35,7 @@ from ._integration import _mode_index
 from ._krein import KREIN_TOL, _half_period_spectrum
 
 
+@set_module("pendpaper.nonlinear")
 def simple_pendulum_ratio(amplitude: ArrayLike) -> NDArray[np.float64]:
     """Exact ``omega(A) / omega_0 = pi / (2 K(sin^2(A/2)))`` of a single pendulum on a fixed pivot.
 

@@ -285,6 +285,7 @@ def floquet_multipliers(
     return orbits.multipliers(y0, mono)
 
 
+@set_module("pendpaper.nonlinear")
 def branching_family(
     chain: Chain, point: BranchPoint, *, max_amplitude: float = 1.0, step: float = 0.02, max_points: int = 200,
     rtol: float = 1e-11, atol: float = 1e-13,

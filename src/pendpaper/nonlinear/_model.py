@@ -128,6 +128,7 @@ def _configurations(chain: Chain, q: ArrayLike, name: str = "q") -> NDArray[np.f
 
 
 # ---------------------------------------------------------------------------- public model API
+@set_module("pendpaper.nonlinear")
 def mass_matrix_at(chain: Chain, q: ArrayLike) -> NDArray[np.float64]:
     """The configuration-dependent mass matrix ``M(q)``.
 
@@ -147,6 +148,7 @@ def mass_matrix_at(chain: Chain, q: ArrayLike) -> NDArray[np.float64]:
     return _Model(chain).dynamics(q, np.zeros_like(q), 0.0)[0]
 
 
+@set_module("pendpaper.nonlinear")
 def stiffness_matrix_at(chain: Chain, q: ArrayLike) -> NDArray[np.float64]:
     """The tangent stiffness, the Hessian of :func:`potential_energy`: ``K(q) = d^2 V / dq^2``.
 

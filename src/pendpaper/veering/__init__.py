@@ -20,12 +20,13 @@ the MAC evidence of :func:`veering_points` tells which.
 """
 
 
-from ._veering import ModeSweep, TrackedModes, Veering, mac, track_modes, veering_points
+from ._veering import ModeSweep, TrackedModes, Veering, link_mode, mac, track_modes, veering_points
 
 __all__ = [
     "ModeSweep",
     "TrackedModes",
     "Veering",
+    "link_mode",
     "mac",
     "track_modes",
     "veering_points",

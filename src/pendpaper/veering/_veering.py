@@ -341,6 +341,7 @@ def veering_points(sweep: ModeSweep, pairs: Sequence[int] | None = None, *, spre
     return found
 
 
+@set_module("pendpaper.veering")
 def link_mode(chain: Chain, link: int) -> tuple[float, NDArray[np.float64]]:
     """The mode local to link ``link``: its two end masses vibrating, the rest of the chain clamped.
 

@@ -18,9 +18,10 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING, Any
 
+from .._namespace import set_module
 from .._validation import one_of
+from ..modal import natural_frequencies
 from ..model import Chain
-from ._solve import natural_frequencies
 
 if TYPE_CHECKING:
     from collections.abc import Sequence
@@ -121,6 +122,7 @@ def _eigenvalue(stiffness: list[dict[int, Any]], mass: list[Any], i: int, guess:
     return (lo + hi) / 2
 
 
+@set_module("pendpaper.testing")
 def reference_frequencies(chain: Chain, indices: Sequence[int], digits: int = 30) -> list[Any]:
     """Natural frequencies ``omega`` (rad/s) number ``indices`` (0-based, ascending) as ``mpmath.mpf``.
 
@@ -149,6 +151,7 @@ def reference_frequencies(chain: Chain, indices: Sequence[int], digits: int = 30
     return out
 
 
+@set_module("pendpaper.testing")
 def hanging_chain_limit(k: int, cart_ratio: float | None = None, g: float = 9.81, digits: int = 30) -> list[Any]:
     """The continuum limit of a uniform chain of unit length: the first ``k`` frequencies, as ``mpmath.mpf``.
 
@@ -171,6 +174,7 @@ def hanging_chain_limit(k: int, cart_ratio: float | None = None, g: float = 9.81
         return [r / 2 * mpmath.sqrt(mpmath.mpf(g)) for r in roots]
 
 
+@set_module("pendpaper.testing")
 def long_chain_reference(
     n: int, k: int, pivot: str = "fixed", *, nodes: Sequence[int] = (100, 200, 400, 800), digits: int = 30
 ) -> list[Any]:
