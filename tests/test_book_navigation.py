@@ -104,10 +104,7 @@ def _drawer_opened(page: Page, which: str, size: str) -> list[str]:
     The drawer slides in; on a long page, under load, that takes a while: its state is awaited (up to a bound that
     only stops a hang), not read at a fixed time.
     """
-    try:
-        page.wait_for_function(f"which => ({DRAWER})(which).links > 0", arg=which, timeout=30_000)
-    except PlaywrightTimeoutError:
-        pass  # reported below, from the state it has
+    _until(page, f"which => ({DRAWER})(which).links > 0", which)
     state = page.evaluate(DRAWER, which)
     problems = []
     if not state["open"]:
@@ -121,7 +118,17 @@ def _drawer_opened(page: Page, which: str, size: str) -> list[str]:
 
 def _click(page: Page, index: int) -> None:
     page.locator(f'[data-navigation-test="{index}"]').click()
-    page.wait_for_timeout(400)  # the themes' transitions
+
+
+def _until(page: Page, condition: str, arg: object = None) -> None:
+    """Wait until the JavaScript predicate ``condition`` holds (the theme's transitions take a while under load).
+
+    The bound only stops a hang: when it passes, the caller reads the state it has and reports what is wrong.
+    """
+    try:
+        page.wait_for_function(condition, arg=arg, timeout=30_000)
+    except PlaywrightTimeoutError:
+        pass
 
 
 def _check_button(page: Page, kind: str, index: int, size: str) -> list[str]:
@@ -134,7 +141,7 @@ def _check_button(page: Page, kind: str, index: int, size: str) -> list[str]:
         if state["open"]:  # tap the backdrop, on the side away from the drawer
             x = state["width"] - 8 if kind == "primary" else 8
             page.mouse.click(x, state["height"] // 2)
-            page.wait_for_timeout(400)
+            _until(page, f"which => !({DRAWER})(which).open", kind)
             if page.evaluate(DRAWER, kind)["open"]:
                 problems.append(f"the {kind} drawer did not close when the page beside it was tapped")
     elif kind == "primary":  # desktop: collapse the sidebar, then bring it back
@@ -142,38 +149,45 @@ def _check_button(page: Page, kind: str, index: int, size: str) -> list[str]:
         if not (before["visible"] and before["links"]):
             problems.append(f"the primary sidebar is not shown before the click: {before}")
         _click(page, index)
+        _until(page, f"() => {{ const s = ({DRAWER})('primary'); return s.hidden && !s.visible; }}")
         after = page.evaluate(DRAWER, "primary")
         if after["open"] or not after["hidden"] or after["visible"]:
             problems.append(f"the menu button did not collapse the primary sidebar: {after}")
         _click(page, index)
+        _until(page, f"() => {{ const s = ({DRAWER})('primary'); return !s.hidden && s.visible && s.links > 0; }}")
         again = page.evaluate(DRAWER, "primary")
         if again["hidden"] or not again["visible"] or not again["links"]:
             problems.append(f"a second click did not bring the primary sidebar back: {again}")
     elif kind == "download":
         _click(page, index)
+        _until(page, "() => Boolean(document.querySelector('.dropdown-download-buttons .dropdown-menu.show'))")
         if not page.locator(".dropdown-download-buttons .dropdown-menu.show").is_visible():
             problems.append("the download button did not open its menu")
         page.keyboard.press("Escape")
     elif kind == "fullscreen":
         _click(page, index)
+        _until(page, "() => Boolean(document.fullscreenElement)")
         if not page.evaluate("() => Boolean(document.fullscreenElement)"):
             problems.append("the full-screen button did not enter full screen")
         _click(page, index)
+        _until(page, "() => !document.fullscreenElement")
         if page.evaluate("() => Boolean(document.fullscreenElement)"):
             problems.append("a second click on the full-screen button did not leave full screen")
     elif kind == "mode":
         before = page.evaluate("() => document.documentElement.dataset.mode")
         _click(page, index)
+        _until(page, "before => document.documentElement.dataset.mode !== before", before)
         if page.evaluate("() => document.documentElement.dataset.mode") == before:
             problems.append(f"the colour-mode button left the mode at {before!r}")
     elif kind == "search":
         _click(page, index)
         # the search box pops up, the cursor in it; on the search page the cursor goes to the page's own box
+        _until(page, "() => document.activeElement && document.activeElement.matches('input[name=q]')")
         focused = page.locator("input[name=q]:focus")
         if not (focused.count() == 1 and focused.is_visible()):
             problems.append("the search button did not open a search box with the cursor in it")
         page.keyboard.press("Escape")
-        page.wait_for_timeout(200)
+        _until(page, "() => !document.querySelector('#pst-search-dialog[open]')")
         if page.locator("#pst-search-dialog[open]").count():
             problems.append("Escape did not close the search box")
     return problems
@@ -208,6 +222,7 @@ def test_every_visible_toggle_opens_what_it_should(sized: dict[str, BrowserConte
         if size == "phone" and doc == MENU_SCREENSHOT:
             primary = next(b for b in buttons if b["kind"] == "primary")
             _click(page, primary["index"])
+            _until(page, f"() => ({DRAWER})('primary').links > 0")
             ARTIFACTS.mkdir(exist_ok=True)
             page.screenshot(path=str(ARTIFACTS / f"phone-menu-{doc.replace('/', '-')}.png"))
     finally:
