@@ -13,6 +13,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from .._namespace import set_module
+from .._validation import integer
 from ..model import Chain
 from ..sweep import chain_at
 from ._framework import N_MAX, RTOL, Witness, _elastic, _sweep, describe_chain
@@ -150,8 +151,8 @@ def tilt_middle_mass_rule(n: int, k: int) -> dict[int, str]:
     The bottom-most ``k - 1`` modes (``n - k + 2 ... n``) and the top mode rise, the
     rest fall; except for ``k = n - 1`` with ``n > 4``, where the top mode falls.
     """
-    if not 1 < k < n:
-        raise ValueError(f"k must be a middle link 2..{n - 1} of the {n}-pendulum, got {k!r}")
+    n = integer("n", n, low=3)
+    k = integer("k", k, low=2, high=n - 1, what="a middle link")
     rising = set(range(n - k + 2, n + 1))
     if not (k == n - 1 and n > 4):
         rising.add(1)
