@@ -2,12 +2,14 @@
 
 from __future__ import annotations
 
+import re
 import tomllib
 from collections import Counter
 from dataclasses import dataclass
 from importlib.resources import files
 
 from .._namespace import set_module
+from .._validation import instance
 from ..published import Reproduction, reproduce
 
 KINDS = ("number", "equation", "unit", "caption", "claim", "scope", "text")
@@ -61,6 +63,9 @@ class Erratum:
 @set_module("pendpaper.errata")
 def published_label(section: str) -> str:
     """The MyST target of the checked cell for a paper section: ``"6.1.2"`` -> ``"published-check-6-1"``."""
+    instance("section", section, str, "a section number such as '6.1.2'")
+    if not re.fullmatch(r"\d+(\.\d+)*", section):
+        raise ValueError(f"section must be a section number such as '6.1.2', got {section!r}")
     return "published-check-" + "-".join(section.split(".")[:2])
 
 
