@@ -33,6 +33,7 @@ from pendpaper import (
     response,
     sweep,
     symbolic,
+    testing,
     veering,
 )
 from pendpaper._validation import (
@@ -242,6 +243,7 @@ ENTRIES: list[Row] = [  # (function, its other arguments, the argument checked, 
      "first_mode", 1.0, None),
     (SWEEP.gap, {}, "lower", 1.5, 9),
     (link_mode, {"chain": FIXED}, "link", 2.0, 3),
+    (link_mode, {"link": 1}, "chain", "c", None),
     # continuum
     (continuum.hanging_chain_frequencies, {"length": 1.0}, "k", 2.0, 0),
     (continuum.hanging_chain_frequencies, {"k": 2}, "length", "1", -1.0),
@@ -252,6 +254,18 @@ ENTRIES: list[Row] = [  # (function, its other arguments, the argument checked, 
     (continuum.convergence, {}, "counts", "ab", [0]),
     (continuum.convergence, {"counts": [10, 20]}, "k", 1.5, 0),
     (uniform_chain, {"total_length": 1.0, "total_mass": 1.0}, "n", 2.0, 0),
+    # the multiprecision references
+    (testing.reference_frequencies, {"indices": [1]}, "chain", [1.0], None),
+    (testing.reference_frequencies, {"chain": FIXED}, "indices", "1", [2]),
+    (testing.reference_frequencies, {"chain": FIXED, "indices": [1]}, "digits", "x", 0),
+    (testing.hanging_chain_limit, {}, "k", 1.5, 0),
+    (testing.hanging_chain_limit, {"k": 2}, "cart_ratio", "1", -1.0),
+    (testing.hanging_chain_limit, {"k": 2}, "g", "g", 0.0),
+    (testing.hanging_chain_limit, {"k": 2}, "digits", 30.0, 0),
+    (testing.long_chain_reference, {"k": 2}, "n", 10.0, 0),
+    (testing.long_chain_reference, {"n": 10}, "k", "2", 0),
+    (testing.long_chain_reference, {"n": 10, "k": 2}, "pivot", 1, "tilt"),
+    (testing.long_chain_reference, {"n": 10, "k": 2}, "nodes", "100", [100, 100]),
     # response
     (response.ViscousLinks, {}, "beta", "b", -1.0),
     (response.Structural, {}, "eta", "e", [0.1, -0.1]),
@@ -311,6 +325,11 @@ ENTRIES: list[Row] = [  # (function, its other arguments, the argument checked, 
     (nonlinear.spectrum, {}, "trajectory", FIXED, None),
     (equations_of_motion, {"chain": TILT}, "alpha", "a", np.inf),
     (branching_family, {"chain": CART}, "point", "point", None),
+    (nonlinear.simple_pendulum_ratio, {}, "amplitude", "a", [0.1, 4.0]),
+    (nonlinear.mass_matrix_at, {"chain": FIXED}, "q", "ab", [0.1]),
+    (nonlinear.mass_matrix_at, {"q": [0.0, 0.0]}, "chain", "c", None),
+    (nonlinear.stiffness_matrix_at, {"chain": FIXED}, "q", "ab", [[0.1, np.nan]]),
+    (nonlinear.stiffness_matrix_at, {"q": [0.0, 0.0]}, "chain", [1.0], None),
     (nonlinear.simulate, {"chain": FIXED, "q0": [0.1, 0.0], "t_end": 1.0}, "lift", 3.0, None),
     (nonlinear.simulate, {"chain": CART, "q0": [0.0, 0.1, 0.0], "t_end": 1.0}, "force", "f", None),
     # the vertically driven pivot
@@ -348,6 +367,9 @@ ENTRIES: list[Row] = [  # (function, its other arguments, the argument checked, 
     (chain_for, {}, "system", [("pivot", "cart")], {"pivot": "cart", "n": 0}),
     (claims.evaluate, {}, "claim_id", 1, "no-such-claim"),
     (claims.check, {}, "ids", 1, ["no-such-claim"]),
+    (claims.tilt_middle_mass_rule, {"k": 2}, "n", 2.0, 2),
+    (claims.tilt_middle_mass_rule, {"n": 4}, "k", "2", 4),
+    (pp.errata.published_label, {}, "section", 6.1, "6.x"),
     # figures and symbolic
     (figures.figure, {}, "ref", 1.5, 99),
     (figures.figure_data, {}, "ref", 2.5, 0),
@@ -403,8 +425,9 @@ def test_a_wrong_type_is_a_type_error_and_a_wrong_value_a_value_error(function, 
 
 
 def test_every_public_function_has_a_row():
-    """A public function added without a row in :data:`ENTRIES` fails here (``errata.collect`` takes nothing)."""
-    rowed = {id(function) for function, *_ in ENTRIES} | {id(pp.errata.collect)}
+    """A public function added without a row in :data:`ENTRIES` fails here (``errata.collect`` and ``errata.errors``
+    take nothing)."""
+    rowed = {id(function) for function, *_ in ENTRIES} | {id(pp.errata.collect), id(pp.errata.errors)}
     namespaces = [pp, *(obj for n in pp.__all__ if isinstance(obj := getattr(pp, n), ModuleType))]
     missing = [f"{namespace.__name__}.{name}" for namespace in namespaces for name in namespace.__all__
                if isinstance(obj := getattr(namespace, name), FunctionType | functools._lru_cache_wrapper)

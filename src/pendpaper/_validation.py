@@ -312,14 +312,15 @@ def vector(name: str, value: object, size: int, *, what: str = "one per coordina
 def angles(name: str, value: object) -> NDArray[np.float64]:
     """``value`` as a ``float64`` array (any shape) of angles in ``[0, pi)`` rad, the amplitudes a pendulum can have.
 
-    Anything else -- a string, ``nan``, a negative angle, half a turn or more --
-    raises ``ValueError("{name} must be angles in [0, pi) rad, got ...")``.
+    Raises
+    ------
+    ArgumentTypeError
+        As :func:`real_array`, for a string, ``bool``, complex or non-numeric entries.
+    ValueError
+        ``"{name} must be angles in [0, pi) rad, got ..."`` for ``nan``, a negative angle, half a turn or more.
     """
-    try:
-        arr = np.asarray(value, dtype=np.float64)
-    except (TypeError, ValueError):
-        arr = np.array(np.nan)
-    if isinstance(value, (str, bytes)) or not (np.isfinite(arr).all() and (arr >= 0).all() and (arr < np.pi).all()):
+    arr = real_array(name, value, what="angles in [0, pi) rad")
+    if not (np.isfinite(arr).all() and (arr >= 0).all() and (arr < np.pi).all()):
         raise ValueError(f"{name} must be angles in [0, pi) rad, got {value!r}")
     return arr
 

@@ -19,7 +19,8 @@ from __future__ import annotations
 from typing import TYPE_CHECKING, Any
 
 from .._namespace import set_module
-from .._validation import one_of
+from .._validation import chain as check_chain
+from .._validation import integer, integers, one_of, positive
 from ..modal import natural_frequencies
 from ..model import Chain
 
@@ -138,6 +139,11 @@ def reference_frequencies(chain: Chain, indices: Sequence[int], digits: int = 30
     """
     import mpmath
 
+    chain = check_chain("chain", chain)
+    indices = integers("indices", indices, low=0, high=chain.ndof - 1, what="a frequency number")
+    digits = integer("digits", digits, low=1)
+    if not indices:
+        return []
     with mpmath.workdps(digits + 5):
         mp = mpmath.mp
         stiffness, mass = _pencil(chain, mp)
@@ -161,6 +167,8 @@ def hanging_chain_limit(k: int, cart_ratio: float | None = None, g: float = 9.81
     """
     import mpmath
 
+    k, g, digits = integer("k", k, low=1), positive("g", g), integer("digits", digits, low=1)
+    cart_ratio = None if cart_ratio is None else positive("cart_ratio", cart_ratio)
     with mpmath.workdps(digits + 5):
         roots = [mpmath.besseljzero(0, j) for j in range(1, k + 1)]
         if cart_ratio is not None:
@@ -195,7 +203,11 @@ def long_chain_reference(
     """
     import mpmath
 
+    n, k = integer("n", n, low=1), integer("k", k, low=1)
     one_of("pivot", pivot, ("fixed", "cart"))  # a hinged chain has no regular limit
+    nodes = integers("nodes", nodes, low=1)
+    if not nodes or len(set(nodes)) < len(nodes):
+        raise ValueError(f"nodes must be one or more distinct chain lengths, got {nodes!r}")
     first = int(pivot == "cart")
     limit = hanging_chain_limit(k, 1.0 if pivot == "cart" else None, digits=digits)
     with mpmath.workdps(digits + 5):

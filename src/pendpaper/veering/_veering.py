@@ -12,6 +12,7 @@ from scipy.linalg import eigh
 from scipy.optimize import linear_sum_assignment, minimize_scalar
 
 from .._namespace import set_module
+from .._validation import chain as check_chain
 from .._validation import complex_array, finite, finite_array, instance, integer, integers, positive_array, real_array
 from ..modal import modes
 from ..model import Chain, dof_masses, horizontal_displacements, mass_spring_line
@@ -365,6 +366,7 @@ def link_mode(chain: Chain, link: int) -> tuple[float, NDArray[np.float64]]:
     shape : ndarray, shape (ndof,)
         Its shape in horizontal positions (cart first), zero off the link's masses.
     """
+    chain = check_chain("chain", chain)
     link = integer("link", link, low=1, high=chain.n, what="a link number")
     pm = mass_spring_line(chain)
     first = chain.ndof - chain.n  # 1 for the cart: position u_0 is a degree of freedom
