@@ -206,6 +206,8 @@ ENTRIES: list[Row] = [  # (function, its other arguments, the argument checked, 
     (modal.reduced_chain, {}, "chain", "c", None),
     (modal.batch_frequencies, {}, "arrays", FIXED, None),
     (modal.batch_frequencies, {"arrays": model.ChainArrays.from_chain(FIXED)}, "workers", 1.5, 0),
+    (modal.frequency_error, {"omega": [1.0, 2.0]}, "pivot", 1, "hinged"),
+    (modal.frequency_error, {"pivot": "fixed"}, "omega", "ab", [2.0, 1.0]),
     # sweep
     (sweep.vary, {"chain": FIXED, "parameter": "mass", "link": 1}, "values", "abc", [1.0, -1.0]),
     (sweep.vary, {"chain": FIXED, "values": [1.0], "link": 1}, "parameter", 1, "colour"),

@@ -51,7 +51,7 @@ powers of two).  The independent mpmath solver the tests compare against is
 """
 
 from ._shapes import Modes
-from ._solve import METHODS, batch_frequencies, modes, natural_frequencies
+from ._solve import METHODS, batch_frequencies, frequency_error, modes, natural_frequencies
 from ._units import Units, reduced_chain
 
 __all__ = [
@@ -59,6 +59,7 @@ __all__ = [
     "Modes",
     "Units",
     "batch_frequencies",
+    "frequency_error",
     "modes",
     "natural_frequencies",
     "reduced_chain",

@@ -3,14 +3,14 @@
 from __future__ import annotations
 
 import numpy as np
-from numpy.typing import NDArray
+from numpy.typing import ArrayLike, NDArray
 
 from .._frequency import check_unit, from_angular
 from .._linalg.dqds import relative_error_bound
 from .._memory import FREQUENCY_BYTES_PER_LINK, SHAPE_BYTES_PER_LINK, affordable
 from .._namespace import set_module
 from .._validation import chain as check_chain
-from .._validation import integer, one_of
+from .._validation import integer, one_of, real_array
 from ..model import Chain, ChainArrays
 from ._bidiagonal import SLICED_MIN_LINKS, _bidiagonal_lowest, _bidiagonal_modes, bidiagonal_frequencies
 from ._dense import _dense
@@ -105,16 +105,43 @@ def batch_frequencies(arrays: ChainArrays, *, workers: int = 1) -> Array:
     return restored_frequencies(arrays, units, _spectrum(unit, check_workers(workers)))
 
 
-def frequency_error(pivot: str, omega: Array) -> Array:
-    """The documented bound on the relative error of each frequency :func:`batch_frequencies` gives one chain.
+@set_module("pendpaper.modal")
+def frequency_error(pivot: str, omega: ArrayLike) -> Array:
+    """The documented bound on the relative error of each of a chain's natural frequencies by the structured solver.
 
-    ``omega`` are that chain's frequencies, ascending (the cart's rigid 0 first, whose bound is 0: it is exact).
-    Fixed and cart chains: dqds' ``4 N eps`` (:func:`pendpaper._linalg.dqds.relative_error_bound`); from
-    ``SLICED_MIN_LINKS`` rows on, plus ``dsterf``'s ``eps G`` relative to ``2 omega^2`` above the cut, ``G <= 3
-    omega_max^2`` the Gershgorin bound.  Tilt chains: the smaller of the bounds of ``T``'s singular values and of the
-    flexibility (:func:`pendpaper.modal._hinged.tridiagonal_error`, :func:`pendpaper.modal._hinged.flexibility_error`),
-    as each mode is taken from the solver with the smaller one.
+    Fixed and cart chains: dqds' ``4 N eps``; for a full spectrum of at least ``SLICED_MIN_LINKS``
+    frequencies, solved in one pass, plus ``dsterf``'s ``eps G`` relative to ``2 omega^2`` above the cut
+    (``G <= 3 omega_max^2`` the Gershgorin bound).  Tilt chains: the smaller of the bounds of ``T``'s singular
+    values, a small multiple of ``eps omega_max / omega``, and of the flexibility, ``eps (omega / omega_1)^2``,
+    for the lowest modes, as each mode is taken from the solver with the smaller one.  A bound, with the
+    constants the analysis must allow, not an estimate: the errors are usually far smaller.
+
+    Parameters
+    ----------
+    pivot : {"fixed", "cart", "tilt"}
+        The chain's pivot.
+    omega : array_like, shape (ndof,)
+        Every natural frequency of the chain, ascending, as :func:`natural_frequencies` gives them (the cart's
+        rigid-body 0 first, whose bound is 0: it is exact); in any one unit.
+
+    Returns
+    -------
+    ndarray, shape (ndof,)
+        The bound on ``|computed - exact| / exact`` of each frequency.
+
+    Examples
+    --------
+    >>> import pendpaper as pp
+    >>> chain = pp.Chain.uniform(3, "cart")
+    >>> bound = pp.modal.frequency_error("cart", pp.natural_frequencies(chain))
+    >>> bound[0], bool(bound[1] < 1e-14)
+    (np.float64(0.0), True)
     """
+    one_of("pivot", pivot, ("fixed", "cart", "tilt"))
+    given = omega
+    omega = real_array("omega", omega)
+    if omega.ndim != 1 or not np.all(np.isfinite(omega) & (omega >= 0)) or np.any(np.diff(omega) < 0):
+        raise ValueError(f"omega must be a chain's frequencies, finite, >= 0 and ascending, got {given!r}")
     size = omega.size
     bound = np.zeros(size)
     elastic = omega > 0
