@@ -75,7 +75,7 @@ def test_tilt_middle_mass_rule_matches_figs_38_39_but_not_m3():
         w = pp.sweep.vary(base, "mass", [1.0, 10.0], link=k)
         observed = {j + 1: "rise" if w[1, j] > w[0, j] else "fall" for j in range(5)}
         assert (observed == tilt_middle_mass_rule(5, k)) is rule_holds
-    with pytest.raises(ValueError, match=r"k must be a middle link 2\.\.4 of the 5-pendulum, got 5"):
+    with pytest.raises(ValueError, match=r"k must be a middle link in 2\.\.4, got 5"):
         tilt_middle_mass_rule(5, 5)
 
 
