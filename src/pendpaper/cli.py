@@ -26,6 +26,7 @@ import numpy as np
 
 from . import __version__
 from ._checking import CheckFailed
+from ._namespace import require
 from ._validation import finite, integer, positive
 from .modal import modes, natural_frequencies
 from .model import PIVOTS, STANDARD_GRAVITY, Chain
@@ -144,9 +145,7 @@ def redraw_options(args: argparse.Namespace, key: str) -> dict | None:
 
 def run_figures(args: argparse.Namespace) -> int:
     """``pendpaper figures``: write every selected figure, one progress line each."""
-    import matplotlib
-
-    matplotlib.use("Agg")
+    require("matplotlib", "pendpaper.figures", "figures").use("Agg")
     # PDF font subsetting reads a DejaVu font whose 'head' timestamps fontTools finds "very low" and logs a
     # warning per figure; the output is unaffected.
     logging.getLogger("fontTools.ttLib.tables._h_e_a_d").setLevel(logging.ERROR)
@@ -369,15 +368,18 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    """Run the command line; returns the exit code (2 for bad input, 1 for a failed check or an unwritable file).
+    """Run the command line; returns the exit code (2 for bad input or a missing optional dependency, 1 for a
+    failed check or an unwritable file).
 
-    Every error is one line on stderr, ``pendpaper COMMAND: error: ...``, never a traceback.
+    Every error is one line on stderr, ``pendpaper COMMAND: error: ...``, never a traceback; a missing optional
+    dependency names the extra that installs it (``pendpaper.figures needs matplotlib: pip install
+    'pendpaper[figures]'``).
     """
     parser = build_parser()
     args = parser.parse_args(argv)
     try:
         return args.run(args)
-    except ValueError as exc:  # bad input, named in the message
+    except (ValueError, ModuleNotFoundError) as exc:  # bad input, named in the message, or a missing extra
         parser.exit(2, f"pendpaper {args.command}: error: {exc}\n")
     except OSError as exc:  # e.g. a figure that cannot be written
         parser.exit(1, f"pendpaper {args.command}: error: {exc}\n")

@@ -16,16 +16,13 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
+from .._namespace import require
 from ..model import Chain, gravity_stiffness
 
 
 def require_control() -> Any:
-    """:mod:`control` (python-control), or an ImportError naming the extra that installs it."""
-    try:
-        import control
-    except ImportError as exc:  # pragma: no cover - the set-up installs it
-        raise ImportError('pendpaper.feedback needs python-control: pip install "pendpaper[control]"') from exc
-    return control
+    """:mod:`control` (python-control), or a ModuleNotFoundError naming the extra that installs it."""
+    return require("control", "pendpaper.feedback", "control", package="python-control")
 
 
 def matrices(chain: Chain, upright: bool) -> tuple[NDArray[np.float64], NDArray[np.float64]]:

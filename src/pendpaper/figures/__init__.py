@@ -1,6 +1,7 @@
 """The paper's fifty figures, regenerated: ``fig01`` ... ``fig50``.
 
-Each ``figNN()`` returns a :class:`matplotlib.figure.Figure`.  ``FIGURES``
+Each ``figNN()`` returns a :class:`matplotlib.figure.Figure` (a
+:class:`~pendpaper.figures.style.PaperFigure`) that shows itself.  ``FIGURES``
 maps ``"figNN"`` to a ``FigureSpec`` (number, title, the paper's caption,
 the function).  Figures 1-7 (schematics) live in :mod:`.schematics`, 8-34
 (translating and fixed pivots) in :mod:`.translation`, 35-50 (tilting pivot) in
@@ -15,6 +16,28 @@ numbers each plots, :func:`write_figure_data` writes them as CSV::
     fig28()                                           # the paper's Fig. 28: l_3 of the cart 8-pendulum
     fig28(Chain.uniform(6, "cart"), [0.5, 1.0, 2.0], link=5)  # l_5 of a 6-pendulum, three lengths
     figure_data(28).curves                            # the paper's curves, rad/s, one column per mode
+
+How a figure shows itself
+-------------------------
+A figure is not created through pyplot: drawing fifty figures in a script or a
+loop leaves nothing in pyplot's list of figures (nothing to ``plt.close``, no
+"more than 20 figures" warning), and a figure is shown exactly when it is the
+value of a cell.  IPython's rich display asks the object for a PNG
+(``_repr_png_``): the figure renders itself with Agg at 150 dpi, cropped, in the
+book's style, whatever backend the session uses, so a fresh Jupyter kernel shows
+``figures.fig12()`` with no ``%matplotlib`` magic, pyplot call or set-up call.
+When the session has its own formatter for figures (``%matplotlib inline``
+once pyplot is imported), IPython uses it, and the figure still shows once.
+For a window from a script, or an interactive canvas under ``%matplotlib
+widget``, call ``fig.show()``: the figure then joins pyplot's figures and
+:func:`matplotlib.pyplot.show` runs with the backend chosen.  To save one:
+``fig.savefig("fig12.png")``.  The same holds for every figure the package
+draws (``pendpaper.figures.modeshapes.mode_figure``, ...).  This is the choice
+of a library's plot object, as seaborn's ``Plot`` makes it, rather than
+pyplot's state machine.
+
+matplotlib is an optional dependency (``pip install 'pendpaper[figures]'``); without it
+importing this module raises one :class:`ModuleNotFoundError` saying so.
 """
 
 from __future__ import annotations
@@ -24,12 +47,16 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from importlib import import_module
 
-from matplotlib.figure import Figure
+from .._namespace import require
 
-from .._namespace import set_module
-from .._validation import integer
-from .captions import CAPTIONS
-from .data import FigureData, figure_data, write_figure_data
+require("matplotlib", "pendpaper.figures", "figures")
+
+from matplotlib.figure import Figure  # noqa: E402
+
+from .._namespace import set_module  # noqa: E402  (after the guard)
+from .._validation import integer  # noqa: E402
+from .captions import CAPTIONS  # noqa: E402
+from .data import FigureData, figure_data, write_figure_data  # noqa: E402
 
 MODULES = ("schematics", "translation", "tilt")
 

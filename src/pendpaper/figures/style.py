@@ -19,6 +19,7 @@ from __future__ import annotations
 import re
 from collections.abc import Iterator, Sequence
 from contextlib import contextmanager
+from io import BytesIO
 
 import matplotlib as mpl
 import numpy as np
@@ -50,6 +51,8 @@ STACKED_ASPECT = 0.62
 """The largest height / width of a stacked panel."""
 WIDE_HEIGHT_IN = 7.2
 """The length a "wide" figure's ``aspect`` multiplies, inches (the width such figures had before)."""
+DISPLAY_DPI = 150
+"""Resolution of the PNG a figure shows itself as in Jupyter (:meth:`PaperFigure._repr_png_`), as the book's."""
 
 RC = {
     "figure.dpi": 110,
@@ -81,6 +84,58 @@ def paper_style() -> Iterator[None]:
         yield
 
 
+class PaperFigure(Figure):
+    """A :class:`~matplotlib.figure.Figure` that shows itself: every figure the package draws is one.
+
+    It is not registered with pyplot, so drawing many in a script or a loop keeps
+    nothing alive, and it displays itself wherever IPython's rich display runs:
+    as the value of a Jupyter cell it is a PNG at :data:`DISPLAY_DPI`, cropped to
+    what is drawn and made :func:`readable`, whatever the matplotlib backend (no
+    ``%matplotlib`` magic, pyplot call or set-up call needed).  If the session
+    has a formatter for figures (``%matplotlib inline`` after importing pyplot),
+    IPython uses that one instead, again once.  :meth:`show` hands the figure to
+    pyplot's backend: a window in a script, an interactive widget under
+    ``%matplotlib widget``.
+
+    Examples
+    --------
+    >>> from pendpaper.figures.style import PaperFigure, new_figure
+    >>> fig, (ax,) = new_figure()
+    >>> isinstance(fig, PaperFigure), fig._repr_png_()[:4]
+    (True, b'\x89PNG')
+    """
+
+    def _repr_png_(self) -> bytes:
+        """The PNG IPython shows for the figure (:data:`DISPLAY_DPI`, cropped, :func:`readable`)."""
+        buffer = BytesIO()
+        with paper_style():
+            readable(self).savefig(buffer, format="png", dpi=DISPLAY_DPI, bbox_inches="tight")
+        return buffer.getvalue()
+
+    def show(self, warn: bool = True) -> None:
+        """Show the figure with pyplot's backend, as :func:`matplotlib.pyplot.show` shows pyplot's figures.
+
+        The figure joins pyplot's figures (as an unpickled figure does) and
+        :func:`~matplotlib.pyplot.show` runs: a script with a GUI backend opens a
+        window and waits until it is closed, ``%matplotlib widget`` shows an
+        interactive canvas, the inline backend a PNG; a non-interactive backend
+        (Agg) shows nothing, with matplotlib's warning unless ``warn`` is false.
+        """
+        import warnings
+
+        import matplotlib.pyplot as plt
+        from matplotlib import _pylab_helpers
+
+        if self.canvas.manager is None:
+            numbers = plt.get_fignums()
+            manager = plt._get_backend_mod().new_figure_manager_given_figure(max(numbers, default=0) + 1, self)
+            _pylab_helpers.Gcf._set_new_active_manager(manager)
+        with warnings.catch_warnings():
+            if not warn:
+                warnings.filterwarnings("ignore", "FigureCanvas.* is non-interactive", UserWarning)
+            plt.show()
+
+
 def new_figure(width: str = "single", aspect: float = 0.68, ncols: int = 1,
                stack: bool | None = None) -> tuple[Figure, np.ndarray]:
     """A figure in the book's style with ``ncols`` panels (returned as a 1-d array of axes).
@@ -91,10 +146,10 @@ def new_figure(width: str = "single", aspect: float = 0.68, ncols: int = 1,
     each the column's width and ``1.6 * aspect`` times the width it had side by
     side (at most :data:`STACKED_ASPECT` times the column) high; with
     ``stack=False`` they stand side by side instead, each ``1 / ncols`` of the
-    column (for drawings of a chain, narrow and tall).  The figure is a bare
-    :class:`~matplotlib.figure.Figure`, not registered with pyplot: a notebook
-    shows it once (as the cell's value), and nothing leaks when many figures are
-    written from the command line.
+    column (for drawings of a chain, narrow and tall).  The figure is a
+    :class:`PaperFigure`, not registered with pyplot: a notebook shows it once
+    (as the cell's value), and nothing leaks when many figures are written from
+    the command line.
     """
     w = WIDTH_IN[one_of("width", width, sorted(WIDTH_IN))]
     basis = WIDE_HEIGHT_IN if width == "wide" else w
@@ -105,7 +160,7 @@ def new_figure(width: str = "single", aspect: float = 0.68, ncols: int = 1,
     else:
         height = basis * aspect * (1 if ncols == 1 else 1.6 / ncols)
     with paper_style():
-        fig = Figure(figsize=(w, height), layout="constrained")
+        fig = PaperFigure(figsize=(w, height), layout="constrained")
         axes = fig.subplots(rows, cols, squeeze=False)
     return fig, axes.ravel()
 
@@ -329,12 +384,13 @@ def readable(fig: Figure) -> Figure:
     return fig
 
 
-def notebook_setup(dpi: int = 150) -> None:
-    """Make notebooks show the book's figures: PNG at ``dpi``, the book's rc applied, each made :func:`readable`.
+def notebook_setup(dpi: int = DISPLAY_DPI) -> None:
+    """The book's notebook set-up: the book's rc for every figure, PNG at ``dpi``, each made :func:`readable`.
 
-    Figures are bare :class:`~matplotlib.figure.Figure` objects (see
-    :func:`new_figure`), so IPython needs a formatter for them; call this once at
-    the top of a notebook.
+    A reader does not need it: the package's figures show themselves
+    (:class:`PaperFigure`).  The book calls it so that figures a notebook draws
+    with pyplot or as a plain :class:`~matplotlib.figure.Figure` get the same
+    style and resolution.
     """
     from IPython import get_ipython
     from matplotlib_inline.backend_inline import set_matplotlib_formats

@@ -32,7 +32,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from .._frequency import check_unit
-from .._namespace import set_module
+from .._namespace import require, set_module
 from .._validation import chain as check_chain
 from .._validation import integer
 from ..model import Chain
@@ -170,7 +170,7 @@ class Chart:
         -------
         Axes
         """
-        import matplotlib.pyplot as plt
+        plt = require("matplotlib.pyplot", "Chart.plot()", "figures")
         from matplotlib.colors import LogNorm
 
         if ax is None:

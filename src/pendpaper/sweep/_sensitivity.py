@@ -38,7 +38,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from .._frequency import check_unit, from_angular
-from .._namespace import set_module
+from .._namespace import require, set_module
 from .._validation import chain as check_chain
 from .._validation import integer, one_of
 from ..modal import Modes, modes
@@ -233,8 +233,7 @@ class Sensitivity:
 
     def plot(self, ax: Axes | None = None) -> Axes:
         """A heat map of ``values`` (modes down, parameters across), on ``ax`` or a new figure; returns the axes."""
-        import matplotlib.pyplot as plt
-
+        plt = require("matplotlib.pyplot", "Sensitivity.plot()", "figures")
         if ax is None:
             ax = plt.figure(figsize=(1.0 + 0.45 * len(self.parameters), 1.0 + 0.4 * len(self.modes))).gca()
         bound = float(np.abs(self.values).max(initial=0.0)) or 1.0

@@ -14,7 +14,11 @@ that compares them with the derived ones in ``_ledger``; the same derivation by
 Matrix([[g*l_1*m_1 + k_r1]])
 """
 
-from ._lagrange import (
+from .._namespace import require
+
+require("sympy", "pendpaper.symbolic", "symbolic")
+
+from ._lagrange import (  # noqa: E402  (after the guard)
     equations_of_motion,
     euler_lagrange,
     kinetic_energy,
@@ -26,7 +30,7 @@ from ._lagrange import (
     quadratic_lagrangian,
     velocities,
 )
-from ._symbols import ChainSymbols, chain_symbols
+from ._symbols import ChainSymbols, chain_symbols  # noqa: E402
 
 __all__ = [
     "ChainSymbols",

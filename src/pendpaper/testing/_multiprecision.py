@@ -18,7 +18,7 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING, Any
 
-from .._namespace import set_module
+from .._namespace import require, set_module
 from .._validation import one_of
 from ..modal import natural_frequencies
 from ..model import Chain
@@ -136,7 +136,7 @@ def reference_frequencies(chain: Chain, indices: Sequence[int], digits: int = 30
     digits : int
         Working precision in decimal digits; the result is good to about that many.
     """
-    import mpmath
+    mpmath = require("mpmath", "pendpaper.testing", None)
 
     with mpmath.workdps(digits + 5):
         mp = mpmath.mp
@@ -159,7 +159,7 @@ def hanging_chain_limit(k: int, cart_ratio: float | None = None, g: float = 9.81
     or of ``(mu z / 2) J0(z) + J1(z) = 0`` for a cart of ``mu = cart_ratio`` times the
     chain's mass (see :mod:`pendpaper.continuum`).
     """
-    import mpmath
+    mpmath = require("mpmath", "pendpaper.testing", None)
 
     with mpmath.workdps(digits + 5):
         roots = [mpmath.besseljzero(0, j) for j in range(1, k + 1)]
@@ -193,7 +193,7 @@ def long_chain_reference(
     list of mpmath.mpf
         The ``k`` lowest non-zero frequencies (rad/s).
     """
-    import mpmath
+    mpmath = require("mpmath", "pendpaper.testing", None)
 
     one_of("pivot", pivot, ("fixed", "cart"))  # a hinged chain has no regular limit
     first = int(pivot == "cart")
