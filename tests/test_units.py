@@ -65,11 +65,17 @@ def test_backbone_frequency_in_hz_at_zero_amplitude_is_the_linear_mode():
     lambda u: response.ground_transmissibility(CHAIN, [1.0], response.Structural(0.0), unit=u),
     lambda u: pp.nonlinear.backbone(CHAIN, 1, [0.0], unit=u),
 ])
-@pytest.mark.parametrize("unit", ["hz", "rad", "Hertz", None, 1.0])
+@pytest.mark.parametrize("unit", ["rad", "Hertz", "kHz", None, 1.0])
 def test_a_bad_unit_is_refused_naming_it(call, unit):
     with pytest.raises(ValueError if isinstance(unit, str) else TypeError,
                        match=r"unit must be one of \('rad/s', 'Hz'\), got " + re.escape(repr(unit))):
         call(unit)
+
+
+@pytest.mark.parametrize(("spelled", "unit"), [("hz", "Hz"), ("HZ", "Hz"), ("Rad/S", "rad/s")])
+def test_a_unit_is_read_in_any_case(spelled, unit):
+    assert np.array_equal(pp.natural_frequencies(CHAIN, unit=spelled), pp.natural_frequencies(CHAIN, unit=unit))
+    assert np.array_equal(pp.sweep.vary(CHAIN, "g", [9.81], unit=spelled), pp.sweep.vary(CHAIN, "g", [9.81], unit=unit))
 
 
 def test_a_bad_frequency_in_hz_is_refused_naming_omega():

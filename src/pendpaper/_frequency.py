@@ -20,20 +20,24 @@ UNITS = ("rad/s", "Hz")
 
 
 def check_unit(unit: object) -> str:
-    """``unit`` itself, checked to be ``"rad/s"`` or ``"Hz"``.
+    """``unit`` checked to be ``"rad/s"`` or ``"Hz"``, in any case (``"hz"``, ``"RAD/S"``); returned as spelled here.
 
     Raises
     ------
     ArgumentTypeError
         For a ``unit`` that is not a string.
     ValueError
-        ``"unit must be one of ('rad/s', 'Hz'), got ..."``.
+        ``"unit must be one of ('rad/s', 'Hz'), got ..."`` (any case is accepted).
 
     Examples
     --------
-    >>> check_unit("Hz")
+    >>> check_unit("hz")
     'Hz'
     """
+    if isinstance(unit, str):
+        unit = {name.casefold(): name for name in UNITS}.get(unit.casefold(), unit)
+        if unit not in UNITS:
+            raise ValueError(f"unit must be one of {UNITS}, got {unit!r}")
     return one_of("unit", unit, UNITS)
 
 
