@@ -209,7 +209,7 @@ def test_figures_to_an_unwritable_out_exits_2_in_one_line(tmp_path, capsys, wher
 
 
 def test_a_figure_that_cannot_be_written_exits_1_in_one_line(tmp_path, capsys, monkeypatch):
-    def refuse(key, out, fmt, dpi, data=False):
+    def refuse(key, out, fmt, dpi, data=False, unit="rad/s"):
         raise PermissionError(13, "Permission denied", str(out / f"{key}.{fmt}"))
 
     monkeypatch.setattr(cli, "write_figure", refuse)

@@ -3,10 +3,11 @@
 ::
 
     pendpaper figures --out DIR [--only fig12,fig13] [--format png|pdf|svg] [--dpi N] [--jobs N] [--data]
-                      [--pivot P --masses 1,1 --lengths 1,1 --cart-mass M --stiffness K --g G]
-                      [--values START:STOP:NUM] [--link K]     (a data figure redrawn for other values)
+                      [--unit rad/s|Hz] [--pivot P --masses 1,1 --lengths 1,1 --cart-mass M --stiffness K --g G]
+                      [--values START:STOP:NUM] [--link K] [--force]   (a data figure redrawn for other values)
     pendpaper check [--section 6.1] [--figure 12]
-    pendpaper freq --pivot cart --masses 1,1 --lengths 1,1 [--cart-mass 1] [--stiffness 1] [--g 9.81] [--modes] [--hz]
+    pendpaper freq --pivot cart --masses 1,1 --lengths 1,1 [--cart-mass 1] [--stiffness 1] [--g 9.81] [--modes]
+                   [--unit rad/s|Hz] [--hz]
 
 Importing this module is light (numpy and scipy only): matplotlib and the figure modules load inside
 the ``figures`` subcommand.
@@ -26,6 +27,7 @@ import numpy as np
 
 from . import __version__
 from ._checking import CheckFailed
+from ._frequency import check_unit
 from ._namespace import require
 from ._validation import finite, integer, positive
 from .modal import modes, natural_frequencies
@@ -59,12 +61,13 @@ def figure_ids(only: str | None) -> list[str]:
 
 
 def write_figure(key: str, out: Path, fmt: str, dpi: float | None, data: bool = False,
-                 redraw: dict | None = None) -> tuple[str, float, Path]:
+                 redraw: dict | None = None, unit: str = "rad/s") -> tuple[str, float, Path]:
     """Draw figure ``key`` and save it as ``out/key.fmt``; return ``(key, seconds, path)``.
 
-    With ``data``, a data figure (fig08-fig50) also gets ``out/key.csv``, the numbers it plots
-    (:func:`pendpaper.figures.write_figure_data`).  ``redraw``: ``chain``, ``values`` and ``link`` for a data
-    figure redrawn for other values (:func:`pendpaper.figures.figure_data`; ``None`` or missing: the paper's).
+    With ``data``, a data figure (fig08-fig50) also gets ``out/key.csv``, the numbers it plots, its curves in
+    ``unit`` (:meth:`pendpaper.figures.FigureData.to_csv`).  ``redraw``: ``chain``, ``values`` and ``link`` for a
+    data figure redrawn for other values (:func:`pendpaper.figures.figure_data`; ``None`` or missing: the
+    paper's).  Existing files are replaced: :func:`run_figures` checks first that a redraw may replace them.
     """
     from .figures import FIGURES, figure_data
     from .figures.studies import STUDIES
@@ -78,13 +81,13 @@ def write_figure(key: str, out: Path, fmt: str, dpi: float | None, data: bool = 
     with paper_style():
         fig.savefig(path, format=fmt, **({} if dpi is None else {"dpi": dpi}))
     if data and numbers is not None:
-        (out / f"{key}.csv").write_text(numbers.to_csv(), encoding="utf-8")
+        numbers.to_csv(out / f"{key}.csv", unit=unit, overwrite=True)
     return key, time.perf_counter() - start, path
 
 
-def _write_task(task: tuple[str, Path, str, float | None, bool, dict | None]) -> tuple[str, float, Path]:
-    *paper, redraw = task
-    return write_figure(*paper, **({"redraw": redraw} if redraw else {}))
+def _write_task(task: tuple[str, Path, str, float | None, bool, dict | None, str]) -> tuple[str, float, Path]:
+    *paper, redraw, unit = task
+    return write_figure(*paper, **({"redraw": redraw} if redraw else {}), unit=unit)
 
 
 REDRAW_OPTIONS = ("pivot", "masses", "lengths", "cart_mass", "stiffness", "g", "values", "link")
@@ -151,17 +154,21 @@ def run_figures(args: argparse.Namespace) -> int:
     logging.getLogger("fontTools.ttLib.tables._h_e_a_d").setLevel(logging.ERROR)
     keys = figure_ids(args.only)
     redraw = {key: redraw_options(args, key) for key in keys}
+    out = Path(args.out)
     if any(redraw.values()):
         from .figures import figure_data
 
         for key, options in redraw.items():  # bad values are a usage error before anything is drawn
-            figure_data(key, **(options or {}))
-    out = Path(args.out)
+            if options and not figure_data(key, **options).is_papers and not args.force:
+                written = [out / f"{key}.{args.format}", *([out / f"{key}.csv"] if args.data else [])]
+                for path in filter(Path.exists, written):
+                    raise ValueError(f"{path} exists, and {key} redrawn for other values than the paper's would "
+                                     "replace it: pass --force, or another --out")
     try:
         out.mkdir(parents=True, exist_ok=True)
     except OSError as exc:
         raise ValueError(f"--out {args.out!r} is not a directory that can be created: {exc.strerror}") from None
-    tasks = [(key, out, args.format, args.dpi, args.data, redraw[key]) for key in keys]
+    tasks = [(key, out, args.format, args.dpi, args.data, redraw[key], args.unit) for key in keys]
     start = time.perf_counter()
     width = len(str(len(tasks)))
     if args.jobs > 1 and len(tasks) > 1:
@@ -285,7 +292,7 @@ def format_frequencies(chain: Chain, digits: int, with_modes: bool, unit: str = 
 
 def run_freq(args: argparse.Namespace) -> int:
     """``pendpaper freq``: natural frequencies (and mode shapes) of one chain."""
-    print(format_frequencies(chain_from_args(args), args.digits, args.modes, "Hz" if args.hz else "rad/s"))
+    print(format_frequencies(chain_from_args(args), args.digits, args.modes, "Hz" if args.hz else args.unit))
     return 0
 
 
@@ -304,6 +311,7 @@ def _argument_type(convert: Callable[[str], object], requirement: str) -> Callab
 _positive_int = _argument_type(lambda text: integer("value", int(text), low=1), "an integer >= 1")
 _positive_float = _argument_type(lambda text: positive("value", float(text)), "a finite number > 0")
 _finite_float = _argument_type(lambda text: finite("value", float(text)), "a finite number")
+_unit = _argument_type(check_unit, "rad/s or Hz (any case)")
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -325,7 +333,10 @@ def build_parser() -> argparse.ArgumentParser:
     fig.add_argument("--dpi", type=_positive_float, help="resolution of raster output (default: the style's 200)")
     fig.add_argument("--jobs", type=_positive_int, default=2, help="worker processes (default: 2)")
     fig.add_argument("--data", action="store_true", help="also write figNN.csv, the numbers each data figure "
-                     "(fig08-fig50) plots: the swept parameter, then one column per curve (rad/s)")
+                     "(fig08-fig50) plots: the swept parameter, then one column per curve (in --unit)")
+    fig.add_argument("--unit", type=_unit, default="rad/s", metavar="UNIT",
+                     help="the curves' unit in the --data files: rad/s (omega, the default) or Hz (f = omega / 2 pi), "
+                     "any case; every figure shows both, rad/s on the left axis and Hz on the right")
     redraw = fig.add_argument_group("a data figure (fig08-fig50) redrawn for other values",
                                     "Each option replaces the paper's (the defaults: the figure's own chain, sweep "
                                     "and link; help(pendpaper.figures.fig28) states them).")
@@ -338,6 +349,9 @@ def build_parser() -> argparse.ArgumentParser:
     redraw.add_argument("--values", metavar="START:STOP:NUM", help="the swept values, numpy.linspace(START, STOP, "
                         "NUM), or comma-separated; a figure adding links: the numbers of links added, e.g. 0:10:11")
     redraw.add_argument("--link", type=_positive_int, help="the link swept, 1-based from the top (per-link sweeps)")
+    redraw.add_argument("--force", action="store_true", help="let a figure redrawn for other values replace an "
+                        "existing file of the same name in --out (the paper's figure, say); without it that is an "
+                        "error")
     fig.set_defaults(run=run_figures)
 
     chk = sub.add_parser("check", help="compare every number the paper prints with the computed one",
@@ -359,8 +373,10 @@ def build_parser() -> argparse.ArgumentParser:
                      "(tilt pivot; default 1)")
     frq.add_argument("--g", type=_finite_float, default=STANDARD_GRAVITY, help="gravity in m/s^2 (default: 9.81)")
     frq.add_argument("--modes", action="store_true", help="also print the mode shapes")
-    frq.add_argument("--hz", action="store_true", help="print ordinary frequencies f = omega / (2 pi) in Hz "
-                     "instead of angular frequencies in rad/s")
+    frq.add_argument("--unit", type=_unit, default="rad/s", metavar="UNIT",
+                     help="rad/s (angular frequencies omega, the default) or Hz (ordinary frequencies "
+                     "f = omega / 2 pi), any case")
+    frq.add_argument("--hz", action="store_true", help="the same as --unit Hz")
     frq.add_argument("--digits", type=int, choices=range(0, 16), default=3, metavar="D",
                      help="decimals printed (default: 3)")
     frq.set_defaults(run=run_freq)

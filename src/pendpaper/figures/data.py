@@ -8,11 +8,13 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import overload
 
 import numpy as np
 import numpy.typing as npt
 from numpy.typing import NDArray
 
+from .._frequency import check_unit, from_angular
 from .._namespace import set_module
 from .._validation import chain as check_chain
 from .._validation import finite_array, integer
@@ -48,6 +50,15 @@ class FigureData:
         The CSV header: the name of ``x``, then one name per curve.
     limit : dict of int to float
         Mode -> fixed-pivot frequency (rad/s) drawn dashed (Figs. 12 and 13), else empty.
+
+    Examples
+    --------
+    >>> import pendpaper as pp
+    >>> data = pp.figures.figure_data(12, values=[1.0, 20.0])
+    >>> data
+    FigureData(fig12: 2 points of m_0, 1 to 20 kg; curves omega_1, omega_2 in rad/s; the paper's chain)
+    >>> data.to_csv(unit="Hz").splitlines()[-3]  # the header: m_0, then f_k = omega_k / (2 pi) in Hz
+    'm_0,f_1,f_2'
     """
 
     study: Study
@@ -58,6 +69,17 @@ class FigureData:
     curves: NDArray[np.float64]
     columns: tuple[str, ...]
     limit: dict[int, float] = field(default_factory=dict)
+
+    def __repr__(self) -> str:
+        s = self.study
+        if s.growth:
+            swept = f"n = {int(self.x.min())} to {int(self.x.max())} pendulums"
+        else:
+            unit = SWEPT[s.parameter][1]
+            swept = f"{self.columns[0]}, {self.x.min():.6g} to {self.x.max():.6g}{'' if unit == '1' else ' ' + unit}"
+        chain = "the paper's chain" if self.chain == s.chain() else f"{self.chain.n}-pendulum, {self.chain.pivot} pivot"
+        return (f"FigureData({self.key}: {self.x.size} points of {swept}; curves {', '.join(self.columns[1:])} in "
+                f"rad/s; {chain})")
 
     @property
     def key(self) -> str:
@@ -89,13 +111,17 @@ class FigureData:
         return (f"every non-zero natural frequency (rad/s) of {system} against {what} {symbol.format(k=self.link)}, "
                 f"{x.min():.12g} to {x.max():.12g}{unit}")
 
-    def comments(self) -> list[str]:
+    def comments(self, unit: str = "rad/s") -> list[str]:
         """The CSV's comment lines (without ``#``): the figure, its chain, its fixed parameters and units.
+
+        ``unit`` is the curves' (:meth:`to_csv`): ``omega`` in rad/s, or ``f = omega / (2 pi)`` in Hz.
 
         For the paper's figure (:attr:`is_papers`) they open with the paper's caption; for a figure redrawn
         for other values, with what is drawn, the paper's figure named only for comparison.
         """
         s, chain = self.study, self.chain
+        curves_unit = check_unit(unit)
+        f, named = ("omega", "rad/s") if curves_unit == "rad/s" else ("f", "Hz, f = omega / (2 pi)")
         summary = s.summary.replace("``", "")
         if self.is_papers:
             lines = [f"pendpaper: the data of Fig. {s.number} of Bondada & Nair (2023), {s.key}",
@@ -114,17 +140,23 @@ class FigureData:
             added = ", ".join(str(int(v)) for v in self.values)
             lines += [f"swept (first column, {first}): the number of pendulums, {chain.n} + the unit links added "
                       f"{s.where} ({added})",
-                      f"curve: omega, rad/s: the frequency of the selected pendulum, mode {mode} of the grown chain"]
+                      f"curve: {f}, {named}: the frequency of the selected pendulum, mode {mode} of the grown chain"]
         else:
             _, unit, what = SWEPT[s.parameter]
             lines += [f"swept (first column, {first}): {what}, {unit}: {x.size} values from {x.min():.12g} to "
                       f"{x.max():.12g}",
-                      f"curves: {', '.join(self.columns[1:])}, rad/s: every non-zero natural frequency, ascending"
+                      f"curves: {', '.join(self._curve_columns(curves_unit))}, {named}: every non-zero natural "
+                      "frequency, ascending"
                       + (" (the cart's rigid-body zero left out)" if chain.pivot == "cart" else "")]
         if self.limit:
-            pairs = ", ".join(f"omega_{k} = {w!r}" for k, w in self.limit.items())
-            lines.append(f"dashed in the figure, the fixed-pivot limit (m_0 -> infinity), rad/s: {pairs}")
+            pairs = ", ".join(f"{f}_{k} = {float(from_angular(np.float64(w), curves_unit))!r}"
+                              for k, w in self.limit.items())
+            lines.append(f"dashed in the figure, the fixed-pivot limit (m_0 -> infinity), {named}: {pairs}")
         return lines
+
+    def _curve_columns(self, unit: str) -> list[str]:
+        """The curves' column names: ``omega_k`` in rad/s, ``f_k`` in Hz."""
+        return [c if unit == "rad/s" else "f" + c.removeprefix("omega") for c in self.columns[1:]]
 
     def _fixed(self) -> list[str]:
         s, chain = self.study, self.chain
@@ -149,21 +181,58 @@ class FigureData:
             lines.append(f"links added: 1 kg, 1 m{hinge} each")
         return ["fixed: " + line for line in lines]
 
-    def to_csv(self) -> str:
-        """The CSV text: ``#`` comment lines, a header row, then one row per point.
+    @overload
+    def to_csv(self, path: None = None, *, unit: str = "rad/s", overwrite: bool = False) -> str: ...
+    @overload
+    def to_csv(self, path: str | Path, *, unit: str = "rad/s", overwrite: bool = False) -> Path: ...
+
+    def to_csv(self, path: str | Path | None = None, *, unit: str = "rad/s", overwrite: bool = False) -> str | Path:
+        """The CSV: ``#`` comment lines, a header row, then one row per point; the text, or written to ``path``.
 
         The first column is the swept parameter (the number of pendulums for a growth
-        figure), then one column per curve, rad/s; numbers are written with
+        figure), then one column per curve in ``unit``; numbers are written with
         ``repr``, so they read back exactly: with pandas,
         ``pandas.read_csv(path, comment="#")``; with NumPy, without the comment lines,
         ``numpy.loadtxt([s for s in open(path) if s[0] != "#"], delimiter=",", skiprows=1)``.
+
+        Parameters
+        ----------
+        path : str or pathlib.Path, optional
+            The file to write, or a directory: then the file is ``path/figNN.csv``.  None: return the text.
+        unit : {"rad/s", "Hz"}
+            The curves' unit (any case): angular frequency ``omega_k`` or ordinary frequency ``f_k = omega_k / (2 pi)``.
+        overwrite : bool
+            Data redrawn for other values than the paper's never replaces an existing file unless this is true
+            (so the paper's ``figNN.csv`` is not overwritten by accident); the paper's own data may always be
+            rewritten.
+
+        Returns
+        -------
+        str or pathlib.Path
+            The text, or the file written.
+
+        Raises
+        ------
+        FileExistsError
+            For data redrawn for other values and an existing file, unless ``overwrite``.
         """
-        out = [f"# {line}" for line in self.comments()]
-        out.append(",".join(self.columns))
+        unit = check_unit(unit)
+        out = [f"# {line}" for line in self.comments(unit)]
+        out.append(",".join([self.columns[0], *self._curve_columns(unit)]))
         first = [str(int(v)) for v in self.x] if self.study.growth else [repr(float(v)) for v in self.x]
-        for head, row in zip(first, self.curves, strict=True):
+        for head, row in zip(first, from_angular(self.curves, unit), strict=True):
             out.append(",".join([head, *(repr(float(w)) for w in row)]))
-        return "\n".join(out) + "\n"
+        text = "\n".join(out) + "\n"
+        if path is None:
+            return text
+        target = Path(path)
+        if target.is_dir():
+            target = target / f"{self.key}.csv"
+        if target.exists() and not (overwrite or self.is_papers):
+            raise FileExistsError(f"{target} exists and this is {self.key} redrawn for other values than the "
+                                  "paper's: pass overwrite=True to replace it, or another path")
+        target.write_text(text, encoding="utf-8")
+        return target
 
 
 def _chain_for(s: Study, chain: object) -> Chain:
@@ -253,7 +322,8 @@ def figure_data(ref: int | str, chain: Chain | None = None, values: npt.ArrayLik
 
 @set_module("pendpaper.figures")
 def write_figure_data(ref: int | str, path: str | Path, chain: Chain | None = None,
-                      values: npt.ArrayLike | None = None, *, link: int | None = None) -> Path:
+                      values: npt.ArrayLike | None = None, *, link: int | None = None, unit: str = "rad/s",
+                      overwrite: bool = False) -> Path:
     """Write :func:`~pendpaper.figures.figure_data` as CSV (:meth:`~pendpaper.figures.FigureData.to_csv`).
 
     Parameters
@@ -264,15 +334,21 @@ def write_figure_data(ref: int | str, path: str | Path, chain: Chain | None = No
         The file to write, or a directory: then the file is ``path/figNN.csv``.
     chain, values, link
         As for :func:`~pendpaper.figures.figure_data` (default: the paper's).
+    unit, overwrite
+        As for :meth:`~pendpaper.figures.FigureData.to_csv`: the curves' unit, and whether data redrawn for
+        other values may replace an existing file.
 
     Returns
     -------
     pathlib.Path
         The file written.
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> import pendpaper as pp
+    >>> folder = tempfile.mkdtemp()
+    >>> pp.figures.write_figure_data(12, folder).name
+    'fig12.csv'
     """
-    data = figure_data(ref, chain, values, link=link)
-    target = Path(path)
-    if target.is_dir():
-        target = target / f"{data.key}.csv"
-    target.write_text(data.to_csv(), encoding="utf-8")
-    return target
+    return figure_data(ref, chain, values, link=link).to_csv(path, unit=unit, overwrite=overwrite)
