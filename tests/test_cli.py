@@ -365,3 +365,31 @@ def test_check_figure_with_numbers_shows_the_verdict_then_the_table(capsys):
 def test_check_figure_outside_the_paper_exits_2(capsys):
     code, _, err = run(capsys, "check", "--figure", "51")
     assert code == 2 and "--figure must be a paper figure number in 1..50, got 51" in err
+
+
+def test_figures_writes_its_data_in_the_unit_asked(tmp_path, capsys):
+    code, _, _ = run(capsys, "figures", "--out", str(tmp_path), "--only", "12", "--data", "--unit", "hz",
+                     "--jobs", "1")
+    assert code == 0
+    from pendpaper.figures import figure_data
+
+    assert (tmp_path / "fig12.csv").read_text() == figure_data(12).to_csv(unit="Hz")
+
+
+def test_a_redraw_refuses_to_replace_the_papers_figure_unless_forced(tmp_path, capsys):
+    assert run(capsys, "figures", "--out", str(tmp_path), "--only", "12", "--jobs", "1")[0] == 0
+    before = (tmp_path / "fig12.png").read_bytes()
+    redraw = ("figures", "--out", str(tmp_path), "--only", "12", "--jobs", "1", "--masses", "1,2", "--lengths", "1,1")
+    code, _, err = run(capsys, *redraw)
+    assert code == 2 and "fig12.png exists" in one_error_line(err, "figures") and "--force" in err
+    assert (tmp_path / "fig12.png").read_bytes() == before
+    assert run(capsys, *redraw, "--force")[0] == 0
+    assert (tmp_path / "fig12.png").read_bytes() != before
+
+
+def test_freq_reads_the_unit_in_any_case(capsys):
+    argv = ("freq", "--masses", "1,1", "--lengths", "1,1")
+    shown = {run(capsys, *argv, *unit)[1] for unit in (["--unit", "hz"], ["--unit", "HZ"], ["--hz"])}
+    assert len(shown) == 1 and "natural frequencies (Hz)" in shown.pop()
+    code, _, err = run(capsys, *argv, "--unit", "rpm")
+    assert code == 2 and "must be rad/s or Hz (any case), got 'rpm'" in err

@@ -249,3 +249,33 @@ def test_a_redrawn_figures_csv_describes_the_figure_drawn():
                      "the triple pendulum (tilting pivot)")
     paper = figures.figure_data(28)
     assert paper.is_papers and paper.comments()[1].startswith("paper's caption: ")
+
+
+def test_figure_data_reads_in_one_line():
+    data = figures.figure_data(28, pp.Chain.uniform(6, "cart"), [0.5, 1.0, 2.0], link=5)
+    assert repr(data) == ("FigureData(fig28: 3 points of l_5, 0.5 to 2 m; curves omega_1, omega_2, omega_3, omega_4, "
+                          "omega_5, omega_6 in rad/s; 6-pendulum, cart pivot)")
+    assert repr(figures.figure_data(8)).endswith("n = 2 to 22 pendulums; curves omega in rad/s; the paper's chain)")
+
+
+def test_to_csv_writes_a_file_in_rad_s_or_hz(tmp_path):
+    data = figures.figure_data(12, values=[1.0, 20.0])
+    assert data.to_csv(tmp_path / "m.csv") == tmp_path / "m.csv"
+    assert (tmp_path / "m.csv").read_text() == data.to_csv()
+    assert data.to_csv(tmp_path) == tmp_path / "fig12.csv"
+    rows = [line.split(",") for line in data.to_csv(unit="hz").splitlines() if not line.startswith("#")]
+    assert rows[0] == ["m_0", "f_1", "f_2"]
+    hz = np.array(rows[1:], dtype=float)[:, 1:]
+    assert np.array_equal(hz, data.curves / (2 * np.pi))  # the same division, bit for bit
+    assert f"f_1 = {data.limit[1] / (2 * np.pi)!r}" in data.to_csv(unit="Hz")
+
+
+def test_a_redraw_never_replaces_a_file_unless_asked(tmp_path):
+    paper = figures.write_figure_data(28, tmp_path)
+    before = paper.read_text()
+    with pytest.raises(FileExistsError, match=r"fig28\.csv exists .* overwrite=True"):
+        figures.write_figure_data(28, tmp_path, values=[0.5, 1.0])
+    assert paper.read_text() == before
+    assert figures.write_figure_data(28, tmp_path) == paper  # the paper's own data may be rewritten
+    figures.write_figure_data(28, tmp_path, values=[0.5, 1.0], overwrite=True)
+    assert paper.read_text() == figures.figure_data(28, values=[0.5, 1.0]).to_csv()
