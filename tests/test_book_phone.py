@@ -16,7 +16,8 @@ ZOOM_PAGE = "book/06-1-translating-pivot.html"  # the chapter with the most figu
 
 
 def test_a_tap_on_a_figure_opens_the_zoomable_view(phone: BrowserContext, server: str) -> None:
-    """Tap a figure: the full-resolution image opens over the page (book/_static/zoom.js); pinch zooms; Esc closes."""
+    """Tap a figure: the full-resolution image opens over the page at least 2x as large (book/_static/zoom.js);
+    pinch zooms further; Esc closes."""
     with visit(phone, server, ZOOM_PAGE) as (report, page):
         link = page.locator("figure a.image-reference").first
         link.scroll_into_view_if_needed()
@@ -29,6 +30,12 @@ def test_a_tap_on_a_figure_opens_the_zoomable_view(phone: BrowserContext, server
         assert page.url.endswith(ZOOM_PAGE), "the tap navigated away instead of opening the view"
         assert view.get_attribute("src") == link.evaluate("a => a.href") and href
         assert view.get_attribute("alt") == alt
+        in_page = link.locator("img").bounding_box()["width"]
+        page.wait_for_function("() => { const i = document.querySelector('.pp-zoom img');"
+                               " return i.complete && getComputedStyle(i).transform !== 'none'; }")
+        opened = view.bounding_box()["width"] / in_page
+        assert round(opened, 3) >= 2, f"the view opened the figure {opened:.2f}x as wide as in the page"
+        before = view.evaluate("i => new DOMMatrix(getComputedStyle(i).transform).a")
         cdp = phone.new_cdp_session(page)  # a two-finger pinch, spreading from 30 to 190 px
 
         def touch(kind: str, points: list[tuple[float, float]]) -> None:
@@ -40,7 +47,7 @@ def test_a_tap_on_a_figure_opens_the_zoomable_view(phone: BrowserContext, server
             touch("touchMove", [(195 - d / 2, 420), (195 + d / 2, 420)])
         touch("touchEnd", [])
         scale = view.evaluate("i => new DOMMatrix(getComputedStyle(i).transform).a")
-        assert scale > 2, f"the pinch zoomed the figure {scale}x"
+        assert scale >= min(8, 2 * before), f"the pinch zoomed the figure from {before}x to {scale}x"
         page.keyboard.press("Escape")
         page.locator(".pp-zoom").wait_for(state="detached")
         assert not report.page_errors, report.page_errors

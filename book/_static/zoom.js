@@ -1,16 +1,20 @@
 /* pendpaper: a tap on a figure opens it full screen, zoomable (project issue 20, item 4).
  *
  * Every image of the book is a link to its full-resolution file (book/_ext/image_links.py); without
- * JavaScript the link opens the file.  With it, the file opens in an overlay on the page: pinch (two
- * fingers) or the mouse wheel zooms about the fingers or the pointer, one finger or the mouse drags the
- * zoomed image, a double tap zooms in or back out, and a tap, the close button or Escape closes it.
+ * JavaScript the link opens the file.  With it, the file opens in an overlay on the page, at least
+ * OPEN_ENLARGEMENT times as large as the figure in the page and centred on the point tapped (on a phone the
+ * whole screen is little wider than the text column, so the view fitted to the screen would hardly enlarge
+ * it): pinch (two fingers) or the mouse wheel zooms about the fingers or the pointer, one finger or the
+ * mouse drags the zoomed image, a double tap shows the whole figure or zooms back in, and a tap, the close
+ * button or Escape closes it.
  * Registered in _config.yml (html_js_files); styles in book/_static/zoom.css.  No library, no network.
  */
 (function () {
   "use strict";
   var MAX_SCALE = 8;
+  var OPEN_ENLARGEMENT = 2;   // the view opens at least this many times the figure's width in the page
 
-  function open(link, img) {
+  function open(link, img, tapX, tapY) {
     var overlay = document.createElement("div");
     overlay.className = "pp-zoom";
     overlay.setAttribute("role", "dialog");
@@ -27,7 +31,7 @@
     close.textContent = "\u00d7";
     var hint = document.createElement("p");
     hint.className = "pp-zoom-hint";
-    hint.textContent = "Pinch or scroll to zoom, drag to move; tap or Esc to close.";
+    hint.textContent = "Pinch or scroll to zoom, drag to move, double-tap for the whole figure; tap or Esc to close.";
     overlay.append(big, close, hint);
     document.body.appendChild(overlay);
     document.documentElement.classList.add("pp-zoom-open");
@@ -69,6 +73,13 @@
       return {x: p.reduce(function (s, q) { return s + q.x; }, 0) / n,
               y: p.reduce(function (s, q) { return s + q.y; }, 0) / n};
     }
+
+    var inPage = img.getBoundingClientRect().width;
+    function enlarge() {                   // open OPEN_ENLARGEMENT times the figure in the page, about the tap
+      var fitted = big.getBoundingClientRect().width;   // scale 1: the whole figure on the screen
+      if (fitted > 0 && inPage > 0) zoomAt(tapX, tapY, OPEN_ENLARGEMENT * inPage / fitted);
+    }
+    if (big.complete && big.naturalWidth) enlarge(); else big.addEventListener("load", enlarge, {once: true});
 
     overlay.addEventListener("wheel", function (event) {
       event.preventDefault();
@@ -112,7 +123,8 @@
       if (now - lastTap < 350) {           // a double tap: zoom in, or back out
         lastTap = 0;
         clearTimeout(overlay.pendingClose);
-        zoomAt(event.clientX, event.clientY, scale > 1 ? 1 / scale : 2.5);
+        zoomAt(event.clientX, event.clientY, scale > 1 ? 1 / scale : OPEN_ENLARGEMENT * inPage /
+               big.getBoundingClientRect().width);
         return;
       }
       lastTap = now;
@@ -131,6 +143,6 @@
     var img = link && link.querySelector("img");
     if (!img) return;
     event.preventDefault();
-    open(link, img);
+    open(link, img, event.clientX, event.clientY);
   });
 })();
