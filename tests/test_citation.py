@@ -17,6 +17,8 @@ import jsonschema
 import pytest
 import yaml
 
+import pendpaper
+
 ROOT = Path(__file__).resolve().parent.parent
 SCHEMA = Path(__file__).resolve().parent / "data" / "cff-schema-1.2.0.json"
 SCHEMA_SHA256 = "0b8d22140da702d766df318dcff3a91af2f39521298dcf36d76315fd99cc169b"
@@ -28,6 +30,7 @@ README = (ROOT / "README.md").read_text(encoding="utf-8")
 CITE_PAGE = (ROOT / "book" / "cite.md").read_text(encoding="utf-8")
 LICENSE = (ROOT / "LICENSE").read_text(encoding="utf-8")
 BIB = (ROOT / "references.bib").read_text(encoding="utf-8")
+REPOSITORY = "https://github.com/pendpaper/pendpaper"
 
 MIT_TERMS = [  # the MIT License's operative sentences, whitespace-normalized
     "Permission is hereby granted, free of charge, to any person obtaining a copy of this software and associated "
@@ -93,7 +96,10 @@ def test_the_schema_rejects_what_it_should(broken):
 
 def test_the_companion_is_the_software_with_the_packages_version_and_license():
     assert CFF["type"] == "software"
-    assert str(CFF["version"]) == PROJECT["version"]
+    assert str(CFF["version"]) == PROJECT["version"] == pendpaper.__version__
+    assert CFF["repository-code"] == REPOSITORY
+    (year,) = re.findall(r"^Copyright \(c\) (\d{4})", LICENSE, re.MULTILINE)
+    assert CFF["date-released"][:4] == year
     assert CFF["license"] == PROJECT["license"] == "MIT"
     assert [a["name"] for a in CFF["authors"]] == [a["name"] for a in PROJECT["authors"]]
 
@@ -106,7 +112,7 @@ def test_the_paper_is_the_reference():
     assert (entry["volume"], entry["start"], entry["end"], entry["year"]) == (93, 3699, 3740, 2023)
     assert [(a["family-names"], a["given-names"]) for a in entry["authors"]] == [
         ("Bondada", "Ananya"), ("Nair", "Vinay G.")]
-    assert "preferred-citation" not in CFF or CFF["preferred-citation"]["doi"] == PAPER_DOI
+    assert CFF["preferred-citation"] == entry  # the paper is the work to cite first
 
 
 def test_the_paper_in_citation_cff_is_the_books_bibliography_entry():
@@ -133,8 +139,8 @@ def test_license_is_mit_and_names_the_authors():
 @pytest.mark.parametrize("name, text", [("README.md", README), ("book/cite.md", CITE_PAGE)])
 def test_readme_and_book_say_how_to_cite(name, text):
     if name == "README.md":
-        assert "\n## How to cite\n" in text
-        text = text.split("\n## How to cite\n", 1)[1].split("\n## ", 1)[0]
+        assert "\n## Cite\n" in text
+        text = text.split("\n## Cite\n", 1)[1].split("\n## ", 1)[0]
     else:
         assert text.startswith("# How to cite\n")
     body = flat(text)
@@ -145,7 +151,8 @@ def test_readme_and_book_say_how_to_cite(name, text):
     # the companion: its authors, its title and its version as CITATION.cff gives them
     assert CFF["authors"][0]["name"] in body
     assert flat(CFF["title"]) in body.replace("*", "")
-    assert f"version {CFF['version']}" in body
+    assert f"version {CFF['version']} ({CFF['date-released'][:4]})" in body
+    assert CFF["repository-code"] in body
     assert "CITATION.cff" in body
 
 
@@ -153,6 +160,8 @@ def test_the_companions_bibtex_matches_citation_cff():
     entry = bibtex_entry(CITE_PAGE, "pendpaper")
     fields = dict(re.findall(r"^\s*(\w+)\s*=\s*\{(.*)\},?$", entry, re.MULTILINE))
     assert fields["version"] == str(CFF["version"])
+    assert fields["year"] == CFF["date-released"][:4]
+    assert fields["url"] == CFF["repository-code"]
     assert fields["author"] == "{" + CFF["authors"][0]["name"] + "}"
     assert fields["title"].replace(r"\&", "&") == CFF["title"]
     assert fields["license"] == CFF["license"]

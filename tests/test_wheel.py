@@ -5,7 +5,7 @@ the environment, offline), from a copy of the files an sdist takes, so the work 
 checked by twine and installed into a fresh virtual environment of each tested Python (this one, and
 Debian's ``/usr/bin/python3`` where it is another version) -- no system site packages, so ``pendpaper``
 there can only be the wheel's -- with its dependencies from uv's cache (``--offline``, the versions
-``requirements.txt`` pins).  README's "Use the package" block then runs in that environment.
+``requirements.txt`` pins).  README's "Use" block then runs in that environment.
 """
 
 from __future__ import annotations
@@ -104,7 +104,7 @@ def test_the_wheel_holds_the_package_data_and_the_command(dist: Path) -> None:
 def test_readme_use_the_package_runs_in_a_fresh_environment(venv: Path, tmp_path: Path) -> None:
     """README's block, run by the fresh environment's python in an empty folder: the wheel's pendpaper."""
     script = tmp_path / "use.py"
-    script.write_text("import pendpaper\nprint(pendpaper.__file__)\n" + readme_block("Use the package"),
+    script.write_text("import pendpaper\nprint(pendpaper.__file__)\n" + readme_block("Use"),
                       encoding="utf-8")
     env = {k: v for k, v in os.environ.items() if k not in ("PYTHONPATH", "PYTHONHOME", "VIRTUAL_ENV")}
     done = run(venv, script, cwd=tmp_path, env={**env, "MPLBACKEND": "Agg"})
@@ -127,3 +127,17 @@ def test_readme_names_the_pythons_that_are_tested() -> None:
     for python in INTERPRETERS:
         assert f"{version(python)}" in text, f"README does not name the tested Python {version(python)} ({python})"
     assert "Debian 13's" not in text  # 3.11.2 is Debian 12's python3
+
+
+@pytest.mark.slow
+def test_the_wheel_without_its_extras_says_which_to_install(venv: Path, tmp_path: Path) -> None:
+    """The wheel brings numpy and scipy only: what needs matplotlib says so in one line, the command line too."""
+    env = {k: v for k, v in os.environ.items() if k not in ("PYTHONPATH", "PYTHONHOME", "VIRTUAL_ENV")}
+    line = "pendpaper.figures needs matplotlib: pip install 'pendpaper[figures]'"
+    done = subprocess.run([str(venv), "-c", "from pendpaper import figures"], capture_output=True, text=True,
+                          cwd=tmp_path, env=env, timeout=300)
+    assert done.returncode == 1 and done.stderr.splitlines()[-1] == f"ModuleNotFoundError: {line}", done.stderr
+    done = subprocess.run([str(venv.parent / "pendpaper"), "figures", "--only", "12", "--out", "figs"],
+                          capture_output=True, text=True, cwd=tmp_path, env=env, timeout=300)
+    assert (done.returncode, done.stderr) == (2, f"pendpaper figures: error: {line}\n")
+    assert not (tmp_path / "figs").exists()
