@@ -1,9 +1,11 @@
-"""Examples are tests: every docstring example of the package and every code block of README.md runs, and passes.
+"""Examples are tests: every docstring example of the package, every code block of README.md and every recipe of
+book/howto.md runs, and passes.
 
 * Docstring examples run as doctests (``ELLIPSIS``, ``NORMALIZE_WHITESPACE``), one test per docstring that has
   any, in every module of ``pendpaper`` (the figures with matplotlib's Agg backend).
-* README's Python blocks each run alone in an empty namespace, as a reader pastes one; a line whose comment
-  shows its value (``# array([0.   , 3.527, 6.813])``) evaluates to it at the digits shown.
+* README's Python blocks and the recipes of book/howto.md (one Python block each) each run alone in an empty
+  namespace, in a fresh folder, as a reader pastes one into a new session; a line whose comment shows its value
+  (``# array([0.   , 3.527, 6.813])``) evaluates to it at the digits shown.
 * README's shell blocks: each ``pendpaper`` command runs as written, in a fresh folder (``.venv/bin/`` is this
   environment's); each ``make`` target named must exist in the Makefile; every other line is one of
   :data:`ENVIRONMENT_LINES`, commands that set up or run the environment itself, each covered by the test named.
@@ -30,6 +32,7 @@ import pendpaper
 matplotlib.use("Agg")
 ROOT = Path(__file__).resolve().parent.parent
 README = (ROOT / "README.md").read_text(encoding="utf-8")
+HOWTO = (ROOT / "book" / "howto.md").read_text(encoding="utf-8")
 FLAGS = doctest.ELLIPSIS | doctest.NORMALIZE_WHITESPACE
 
 
@@ -65,8 +68,13 @@ def test_docstring_example(test: doctest.DocTest) -> None:
     assert result.failed == 0, "".join(output)
 
 
-def blocks(language: str) -> list[str]:
-    return re.findall(rf"^```{language}\n(.*?)^```", README, re.S | re.M)
+def blocks(language: str, text: str = README) -> list[str]:
+    return re.findall(rf"^```{language}\n(.*?)^```", text, re.S | re.M)
+
+
+PYTHON_BLOCKS = {**{f"README.md python block {n}": b for n, b in enumerate(blocks("python"), start=1)},
+                 **{f"book/howto.md recipe {n}": b for n, b in enumerate(blocks("python", HOWTO), start=1)}}
+"""Every Python block a reader may paste alone: README's, and each how-to recipe."""
 
 
 SHOWN = re.compile(r"#\s*(array\(\[[^\]]*\]\)|[-+]?\d[\d.eE+-]*(?=\s{2}|\s*$))")
@@ -97,17 +105,17 @@ def shown_values(block: str) -> list[tuple[int, str, str]]:
     return found
 
 
-@pytest.mark.parametrize("number", range(len(blocks("python"))), ids=lambda n: f"block{n + 1}")
-def test_a_readme_python_block_runs_alone_and_shows_what_it_says(number, tmp_path, monkeypatch):
+@pytest.mark.parametrize("name", PYTHON_BLOCKS)
+def test_a_python_block_runs_alone_and_shows_what_it_says(name, tmp_path, monkeypatch):
     """Each block in an empty namespace, as a reader pastes it alone; a line whose comment shows a value (an array
     or a number) evaluates to that value at the digits shown."""
     monkeypatch.chdir(tmp_path)  # the examples write files (fig12.csv) where the reader is
-    block = blocks("python")[number]
+    block = PYTHON_BLOCKS[name]
     namespace: dict[str, object] = {"__name__": "__main__"}
     try:
-        exec(compile(block, f"README.md python block {number + 1}", "exec"), namespace)
+        exec(compile(block, name, "exec"), namespace)
     except Exception as error:  # the block and the error, not just a traceback into exec
-        raise AssertionError(f"README's python block {number + 1} fails alone: {error!r}\n{block}") from error
+        raise AssertionError(f"{name} fails alone: {error!r}\n{block}") from error
     finally:
         import matplotlib.pyplot as plt
 
@@ -115,14 +123,22 @@ def test_a_readme_python_block_runs_alone_and_shows_what_it_says(number, tmp_pat
     for line, expression, comment in shown_values(block):
         value = np.ravel(np.asarray(eval(expression, namespace), dtype=float))
         shown = shown_numbers(comment)
-        assert value.size == len(shown), f"README python block {number + 1}, line {line}: {expression} is {value}"
+        assert value.size == len(shown), f"{name}, line {line}: {expression} is {value}"
         for got, (printed, half_unit) in zip(value, shown, strict=True):
             assert abs(got - printed) <= half_unit * (1 + 1e-9), (
-                f"README python block {number + 1}, line {line}: {expression} = {value}, README shows {comment}")
+                f"{name}, line {line}: {expression} = {value}, the page shows {comment}")
 
 
 def test_readme_shows_values_to_compare():
     assert sum(len(shown_values(block)) for block in blocks("python")) >= 2
+
+
+def test_each_howto_recipe_is_one_block_that_starts_with_its_imports():
+    """A recipe pasted alone into a new session needs its imports first (the runs above check that it then works)."""
+    recipes = HOWTO.split("\n## ")[1:]
+    assert len(recipes) >= 6 and all(len(blocks("python", "\n" + r)) == 1 for r in recipes)
+    for block in blocks("python", HOWTO):
+        assert block.startswith(("import ", "from ")), block
 
 
 ENVIRONMENT_LINES = {

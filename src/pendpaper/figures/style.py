@@ -52,7 +52,7 @@ STACKED_ASPECT = 0.62
 WIDE_HEIGHT_IN = 7.2
 """The length a "wide" figure's ``aspect`` multiplies, inches (the width such figures had before)."""
 DISPLAY_DPI = 150
-"""Resolution of the PNG a figure shows itself as in Jupyter (:meth:`PaperFigure._repr_png_`), as the book's."""
+"""Resolution of the PNG a figure shows itself as in Jupyter (:class:`PaperFigure`), as the book's notebooks."""
 
 RC = {
     "figure.dpi": 110,
