@@ -64,3 +64,10 @@ def test_figures_drawn_in_a_script_stay_out_of_pyplot():
         """)
     done = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, check=True, timeout=300)
     assert done.stdout.split() == ["1", "True"], done.stderr
+
+
+def test_a_heat_map_drawn_on_its_own_axes_shows_in_a_fresh_kernel():
+    """``Sensitivity.plot()`` without ``ax`` draws through pyplot, as ``pandas``' ``.plot()`` does: the kernel's
+    backend shows the figure at the end of the cell."""
+    outputs = run_cell("import pendpaper as pp\npp.sweep.sensitivity(pp.Chain.uniform(2, 'fixed')).plot()")
+    assert sum("image/png" in o.get("data", {}) for o in outputs) == 1, outputs

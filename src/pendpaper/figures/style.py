@@ -105,6 +105,10 @@ class PaperFigure(Figure):
     (True, b'\x89PNG')
     """
 
+    def __repr__(self) -> str:
+        """As matplotlib writes a figure, ``<Figure size 495x336.6 with 1 Axes>``: it is one."""
+        return super().__repr__().replace(f"<{type(self).__name__} ", "<Figure ", 1)
+
     def _repr_png_(self) -> bytes:
         """The PNG IPython shows for the figure (:data:`DISPLAY_DPI`, cropped, :func:`readable`)."""
         buffer = BytesIO()
