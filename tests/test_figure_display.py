@@ -71,3 +71,10 @@ def test_a_heat_map_drawn_on_its_own_axes_shows_in_a_fresh_kernel():
     backend shows the figure at the end of the cell."""
     outputs = run_cell("import pendpaper as pp\npp.sweep.sensitivity(pp.Chain.uniform(2, 'fixed')).plot()")
     assert sum("image/png" in o.get("data", {}) for o in outputs) == 1, outputs
+
+
+def test_show_hands_the_figure_to_the_kernels_backend_once():
+    outputs = run_cell("from pendpaper import figures\nfig = figures.fig12()\nfig.show()\n"
+                       "import matplotlib.pyplot as plt\nprint(len(plt.get_fignums()))")
+    assert [o["type"] for o in outputs if "image/png" in o.get("data", {})] == ["display_data"], outputs
+    assert [o["text"] for o in outputs if o["type"] == "stream"] == ["0\n"]  # the inline backend closes it
