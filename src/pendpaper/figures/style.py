@@ -130,7 +130,8 @@ class PaperFigure(Figure):
         import matplotlib.pyplot as plt
         from matplotlib import _pylab_helpers
 
-        if self.canvas.manager is None:
+        if not any(m.canvas.figure is self for m in _pylab_helpers.Gcf.get_all_fig_managers()):
+            # as matplotlib itself restores an unpickled figure to pyplot (Figure.__setstate__)
             numbers = plt.get_fignums()
             manager = plt._get_backend_mod().new_figure_manager_given_figure(max(numbers, default=0) + 1, self)
             _pylab_helpers.Gcf._set_new_active_manager(manager)
