@@ -141,6 +141,11 @@ class PaperFigure(Figure):
             plt.show()
 
 
+# matplotlib writes every Artist subclass a set() of its own, documented from its properties; PaperFigure adds none,
+# so Figure's is the same one (and the API page documents no copy of it).
+del PaperFigure.set
+
+
 def new_figure(width: str = "single", aspect: float = 0.68, ncols: int = 1,
                stack: bool | None = None) -> tuple[Figure, np.ndarray]:
     """A figure in the book's style with ``ncols`` panels (returned as a 1-d array of axes).
