@@ -18,7 +18,7 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING, Any
 
-from .._namespace import set_module
+from .._namespace import require, set_module
 from .._validation import chain as check_chain
 from .._validation import integer, integers, one_of, positive
 from ..modal import natural_frequencies
@@ -137,7 +137,7 @@ def reference_frequencies(chain: Chain, indices: Sequence[int], digits: int = 30
     digits : int
         Working precision in decimal digits; the result is good to about that many.
     """
-    import mpmath
+    mpmath = require("mpmath", "pendpaper.testing", "testing")
 
     chain = check_chain("chain", chain)
     indices = integers("indices", indices, low=0, high=chain.ndof - 1, what="a frequency number")
@@ -165,7 +165,7 @@ def hanging_chain_limit(k: int, cart_ratio: float | None = None, g: float = 9.81
     or of ``(mu z / 2) J0(z) + J1(z) = 0`` for a cart of ``mu = cart_ratio`` times the
     chain's mass (see :mod:`pendpaper.continuum`).
     """
-    import mpmath
+    mpmath = require("mpmath", "pendpaper.testing", "testing")
 
     k, g, digits = integer("k", k, low=1), positive("g", g), integer("digits", digits, low=1)
     cart_ratio = None if cart_ratio is None else positive("cart_ratio", cart_ratio)
@@ -201,7 +201,7 @@ def long_chain_reference(
     list of mpmath.mpf
         The ``k`` lowest non-zero frequencies (rad/s).
     """
-    import mpmath
+    mpmath = require("mpmath", "pendpaper.testing", "testing")
 
     n, k = integer("n", n, low=1), integer("k", k, low=1)
     one_of("pivot", pivot, ("fixed", "cart"))  # a hinged chain has no regular limit
