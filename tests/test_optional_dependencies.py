@@ -19,7 +19,7 @@ CASES = {  # missing module -> (what the reader runs, the one line)
     "control": ("import pendpaper as pp\npp.feedback.lqr(pp.Chain.uniform(2, 'cart'))",
                 "pendpaper.feedback needs python-control: pip install 'pendpaper[control]'"),
     "mpmath": ("import pendpaper as pp\npp.testing.reference_frequencies(pp.Chain.uniform(2, 'fixed'), [0])",
-               "pendpaper.testing needs mpmath: pip install 'mpmath'"),
+               "pendpaper.testing needs mpmath: pip install 'pendpaper[testing]'"),
 }
 
 
