@@ -61,19 +61,23 @@ springs.  What it does not: the vertical, pitch, yaw and roll degrees of freedom
 rigid bodies, violin modes of the wires -- for those, pygwinc (``gwinc.suspension``).
 """
 
-from ._damping import Damping, Dashpots, Structural, ViscousLinks
+from ._damping import Anelastic, Damping, Dashpots, Structural, ViscousLinks
 from ._dilution import diluted_loss, dilution_factors
 from ._force import force_response, thermal_noise
 from ._ground import acceleration_sensitivity, cart_force_response, ground_transmissibility, inertial_sensor_response
 from ._ground_tilt import ground_tilt_response, ground_tilt_sensor_reading
 from ._gwinc import from_gwinc
 from ._quality import quality_factors
+from ._suspension import Fiber, Suspension
 from ._tilt import tilt_sensor_reading, tilt_transmissibility
 
 __all__ = [
+    "Anelastic",
     "Damping",
     "Dashpots",
+    "Fiber",
     "Structural",
+    "Suspension",
     "ViscousLinks",
     "acceleration_sensitivity",
     "cart_force_response",

@@ -19,6 +19,10 @@ its frame costs nothing, so none couples a bob to inertial space.
 * :class:`Dashpots` -- a physical dashpot ``c_j`` (N s/m) on the relative horizontal
   motion of link ``j``'s two ends (link 1: the top bob against the pivot's frame):
   ``a_j = 1 + i omega c_j / k_j``, ``b_j = 1`` (hinges undamped).
+* :class:`Anelastic` -- hysteretic loss with one thermoelastic (Debye) relaxation per link,
+  ``a_j = b_j = 1 + i (eta_j + delta_j omega tau_j / (1 + omega^2 tau_j^2))`` (Zener's
+  standard anelastic solid to first order in the loss): a wire's or a blade's loss angle
+  as pygwinc computes it, with the thermoelastic peak at ``omega = 1 / tau_j``.
 
 A parameter is a scalar (every link alike) or one value per link, top first; the
 length is checked against the chain when the model is used.
@@ -90,8 +94,8 @@ class ViscousLinks:
     def __repr__(self) -> str:
         return f"ViscousLinks({_repr('beta', self.beta)})"
 
-    def factors(self, omega: NDArray[np.float64], springs: NDArray[np.float64]
-                ) -> tuple[NDArray[np.complex128], NDArray[np.complex128]]:
+    def factors(self, omega: NDArray[np.float64], springs: NDArray[np.float64],
+                lengths: NDArray[np.float64] | None = None) -> tuple[NDArray[np.complex128], NDArray[np.complex128]]:
         """``(a, b)``, shape ``(len(omega), n)``: ``1 + i omega beta_j`` for the links and the hinges alike."""
         a = 1 + 1j * omega[:, None] * _per_link("beta", self.beta, springs.size)[None, :]
         return a, a
@@ -132,8 +136,8 @@ class Structural:
     def __repr__(self) -> str:
         return f"Structural({_repr('eta', self.eta)})"
 
-    def factors(self, omega: NDArray[np.float64], springs: NDArray[np.float64]
-                ) -> tuple[NDArray[np.complex128], NDArray[np.complex128]]:
+    def factors(self, omega: NDArray[np.float64], springs: NDArray[np.float64],
+                lengths: NDArray[np.float64] | None = None) -> tuple[NDArray[np.complex128], NDArray[np.complex128]]:
         """``(a, b)``, shape ``(len(omega), n)``: ``1 + i eta_j`` at every frequency."""
         eta = _per_link("eta", self.eta, springs.size)
         a = np.broadcast_to(1 + 1j * eta, (omega.size, springs.size)).copy()
@@ -176,8 +180,8 @@ class Dashpots:
     def __repr__(self) -> str:
         return f"Dashpots({_repr('c', self.c)})"
 
-    def factors(self, omega: NDArray[np.float64], springs: NDArray[np.float64]
-                ) -> tuple[NDArray[np.complex128], NDArray[np.complex128]]:
+    def factors(self, omega: NDArray[np.float64], springs: NDArray[np.float64],
+                lengths: NDArray[np.float64] | None = None) -> tuple[NDArray[np.complex128], NDArray[np.complex128]]:
         """``(a, b)``: ``a_j = 1 + i omega c_j / k_j`` (``springs`` the ``k_j`` in N/m), ``b_j = 1``."""
         c = _per_link("c", self.c, springs.size)
         with np.errstate(over="ignore", under="ignore"):
@@ -189,8 +193,64 @@ class Dashpots:
         return False
 
 
-Damping = ViscousLinks | Structural | Dashpots
-"""A damping model: :class:`ViscousLinks`, :class:`Structural` or :class:`Dashpots`."""
-DAMPING_MODELS = (ViscousLinks, Structural, Dashpots)
+@dataclass(frozen=True, repr=False)
+class Anelastic:
+    """Structural loss with a thermoelastic relaxation: ``eta_j(omega) = eta_j + delta_j omega tau_j / (1 + (omega tau_j)^2)``.
+
+    The loss of a wire bending at its clamps, or of a blade spring, as pygwinc computes it
+    (``gwinc.suspension.wireTELoss``, ``bladeTELoss``): a frequency-independent part (bulk and
+    surface loss) and Zener's thermoelastic peak of height ``delta_j / 2`` at ``omega = 1 / tau_j``.
+    Link ``j``'s spring (and hinge) becomes ``k_j (1 + i eta_j(omega))``.
+
+    Parameters
+    ----------
+    eta : float or array_like
+        The frequency-independent loss, >= 0: one value, or one per link (top first).
+    delta : float or array_like
+        The relaxation strength, >= 0 (for a diluted wire, its thermoelastic ``Delta`` over the dilution).
+    tau : float or array_like
+        The relaxation time in s, >= 0.
+
+    Examples
+    --------
+    >>> import pendpaper as pp
+    >>> loss = pp.response.Anelastic(1e-6, delta=2e-6, tau=1e-2)  # the peak at omega = 100 rad/s
+    >>> loss.loss([10.0, 100.0, 1000.0], 1).ravel().round(10).tolist()
+    [1.198e-06, 2e-06, 1.198e-06]
+    """
+
+    eta: float | NDArray[np.float64]
+    delta: float | NDArray[np.float64] = 0.0
+    tau: float | NDArray[np.float64] = 0.0
+
+    def __post_init__(self) -> None:
+        for name in ("eta", "delta", "tau"):
+            object.__setattr__(self, name, _parameter(name, getattr(self, name)))
+
+    def __repr__(self) -> str:
+        return f"Anelastic({_repr('eta', self.eta)}, {_repr('delta', self.delta)}, {_repr('tau', self.tau)})"
+
+    def loss(self, omega: object, n: int) -> NDArray[np.float64]:
+        """``eta_j(omega)``, shape ``(len(omega), n)``, for angular frequencies ``omega`` (rad/s) and ``n`` links."""
+        w = np.atleast_1d(np.asarray(omega, dtype=float))[:, None]
+        eta, delta, tau = (_per_link(name, getattr(self, name), n)[None, :] for name in ("eta", "delta", "tau"))
+        with np.errstate(over="ignore"):
+            wt = w * tau
+            return eta + delta * np.where(np.isinf(wt), 0.0, wt / (1 + wt**2))
+
+    def factors(self, omega: NDArray[np.float64], springs: NDArray[np.float64],
+                lengths: NDArray[np.float64] | None = None) -> tuple[NDArray[np.complex128], NDArray[np.complex128]]:
+        """``(a, b)``, shape ``(len(omega), n)``: ``1 + i eta_j(omega)``."""
+        a = 1 + 1j * self.loss(omega, springs.size)
+        return a, a
+
+    def uniform(self) -> bool:
+        """Never: the relaxation makes the loss depend on frequency (a ``Structural`` model is the uniform case)."""
+        return False
+
+
+Damping = ViscousLinks | Structural | Dashpots | Anelastic
+"""A damping model: :class:`ViscousLinks`, :class:`Structural`, :class:`Dashpots` or :class:`Anelastic`."""
+DAMPING_MODELS = (ViscousLinks, Structural, Dashpots, Anelastic)
 """The damping models, for ``isinstance`` checks."""
 

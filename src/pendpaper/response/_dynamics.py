@@ -38,7 +38,8 @@ from .._validation import chain as check_chain
 from ..modal import Units, natural_frequencies, reduced_chain
 from ..model import Chain
 from ._compensated import bends, residual
-from ._damping import DAMPING_MODELS, Damping
+from ._damping import Damping
+from ._suspension import MODELS
 
 
 def frequencies(omega: object, *, positive: bool, unit: str = "rad/s") -> NDArray[np.float64]:
@@ -58,8 +59,9 @@ def frequencies(omega: object, *, positive: bool, unit: str = "rad/s") -> NDArra
 def check(chain: Chain, damping: object) -> None:
     """A TypeError (an :class:`ArgumentTypeError`) unless ``chain`` is a Chain and ``damping`` a damping model."""
     check_chain("chain", chain)
-    if not isinstance(damping, DAMPING_MODELS):
-        raise ArgumentTypeError(f"damping must be a ViscousLinks, Structural or Dashpots model, got {damping!r}")
+    if not isinstance(damping, MODELS):
+        raise ArgumentTypeError(f"damping must be a ViscousLinks, Structural, Dashpots, Anelastic or Suspension "
+                                f"model, got {damping!r}")
 
 
 def driven(chain: Chain, damping: object, bob: int | None, pivots: tuple[str, ...], what: str,
@@ -161,7 +163,7 @@ def dynamics(chain: Chain, omega: NDArray[np.float64], damping: Damping) -> Dyna
     with np.errstate(over="ignore", under="ignore", invalid="ignore"):
         w = np.ldexp(omega, -int(units.time[0]))
         k = springs(unit)
-        a, b = damping.factors(omega, springs(chain))
+        a, b = damping.factors(omega, springs(chain), chain.lengths)
     off_resonance(chain, omega, a, b)
     with np.errstate(over="ignore", under="ignore", invalid="ignore"):
         bands = 2 if unit.stiffness is not None and n > 1 and np.any(unit.stiffness[1:]) else 1

@@ -11,9 +11,12 @@ from .._validation import positive
 from ..model import Chain
 from ._damping import Damping
 from ._dynamics import dissipation, driven, dynamics, finite, frequencies, refined, scaled
+from ._suspension import Suspension
 
 BOLTZMANN = scipy.constants.k
 """The Boltzmann constant, J/K (exact in the SI)."""
+DIRECTIONS = ("horizontal", "vertical", "total")
+"""The directions of :func:`thermal_noise`."""
 
 
 def _receptance(chain: Chain, w: NDArray[np.float64], damping: Damping, at: int):
@@ -77,10 +80,19 @@ def force_response(
     return finite(scaled(u[:, b] + tail[:, b], -int(d.units.mass[0] + 2 * d.units.time[0])), w)
 
 
+def _horizontal_noise(chain: Chain, w: NDArray[np.float64], damping: Damping, temperature: float, bob: int
+                      ) -> NDArray[np.float64]:
+    """The one-sided PSD of bob ``bob``'s horizontal thermal motion, m^2/Hz, by the FDT (``w`` in rad/s)."""
+    d, u, tail = _receptance(chain, w, damping, bob)
+    with np.errstate(over="ignore", under="ignore"):
+        loss = np.ldexp(dissipation(d, u, tail), -int(d.units.mass[0] + 2 * d.units.time[0]))  # -Im(x_b / F_b), m/N
+        return finite((4 * BOLTZMANN * temperature * loss / w).astype(complex), w).real
+
+
 @set_module("pendpaper.response")
 def thermal_noise(
-    chain: Chain, omega: ArrayLike, damping: Damping, *, temperature: float = 293.15, bob: int | None = None,
-    unit: str = "rad/s",
+    chain: Chain, omega: ArrayLike, damping: Damping | Suspension, *, temperature: float = 293.15,
+    bob: int | None = None, unit: str = "rad/s", direction: str = "horizontal",
 ) -> NDArray[np.float64]:
     """The thermal motion of a bob: its displacement amplitude spectral density in m/sqrt(Hz).
 
@@ -98,16 +110,23 @@ def thermal_noise(
         A chain with a ``"fixed"`` or ``"tilt"`` pivot.
     omega : float or array_like
         Frequencies in ``unit``, > 0.
-    damping : ViscousLinks, Structural or Dashpots
+    damping : ViscousLinks, Structural, Dashpots, Anelastic or Suspension
         The loss model: :class:`~pendpaper.response.Structural` (e.g. the wires' diluted loss,
         :func:`~pendpaper.response.diluted_loss`) for internal friction, whose thermal noise
-        falls as ``omega^-5/2`` above the resonances; the viscous models for velocity damping.
+        falls as ``omega^-5/2`` above the resonances; the viscous models for velocity damping;
+        a :class:`~pendpaper.response.Suspension` (:func:`~pendpaper.response.from_gwinc`) for the
+        whole suspension, massive fibre and vertical springs.
     temperature : float
         In K, > 0 (default 293.15 K, 20 C).
     bob : int, optional
         Which bob, 1-based; default the bottom one (the test mass).
     unit : {"rad/s", "Hz"}
         The unit of ``omega``; the result is per sqrt(Hz) either way.
+    direction : {"horizontal", "vertical", "total"}
+        ``"horizontal"``: the bob's horizontal motion ``x``; ``"vertical"``: its vertical motion ``z``
+        (the chain of :meth:`Suspension.vertical_chain <pendpaper.response.Suspension.vertical_chain>`);
+        ``"total"``: its motion along a beam tilted by the suspension's ``coupling`` angle ``theta``,
+        ``sqrt(S_x + theta^2 S_z)``.  The last two need a ``Suspension`` with vertical springs.
 
     Returns
     -------
@@ -119,18 +138,34 @@ def thermal_noise(
     >>> import numpy as np
     >>> import pendpaper as pp
     >>> from scipy.constants import k as k_B
-    >>> from pendpaper.response import Structural, thermal_noise
     >>> one = pp.Chain.fixed([40.0], [0.6])  # far above the resonance: sqrt(4 k_B T eta k / (m^2 omega^5))
     >>> k, w = 40.0 * 9.81 / 0.6, 2 * np.pi * 10.0
-    >>> x = thermal_noise(one, 10.0, Structural(1e-6), temperature=290.0, unit="Hz")[0]
+    >>> x = pp.response.thermal_noise(one, 10.0, pp.response.Structural(1e-6), temperature=290.0, unit="Hz")[0]
     >>> f"{x:.4e}", f"{np.sqrt(4 * k_B * 290.0 * 1e-6 * k / ((k - 40.0 * w**2) ** 2 + (1e-6 * k) ** 2) / w):.4e}"
     ('2.5963e-18', '2.5963e-18')
+    >>> sus = pp.response.Suspension(pp.response.Structural(1e-6), vertical=[4e4],
+    ...                              vertical_loss=pp.response.Structural(1e-4), coupling=1e-3)
+    >>> h, z, t = (pp.response.thermal_noise(one, 10.0, sus, temperature=290.0, unit="Hz", direction=d)[0]
+    ...            for d in ("horizontal", "vertical", "total"))
+    >>> f"{t:.4e}", f"{np.hypot(h, 1e-3 * z):.4e}"
+    ('3.7126e-18', '3.7126e-18')
     """
+    if direction not in DIRECTIONS:
+        raise ValueError(f"direction must be one of {DIRECTIONS}, got {direction!r}")
     b = driven(chain, damping, bob, ("fixed", "tilt"), "a thermal noise")
     t = positive("temperature", temperature)
     w = frequencies(omega, positive=True, unit=unit)
-    d, u, tail = _receptance(chain, w, damping, b)
-    with np.errstate(over="ignore", under="ignore"):
-        loss = np.ldexp(dissipation(d, u, tail), -int(d.units.mass[0] + 2 * d.units.time[0]))  # -Im(x_b / F_b), m/N
-        out = np.sqrt(4 * BOLTZMANN * t * loss / w)
-    return finite(out.astype(complex), w).real
+    if direction != "horizontal" and not (isinstance(damping, Suspension) and damping.vertical is not None):
+        raise ValueError(f"direction={direction!r} needs damping to be a Suspension with vertical springs, got "
+                         f"{damping!r}")
+    power = np.zeros(w.size)
+    if direction != "vertical":
+        power = _horizontal_noise(chain, w, damping, t, b)
+    if direction != "horizontal":
+        if direction == "total" and np.isnan(damping.coupling):
+            raise ValueError("direction='total' needs the suspension's coupling angle, got coupling=nan (give "
+                             "from_gwinc the whole ifo, or coupling=)")
+        vertical, loss = damping.vertical_chain(chain)
+        z = _horizontal_noise(vertical, w, loss, t, b)
+        power = z if direction == "vertical" else power + damping.coupling**2 * z
+    return np.sqrt(power)
