@@ -195,7 +195,7 @@ class Dashpots:
 
 @dataclass(frozen=True, repr=False)
 class Anelastic:
-    """Structural loss with a thermoelastic relaxation: ``eta_j(omega) = eta_j + delta_j omega tau_j / (1 + (omega tau_j)^2)``.
+    """Structural loss with a thermoelastic relaxation: ``eta_j + delta_j omega tau_j / (1 + (omega tau_j)^2)``.
 
     The loss of a wire bending at its clamps, or of a blade spring, as pygwinc computes it
     (``gwinc.suspension.wireTELoss``, ``bladeTELoss``): a frequency-independent part (bulk and

@@ -148,7 +148,7 @@ def thermal_noise(
     >>> h, z, t = (pp.response.thermal_noise(one, 10.0, sus, temperature=290.0, unit="Hz", direction=d)[0]
     ...            for d in ("horizontal", "vertical", "total"))
     >>> f"{t:.4e}", f"{np.hypot(h, 1e-3 * z):.4e}"
-    ('3.7126e-18', '3.7126e-18')
+    ('2.6104e-18', '2.6104e-18')
     """
     if direction not in DIRECTIONS:
         raise ValueError(f"direction must be one of {DIRECTIONS}, got {direction!r}")

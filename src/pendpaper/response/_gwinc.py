@@ -138,7 +138,7 @@ def from_gwinc(suspension: Any, *, coupling: float | None = None) -> tuple[Chain
     >>> sus = {"Stage": [stage], "FiberType": "Round", "Fiber": {"Radius": 2e-4}, "Temp": 290.0, "Silica": silica}
     >>> chain, loss = pp.response.from_gwinc(sus, coupling=6.3e-4)
     >>> chain, loss.fiber.wires, round(loss.vertical[0])
-    (Chain.fixed(masses=[40.0], lengths=[0.6], g=9.80665), 4.0, 60319)
+    (Chain(pivot='fixed', masses=[40.], lengths=[0.6], g=9.80665), 4.0, 60319)
     """
     whole = _get(suspension, "Suspension") if not isinstance(suspension, (str, bytes)) else None
     struct, suspension = (suspension, whole) if whole is not None else (suspension, suspension)

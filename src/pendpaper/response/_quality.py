@@ -8,8 +8,9 @@ from numpy.typing import NDArray
 
 from .._namespace import set_module
 from ..model import Chain
-from ._damping import Damping, Structural
+from ._damping import Anelastic, Damping, Structural
 from ._dynamics import driven, dynamics
+from ._suspension import Suspension
 
 
 def _dense(band: NDArray[np.complex128], bands: int) -> NDArray[np.complex128]:
@@ -100,6 +101,10 @@ def quality_factors(chain: Chain, damping: Damping) -> NDArray[np.float64]:
     ('76.718642', '76.718642')
     """
     driven(chain, damping, None, ("fixed", "tilt", "cart"), "quality factors")
+    if isinstance(damping, (Anelastic, Suspension)):
+        raise ValueError(f"damping must not depend on frequency for quality factors (a ViscousLinks, Structural or "
+                         f"Dashpots model), got {damping!r}: evaluate its loss at the mode's frequency, "
+                         f"Structural(loss.loss(omega, n)[0])")
     units = dynamics(chain, np.zeros(1), Structural(0.0)).units
     masses = np.ldexp(chain.masses, -int(units.mass[0]))
     mass = _mass(chain, masses, float(np.ldexp(chain.cart_mass or 0.0, -int(units.mass[0]))))

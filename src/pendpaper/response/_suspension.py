@@ -14,8 +14,9 @@ the frequency-dependent spring (GG eq. 9)
 length.  Its limits are the physics the point-mass link lacks:
 
 * ``omega -> 0``: ``k = N T / (l - 2 d)``, the pendulum shortened by the bending length at each
-  end (the *flexure*: 1.2 % stiffer for aLIGO's fibres), and ``Im k / Re k = Im(2 d) / (l - 2 d)``,
-  the dissipation dilution ``D = (l - 2 d) / (d phi / 2 ... )`` that follows (``phi / D``, ``D ~ l / d``);
+  end (the *flexure*: 1.3 % stiffer for aLIGO's fibres), and, since ``d`` grows as
+  ``sqrt(1 + i phi) ~ 1 + i phi / 2``, ``Im k / Re k = phi d / (l - 2 d)``: the dissipation
+  dilution ``D = (l - 2 d) / d ~ l / d`` follows from the continuum (pygwinc's ``l / d`` above);
 * its poles, ``tan kappa l ~ 2 kappa d``: the **violin modes**, near ``f_p = p / (2 l) sqrt(T / mu)``,
   where the fibre's own mass resonates (``|k|`` through infinity, the test mass nearly held).
 
@@ -68,11 +69,12 @@ class Fiber:
     >>> import numpy as np
     >>> import pendpaper as pp
     >>> fiber = pp.response.Fiber(4, 2.9e-4, 72e9 * np.pi * 4e-4**4 / 4, pp.response.Structural(4e-10))
-    >>> k = fiber.stiffness([0.0, 2 * np.pi * 10.0], tension=97.1, length=0.59)
-    >>> (k.real / (4 * 97.1 / 0.59)).round(4).tolist()  # the pendulum shortened by its bending lengths
-    [1.0123, 1.0123]
-    >>> pp.response.Fiber(4, 2.9e-4, 1.45e-3, pp.response.Structural(0.0)).violin_frequencies(97.1, 0.59, 2)
-    array([ 985.8..., 1971.7...])
+    >>> d = np.sqrt(fiber.bending_stiffness / 97.1)  # the bending length, m
+    >>> k = fiber.stiffness(0.0, tension=97.1, length=0.59)[0]  # static: the pendulum shortened by 2 d
+    >>> f"{k.real:.6g}", f"{4 * 97.1 / (0.59 - 2 * d):.6g}"
+    ('667.036', '667.036')
+    >>> fiber.violin_frequencies(97.1, 0.59, 2).round(1)  # Hz; the string's p / (2 l) sqrt(T / mu): 490.4, 980.8
+    array([496.9, 993.7])
     """
 
     wires: float
@@ -105,8 +107,9 @@ class Fiber:
         return self.wires * t * (np.cos(x) + kappa * d * np.sin(x)) / (length * sinc - 2 * d * np.cos(x))
 
     def violin_frequencies(self, tension: float, length: float, count: int = 3) -> NDArray[np.float64]:
-        """The first ``count`` violin modes in Hz: the poles of :meth:`stiffness` with the fibres' ends held,
-        ``tan(kappa l) = 2 kappa d / (1 - (kappa d)^2) ...`` solved near ``p pi``, lossless."""
+        """The first ``count`` violin modes in Hz, lossless, with the fibres' ends held: the poles of
+        :meth:`stiffness`, ``sin(kappa l) = 2 kappa d cos(kappa l)``, by Newton's method from the string's
+        ``kappa l = p pi`` (the bending lengths shorten the vibrating string to about ``l - 2 d``)."""
         t, length = positive("tension", tension), positive("length", length)
         c, d = np.sqrt(t / self.linear_density), np.sqrt(self.bending_stiffness / t)
         out = []
@@ -118,6 +121,10 @@ class Fiber:
                 x -= f / df
             out.append(x / length * c / (2 * np.pi))
         return np.array(out)
+
+
+NO_LOSS = Structural(0.0)
+"""A lossless spring: :class:`Suspension`'s default ``vertical_loss``."""
 
 
 @dataclass(frozen=True, repr=False)
@@ -152,13 +159,13 @@ class Suspension:
     ...                              vertical_loss=pp.response.Structural(1e-4), coupling=6.3e-4)
     >>> chain, loss = sus.vertical_chain(quad)
     >>> pp.natural_frequencies(chain, unit="Hz").round(2)  # the bounce modes
-    array([ 0.68,  1.82,  2.87, 10.67])
+    array([ 0.6 ,  2.37,  3.82, 14.37])
     """
 
     horizontal: Damping
     fiber: Fiber | None = None
     vertical: NDArray[np.float64] | None = None
-    vertical_loss: Anelastic | Structural = Structural(0.0)
+    vertical_loss: Anelastic | Structural = NO_LOSS
     coupling: float = 0.0
 
     def __post_init__(self) -> None:
