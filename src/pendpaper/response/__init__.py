@@ -64,12 +64,18 @@ rigid bodies, violin modes of the wires -- for those, pygwinc (``gwinc.suspensio
 from ._damping import Anelastic, Damping, Dashpots, Structural, ViscousLinks
 from ._dilution import diluted_loss, dilution_factors
 from ._force import force_response, thermal_noise
-from ._ground import acceleration_sensitivity, cart_force_response, ground_transmissibility, inertial_sensor_response
-from ._ground_tilt import ground_tilt_response, ground_tilt_sensor_reading
+from ._ground import (
+    acceleration_sensitivity,
+    cart_force_response,
+    ground_transmissibility,
+    inertial_sensor_response,
+    loglog_slope,
+)
+from ._ground_tilt import ground_tilt_apparent_acceleration, ground_tilt_response, ground_tilt_sensor_reading
 from ._gwinc import from_gwinc
 from ._quality import quality_factors
 from ._suspension import Fiber, Suspension
-from ._tilt import tilt_sensor_reading, tilt_transmissibility
+from ._tilt import simulated_tilt_response, tilt_apparent_acceleration, tilt_sensor_reading, tilt_transmissibility
 
 __all__ = [
     "Anelastic",
@@ -85,12 +91,16 @@ __all__ = [
     "dilution_factors",
     "force_response",
     "from_gwinc",
+    "ground_tilt_apparent_acceleration",
     "ground_tilt_response",
     "ground_tilt_sensor_reading",
     "ground_transmissibility",
     "inertial_sensor_response",
+    "loglog_slope",
     "quality_factors",
+    "simulated_tilt_response",
     "thermal_noise",
+    "tilt_apparent_acceleration",
     "tilt_sensor_reading",
     "tilt_transmissibility",
 ]

@@ -7,7 +7,7 @@ import scipy.constants
 from numpy.typing import ArrayLike, NDArray
 
 from .._namespace import set_module
-from .._validation import positive
+from .._validation import ArgumentTypeError, positive
 from ..model import Chain
 from ._damping import Damping
 from ._dynamics import dissipation, driven, dynamics, finite, frequencies, refined, scaled
@@ -150,6 +150,8 @@ def thermal_noise(
     >>> f"{t:.4e}", f"{np.hypot(h, 1e-3 * z):.4e}"
     ('2.6104e-18', '2.6104e-18')
     """
+    if not isinstance(direction, str):
+        raise ArgumentTypeError(f"direction must be one of {DIRECTIONS}, got {direction!r}")
     if direction not in DIRECTIONS:
         raise ValueError(f"direction must be one of {DIRECTIONS}, got {direction!r}")
     b = driven(chain, damping, bob, ("fixed", "tilt"), "a thermal noise")

@@ -119,10 +119,33 @@ def cart_force_response(
     return finite(scaled(u, -int(d.units.mass[0] + 2 * d.units.time[0])), w)  # Z^-1: back from reduced units
 
 
+@set_module("pendpaper.response")
 def loglog_slope(omega: ArrayLike, response: ArrayLike, *, unit: str = "rad/s") -> float:
     """Least-squares slope of ``log |response|`` against ``log omega``: the roll-off exponent over a band.
 
-    ``omega`` in ``unit`` (``"rad/s"`` or ``"Hz"``); the slope does not depend on it.
+    Parameters
+    ----------
+    omega : array_like
+        At least two frequencies in ``unit`` (``"rad/s"`` or ``"Hz"``), > 0; the slope does not depend on the unit.
+    response : array_like
+        One non-zero value per frequency (complex or real; its modulus is fitted).
+    unit : {"rad/s", "Hz"}
+        The unit of ``omega``.
+
+    Returns
+    -------
+    float
+        The fitted exponent: ``-2 n`` far above the resonances of ``n`` stages.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import pendpaper as pp
+    >>> chain = pp.Chain.uniform(2, "fixed")
+    >>> band = np.geomspace(100.0, 1000.0, 50)
+    >>> h = pp.response.ground_transmissibility(chain, band, pp.response.Structural(1e-3))
+    >>> round(pp.response.loglog_slope(band, h), 2)
+    -4.0
     """
     w = frequencies(omega, positive=True, unit=unit)
     h = np.abs(np.asarray(response))

@@ -126,6 +126,7 @@ def ground_tilt_sensor_reading(
         return finite(depth + h * w**2 * inertial_sensor_response(chain, w, damping, bob=b), w)
 
 
+@set_module("pendpaper.response")
 def ground_tilt_apparent_acceleration(
     chain: Chain, omega: ArrayLike, damping: Damping, *, height: float, bob: int | None = None,
     unit: str = "rad/s",
@@ -147,9 +148,8 @@ def ground_tilt_apparent_acceleration(
     Examples
     --------
     >>> import pendpaper as pp
-    >>> from pendpaper.response import Structural
-    >>> a = ground_tilt_apparent_acceleration(pp.Chain.fixed([1.0, 1.0], [0.5, 0.5]), 1e-3, Structural(0.0),
-    ...                                       height=1.0)
+    >>> a = pp.response.ground_tilt_apparent_acceleration(pp.Chain.fixed([1.0, 1.0], [0.5, 0.5]), 1e-3,
+    ...                                                   pp.response.Structural(0.0), height=1.0)
     >>> f"{a[0].real:.6f}"  # -g: a slow tilt reads as the acceleration g alpha
     '-9.810000'
     """

@@ -214,6 +214,7 @@ def _tilted_frame(chain: Chain, w: NDArray[np.float64], damping: Damping
     return d, rhs
 
 
+@set_module("pendpaper.response")
 def tilt_apparent_acceleration(
     chain: Chain, omega: ArrayLike, damping: Damping, *, bob: int | None = None, unit: str = "rad/s"
 ) -> NDArray[np.complex128]:
@@ -245,8 +246,8 @@ def tilt_apparent_acceleration(
     Examples
     --------
     >>> import pendpaper as pp
-    >>> from pendpaper.response import ViscousLinks
-    >>> a = tilt_apparent_acceleration(pp.Chain.uniform(3, "tilt"), [0.0, 1e-4], ViscousLinks(0.01))
+    >>> a = pp.response.tilt_apparent_acceleration(pp.Chain.uniform(3, "tilt"), [0.0, 1e-4],
+    ...                                            pp.response.ViscousLinks(0.01))
     >>> [f"{x.real:.6f}" for x in a]
     ['9.810000', '9.810000']
     """
@@ -258,6 +259,7 @@ def tilt_apparent_acceleration(
         return finite(-reading / sensitivity, w)
 
 
+@set_module("pendpaper.response")
 def simulated_tilt_response(
     chain: Chain, omega: ArrayLike, *, amplitude: float = 1e-4, periods: int = 10, bob: int | None = None,
     unit: str = "rad/s",
@@ -296,6 +298,15 @@ def simulated_tilt_response(
     -------
     x, r : ndarray of complex, shape (len(omega),)
         Per radian of tilt amplitude, in m/rad.
+
+    Examples
+    --------
+    >>> import pendpaper as pp
+    >>> chain = pp.Chain.uniform(2, "tilt")
+    >>> x, r = pp.response.simulated_tilt_response(chain, [1.0], periods=2)
+    >>> linear = pp.response.tilt_transmissibility(chain, [1.0], pp.response.Structural(0.0))
+    >>> bool(abs(x[0] / linear[0] - 1) < 1e-6)  # the simulation is the linear response to O(amplitude^2)
+    True
     """
 
     b = _tilt_chain(chain, Structural(0.0), bob)
