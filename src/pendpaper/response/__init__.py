@@ -19,7 +19,9 @@ for all:
   (:func:`dilution_factors`, :func:`diluted_loss`, :func:`from_gwinc`) is this model with
   ``eta_j = phi_j / D_j``;
 * :class:`Dashpots` -- physical dashpots ``c_j`` (N s/m) on the relative horizontal
-  motion of each link's two ends (link 1: the top bob against the pivot's frame).
+  motion of each link's two ends (link 1: the top bob against the pivot's frame);
+* :class:`Anelastic` -- structural loss with a thermoelastic (Debye) peak,
+  ``eta_j(omega) = eta_j + delta_j omega tau_j / (1 + (omega tau_j)^2)``.
 
 None couples a bob to inertial space, so above the resonances a chain of ``n`` links
 on a fixed pivot isolates as ``omega^(-2n)`` (structural damping), and viscous damping
@@ -56,9 +58,19 @@ lengths or ``g`` do not overflow; a chain beyond the double range, or an ``omega
 which the response itself overflows, raises a :class:`ValueError`.  A response that
 underflows (far above the resonances) is 0.
 
-What the model has: planar point masses on massless links, horizontal motion, hinge
-springs.  What it does not: the vertical, pitch, yaw and roll degrees of freedom,
-rigid bodies, violin modes of the wires -- for those, pygwinc (``gwinc.suspension``).
+The whole suspension (:class:`Suspension`, read from pygwinc by :func:`from_gwinc`): a
+bottom stage of massive fibres (:class:`Fiber`: violin modes, the flexure of their bending
+lengths, the dilution that follows), frequency-dependent wire and blade loss
+(:class:`Anelastic`: the thermoelastic peak), vertical springs whose chain
+(:meth:`Suspension.vertical_chain`) has the bounce modes, and the coupling angle that turns
+vertical motion into motion along the beam; :func:`thermal_noise` takes
+``direction="horizontal"``, ``"vertical"`` or ``"total"``.
+
+What the model has: point masses on massless links (but the fibres of a :class:`Fiber`),
+horizontal motion, hinge springs, and the vertical motion of a :class:`Suspension`.  What it
+does not: pitch, yaw and roll, rigid bodies, the steel wires' violin modes, the fibres'
+longitudinal waves, and the fibres as a two-ended continuum (like pygwinc, the spring the test
+mass sees couples it to the mass above) -- for those, a rigid-body suspension model.
 """
 
 from ._damping import Anelastic, Damping, Dashpots, Structural, ViscousLinks
