@@ -38,6 +38,7 @@ beam is ``S_x + theta^2 S_z`` (pygwinc's ``VHCoupling.theta``).
 
 from __future__ import annotations
 
+import numbers
 from dataclasses import dataclass
 
 import numpy as np
@@ -180,8 +181,9 @@ class Suspension:
             kv = positive_array("vertical", self.vertical)
             kv.setflags(write=False)
             object.__setattr__(self, "vertical", kv)
-        theta = float(self.coupling) if np.ndim(self.coupling) == 0 else self.coupling
-        object.__setattr__(self, "coupling", theta if np.isnan(theta) else finite("coupling", theta))
+        theta = self.coupling
+        unknown = isinstance(theta, numbers.Real) and np.isnan(theta)
+        object.__setattr__(self, "coupling", float("nan") if unknown else finite("coupling", theta))
 
     def __repr__(self) -> str:
         vertical = None if self.vertical is None else self.vertical.tolist()
