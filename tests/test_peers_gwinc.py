@@ -286,3 +286,20 @@ def test_a_struct_read_by_attribute_and_a_struct_without_stages(ifo):
     assert chain == reference_chain and repr(loss) == repr(reference)
     with pytest.raises(ValueError, match="suspension must list its stages under 'Stage'"):
         response.from_gwinc({"Stage": []})
+
+
+@pytest.mark.parametrize("fiber_type", ["Round", "Ribbon", "Tapered"])
+def test_every_fibre_type_is_pygwincs(ifo, fiber_type):
+    """Each bottom-stage geometry of pygwinc (round, ribbon, tapered fibres) read by ``from_gwinc``: the horizontal
+    transfer function to round-off (1e-12), and the whole thermal noise within 2 % from 5 Hz to 1 kHz outside
+    :data:`WINDOW` of its peaks (the same argument as for aLIGO's tapered fibres)."""
+    other = gwinc.Struct(ifo.to_dict())
+    other.Suspension.FiberType = fiber_type
+    chain, loss = response.from_gwinc(other)
+    f = np.geomspace(5.0, 1000.0, 400)
+    h_table = suspension_module.suspQuad(f, other.Suspension)[2]
+    assert np.max(np.abs(response.ground_transmissibility(chain, f, loss, unit="Hz") / h_table - 1)) < 1e-12
+    theirs = _gwinc(f, other)[0]
+    keep, _ = _away_from_peaks(f, theirs)
+    ratio = _ours(f, (chain, loss), "total")[keep] / np.sqrt(theirs[keep])
+    assert np.all(np.abs(ratio - 1) < 0.02), (ratio.min(), ratio.max())
