@@ -17,12 +17,15 @@ length.  Its limits are the physics the point-mass link lacks:
   end (the *flexure*: 1.3 % stiffer for aLIGO's fibres), and, since ``d`` grows as
   ``sqrt(1 + i phi) ~ 1 + i phi / 2``, ``Im k / Re k = phi d / (l - 2 d)``: the dissipation
   dilution ``D = (l - 2 d) / d ~ l / d`` follows from the continuum (pygwinc's ``l / d`` above);
-* its poles, ``tan kappa l ~ 2 kappa d``: the **violin modes**, near ``f_p = p / (2 l) sqrt(T / mu)``,
+* its poles, ``tan kappa l = 2 kappa d``: the **violin modes**, near ``f_p = p / (2 l) sqrt(T / mu)``,
   where the fibre's own mass resonates (``|k|`` through infinity, the test mass nearly held).
 
-The fibre enters the chain as link ``n``'s spring ``a_n k_n`` with ``a_n = k(omega) / k_n``; the
-off-diagonal coupling to the mass above is the same spring (pygwinc's and GG's approximation:
-exact where the mass above is still, which it is near the violin modes, 40 kg against grams).
+The fibre enters the chain as link ``n``'s spring ``a_n k_n`` with ``a_n = k(omega) / k_n``, and
+couples the mass above through the same spring: pygwinc's approximation.  For the test mass's own
+response (its thermal noise) it is exact where the mass above is still, as it is at these
+frequencies (40 kg against grams of fibre); a string held at both ends passes the motion of one end
+to the other with ``N T kappa / sin kappa l`` instead (without the bending terms), so transmission
+through the fibres differs from it by ``cos kappa l`` (the peers chapter).
 
 **Vertical springs** (:class:`Suspension`, ``vertical=``).  Each link may carry a vertical spring
 ``kv_j`` (blades; the fibres' stretch ``N E A / l``) with its own loss (the blades' bulk and
