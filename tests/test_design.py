@@ -1,17 +1,22 @@
-"""The inverse problem (pp.design): round trips through the forward solver, the n = 2 closed form, bad input."""
+"""The inverse problem (pp.design): round trips through the forward solver, the n = 2 closed form, the least
+frequency ratio over all lengths, widely spread chains certified by 50-digit Newton (mpmath), bad input."""
 
 import math
 import re
+import warnings
 
+import mpmath
 import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 from profiles import examples
-from scipy.optimize import least_squares
+from scipy.optimize import least_squares, minimize
 
 import pendpaper as pp
 from pendpaper import design
+from pendpaper.design import _homotopy
+from pendpaper.design._stages import coupling_matrix
 
 G = 9.81
 
@@ -100,7 +105,7 @@ def test_double_pendulum_closed_form(m1, m2):
 
 
 def test_equal_masses_need_one_plus_root_two():
-    """The issue's claim: equal masses on a fixed pivot need omega_2 / omega_1 >= 1 + sqrt(2). It holds."""
+    """The issue's claim: equal masses on a fixed pivot need omega_2 / omega_1 >= 1 + sqrt(2) = cot(pi / 8)."""
     # ten roundings, amplified by 1 / (1 - sqrt(kappa)) = 3.4 in the quotient: 4e-15
     assert design.realizability_bound([3.0, 3.0]) == pytest.approx(1 + math.sqrt(2), rel=1e-14)
     design.chain_for([1.0, (1 + math.sqrt(2)) * (1 + 1e-9)], [3.0, 3.0])
@@ -118,6 +123,205 @@ def test_cart_double_pendulum_bound():
     design.chain_for([1.0, bound * (1 + 1e-6)], [m1, m2], pivot="cart", cart_mass=m0)
     with pytest.raises(ValueError, match=r"frequencies are not realizable .* must be >= "):
         design.chain_for([1.0, bound * (1 - 1e-6)], [m1, m2], pivot="cart", cart_mass=m0)
+
+
+# ---------------------------------------------------------------------------------------------- the least ratio
+EPS = np.finfo(float).eps
+
+
+def frequency_ratio(masses, log_lengths, cart_mass=None):
+    pivot = "fixed" if cart_mass is None else "cart"
+    w = elastic(pp.Chain(pivot, masses, np.exp(log_lengths), cart_mass=cart_mass))
+    return w[-1] / w[0]
+
+
+def least_ratio_by_optimization(masses, cart_mass=None, starts=3):
+    """The least omega_n / omega_1 over the lengths, by BFGS on ln(omega_n / omega_1) in ln l from ``starts``
+    fixed starts: independent of the bound's derivation (the forward solver only)."""
+    rng = np.random.default_rng(len(masses))
+    best = np.inf
+    for _ in range(starts):
+        fit = minimize(lambda z: np.log(frequency_ratio(masses, z, cart_mass)), rng.uniform(-1.0, 1.0, len(masses)),
+                       method="BFGS", options={"gtol": 1e-12})
+        best = min(best, float(np.exp(fit.fun)))
+    return best
+
+
+@pytest.mark.parametrize("n", [2, 3, 4, 5])
+def test_the_least_ratio_of_equal_masses_is_cot_pi_over_4n(n):
+    """Equal masses on a fixed pivot: ``realizability_bound`` is ``cot(pi / (4 n))`` (its closed form: 1 + sqrt 2,
+    2 + sqrt 3, ...), the dqds computation of the general case agrees with it (masses one ulp apart, so that path
+    is taken: to its ``8 N eps`` and the perturbation's ``N eps``), and minimizing the forward solver's
+    ``omega_n / omega_1`` over the lengths comes down to it (to 1e-9: BFGS on a smooth minimum) and never below it
+    (beyond the forward solver's ``8 N eps`` in a ratio)."""
+    bound = design.realizability_bound(np.ones(n))
+    assert bound == pytest.approx(1 / math.tan(math.pi / (4 * n)), rel=4 * EPS)
+    assert bound == pytest.approx({2: 1 + math.sqrt(2), 3: 2 + math.sqrt(3)}.get(n, bound), rel=4 * EPS)
+    nudged = np.ones(n) + EPS * np.arange(n)
+    assert design.realizability_bound(nudged) == pytest.approx(bound, rel=16 * n * EPS)
+    least = least_ratio_by_optimization(np.ones(n))
+    assert bound * (1 - 8 * n * EPS) <= least <= bound * (1 + 1e-9)
+
+
+@settings(max_examples=examples(30), deadline=None)
+@given(chains(max_n=5))
+def test_no_lengths_beat_the_bound_and_equal_stage_frequencies_meet_it(chain):
+    """Any masses, either pivot: no chain has a smaller ``omega_n / omega_1`` than ``realizability_bound`` (to the
+    forward solver's ``8 N eps``), and the chain whose stages all have one frequency (``d_j = 1 / H_jj``,
+    ``l_j = g T_j / (m_j d_j)``) meets it (to that, and the bound's own ``8 N eps``); the bound is at least the
+    largest of its ``2 x 2`` blocks' (the previous, weaker, bound)."""
+    m, m0 = chain.masses, chain.cart_mass
+    bound = design.realizability_bound(m, cart_mass=m0)
+    size = chain.n + (m0 is not None)
+    w = elastic(chain)
+    assert w[-1] / w[0] >= bound * (1 - 8 * size * EPS)
+    h = coupling_matrix(m, cart_mass=m0)
+    hanging = np.cumsum(m[::-1])[::-1]
+    met = frequency_ratio(m, np.log(chain.g * hanging * np.diag(h) / m), m0)
+    assert met == pytest.approx(bound, rel=16 * size * EPS)
+    root = np.sqrt(np.diag(h, 1) ** 2 / (np.diag(h)[:-1] * np.diag(h)[1:]))
+    assert bound >= np.sqrt((1 + root) / (1 - root)).max(initial=1.0) * (1 - 8 * size * EPS)
+
+
+@pytest.mark.parametrize(("masses", "cart_mass"), [([1.0, 1.0, 1.0, 1.0], None), ([2.0, 0.3, 4.0], 0.5)])
+def test_targets_on_the_bound_are_built(masses, cart_mass):
+    """The chain of equal stage frequencies is where the bound is met, a corner of the realizable set: its own
+    frequencies are designed (one chain), reproduced to 1e-12, its lengths found to about ``sqrt(eps)``, and the
+    least ratio by optimization over the lengths is the bound (to 1e-9)."""
+    m = np.array(masses)
+    pivot = "fixed" if cart_mass is None else "cart"
+    h = coupling_matrix(m, cart_mass=cart_mass)
+    lengths = G * np.cumsum(m[::-1])[::-1] * np.diag(h) / m
+    target = elastic(pp.Chain(pivot, m, lengths, cart_mass=cart_mass))
+    every = design.solutions(target, m, pivot=pivot, cart_mass=cart_mass)
+    assert len(every) == 1
+    np.testing.assert_allclose(elastic(every[0]), target, rtol=1e-12)
+    np.testing.assert_allclose(every[0].lengths, lengths, rtol=1e-6)
+    least = least_ratio_by_optimization(m, cart_mass)
+    assert least == pytest.approx(design.realizability_bound(m, cart_mass=cart_mass), rel=1e-9)
+
+
+def test_the_refusal_states_the_least_ratio():
+    """Equal masses, three links: 3.5 is above the old 2 x 2 bound (2.41421) but below cot(pi / 12) = 2 + sqrt 3, so
+    it is refused by the necessary and sufficient ratio test, whose message gives the bound."""
+    with pytest.raises(ValueError, match=r"omega_3 / omega_1 = 3\.5 must be >= 3\.73205, the least ratio any lengths"):
+        design.chain_for([1.0, 2.0, 3.5], [1.0, 1.0, 1.0])
+
+
+# ---------------------------------------------------------------------------------------------- wide spreads
+def certified_roots(masses, target, starts, digits=50):
+    """Newton's method at ``digits`` digits (mpmath), independent of the package's solvers, on the design equations
+    ``f_i(y) = det(lambda_i I - D H) / (lambda_i prod_{k != i} (lambda_i - lambda_k)) = 0`` in ``y = ln d``
+    (``f_i`` is about ``(lambda_i - mu_i) / lambda_i``, ``mu`` the spectrum of ``D H``: well scaled), from each
+    start (real or complex).  Returns each root, its residual and ``|det J|`` (a simple root if well away from 0)."""
+    with mpmath.workdps(digits):
+        m = [mpmath.mpf(float(x)) for x in masses]
+        r = [mpmath.mpf(0)] + [a / b for a, b in zip(m[1:], m[:-1], strict=True)]  # fixed pivot
+        lam = [mpmath.mpf(float(w)) ** 2 for w in target]
+        n = len(m)
+        weight = [lam[i] * mpmath.fprod(lam[i] - lam[k] for k in range(n) if k != i) for i in range(n)]
+
+        def f(y):
+            d = [mpmath.exp(v) for v in y]
+            out = []
+            for i in range(n):  # the leading principal minors of lambda_i I - D H, by their three-term recurrence
+                before, p = mpmath.mpf(1), lam[i] - d[0] * (1 + r[0])
+                for j in range(1, n):
+                    before, p = p, (lam[i] - d[j] * (1 + r[j])) * p - d[j] * d[j - 1] * r[j] * before
+                out.append(p / weight[i])
+            return out
+
+        step_size, roots = mpmath.mpf(10) ** (-digits // 2), []
+        for start in starts:
+            y = [mpmath.mpmathify(complex(v)) if np.iscomplexobj(v) else mpmath.mpf(float(v)) for v in start]
+            for _ in range(30):
+                fy, jac = f(y), mpmath.matrix(n, n)
+                for j in range(n):  # forward differences: the Jacobian to 1e-25, Newton's rate
+                    fj = f([v + step_size if k == j else v for k, v in enumerate(y)])
+                    for i in range(n):
+                        jac[i, j] = (fj[i] - fy[i]) / step_size
+                step = mpmath.lu_solve(jac, mpmath.matrix(fy))
+                y = [v - s for v, s in zip(y, step, strict=True)]
+                if max(abs(s) for s in step) < mpmath.mpf(10) ** (8 - digits):
+                    break
+            roots.append((y, max(abs(v) for v in f(y)), abs(mpmath.det(jac))))
+        return roots
+
+
+def assert_certified(masses, target, starts):
+    """Every start converges at 50 digits to a simple root (residual below 1e-40, ``|det J| > 1e-3``) within 1e-8
+    of it (a simple root's double-precision solution is far closer: measured 8e-12 at most), and the roots are
+    pairwise distinct (farther apart than 1e-3 in ``ln d``). Returns how many are real (real ``y``: ``d > 0``)."""
+    roots = certified_roots(masses, target, starts)
+    for (y, residual, det), start in zip(roots, starts, strict=True):
+        assert residual < 1e-40 and det > 1e-3
+        assert max(abs(complex(v) - complex(s)) for v, s in zip(y, start, strict=True)) < 1e-8
+    for i, (a, _, _) in enumerate(roots):
+        for b, _, _ in roots[:i]:
+            assert max(abs(u - v) for u, v in zip(a, b, strict=True)) > 1e-3
+    return sum(all(abs(mpmath.im(v)) < 1e-30 for v in y) for y, _, _ in roots)
+
+
+def stages_of(chains_found):
+    """``ln d_j = ln(g T_j / (m_j l_j))`` of each chain (the design equations' unknowns)."""
+    return [np.log(c.g * np.cumsum(c.masses[::-1])[::-1] / (c.masses * c.lengths)) for c in chains_found]
+
+
+SPREAD = [  # (masses, lengths, how many chains share the frequencies): fixed pivot
+    ([0.5, 0.002, 1.5, 270.0, 320.0], [11.4, 6.5, 0.003, 35.0, 0.001], 16),  # the issue's: spread 7.2e4, refused
+    # seed 190 of five links drawn log-uniformly from 10^(-2.5 ... 2.5) kg and m: spread 2.5e4, masses 3.5e4; the
+    # previous acceptance (numpy's eigh, 1e-9 in ln lambda) kept 2 of the 16
+    ([1.44, 0.008, 283.015, 5.876, 2.778], [88.471, 3.738, 0.012, 16.754, 294.911], 16),
+    ([1.0, 1.0, 1.0, 1.0], [1.0, 1e-3, 1e-6, 1e-9], 24),  # spread 1e9: every one of the 4! solutions is a chain
+]
+
+
+@pytest.mark.parametrize(("masses", "lengths", "count"), SPREAD, ids=["issue", "seed-190", "four-decades"])
+def test_widely_spread_chains_are_found_with_every_other_solution(masses, lengths, count):
+    """Each chain's own frequencies as targets: ``chain_for`` builds one, ``solutions`` returns ``count`` chains,
+    the chain itself among them (to 1e-9), each reproducing the targets to 1e-12 and each a simple root at 50
+    digits (mpmath, :func:`assert_certified`), no path lost.  With all ``n! = 24`` found for four links, the
+    count is complete: the system has exactly ``n!`` solutions (Friedland 1977)."""
+    target = pp.natural_frequencies(pp.Chain.fixed(masses, lengths))
+    np.testing.assert_allclose(pp.natural_frequencies(design.chain_for(target, masses)), target, rtol=1e-12)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # a lost path warns
+        every = design.solutions(target, masses)
+    assert len(every) == count
+    assert any(np.allclose(c.lengths, lengths, rtol=1e-9, atol=0) for c in every)
+    for c in every:
+        np.testing.assert_allclose(pp.natural_frequencies(c), target, rtol=1e-12)
+    assert assert_certified(masses, target, stages_of(every)) == count
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize(("masses", "lengths", "count"), SPREAD[:2], ids=["issue", "seed-190"])
+def test_the_homotopy_reaches_every_solution_of_widely_spread_chains(masses, lengths, count):
+    """Five links: every one of the 120 paths ends, each end converges at 50 digits to a simple root, and the 120
+    roots are distinct, so they are all the solutions (Friedland: exactly ``n!``); exactly ``count`` of them are
+    real (and so positive: real ``ln d``), the chains ``solutions`` returns."""
+    target = pp.natural_frequencies(pp.Chain.fixed(masses, lengths))
+    logs = 2 * np.log(target)
+    ends, lost = _homotopy.all_solutions(coupling_matrix(masses), np.exp(logs - logs.mean()))
+    assert lost == 0 and len(ends) == 120
+    assert assert_certified(masses, target, [np.log(d) + logs.mean() for d in ends]) == count
+
+
+@pytest.mark.slow
+def test_seeded_wide_chains_round_trip():
+    """Twenty five-link chains, masses and lengths drawn log-uniformly over five decades each (seeded), on either
+    pivot: the chain's own lengths are among ``design.solutions`` of its frequencies (to 1e-8), and every solution
+    gives them back to 1e-12."""
+    rng = np.random.default_rng(2026)
+    for k in range(20):
+        masses, lengths = 10 ** rng.uniform(-2.5, 2.5, 5), 10 ** rng.uniform(-2.5, 2.5, 5)
+        cart_mass = 10 ** rng.uniform(-2.5, 2.5) if k % 2 else None
+        chain = pp.Chain("fixed" if cart_mass is None else "cart", masses, lengths, cart_mass=cart_mass)
+        target = elastic(chain)
+        every = design.solutions(target, masses, pivot=chain.pivot, cart_mass=cart_mass)
+        assert any(np.allclose(c.lengths, lengths, rtol=1e-8, atol=0) for c in every), k
+        for c in every:
+            np.testing.assert_allclose(elastic(c), target, rtol=1e-12)
 
 
 # ---------------------------------------------------------------------------------------------- unrealizable, n = 3
@@ -188,17 +392,17 @@ def test_newton_stops_at_a_residual_of_1e_13_in_the_logarithms(offset):
     sum to 1) goes back to ``y*``.  Above the stop (3e-12) it must step, to ``y*`` within the rounding of the
     spectrum, ``n eps`` times its spread (``< 1e-14`` here); below it (3e-14) it must return the start untouched.
     """
-    from pendpaper.design._inverse import _newton, _spectrum, coupling_matrix
+    from pendpaper.design._inverse import _Line, _newton
 
-    h = coupling_matrix([1.0, 2.0, 0.5])
+    line = _Line(np.array([1.0, 2.0, 0.5]), None)
     best = np.log([1.5, 0.8, 2.0])
-    target = np.log(_spectrum(h, best)[0])
+    target = line.logs(best)
     start = best + offset
-    np.testing.assert_allclose(np.log(_spectrum(h, start)[0]) - target, offset, rtol=0, atol=5e-15)  # n eps spread
-    found = _newton(h, start, target)
+    np.testing.assert_allclose(line.logs(start) - target, offset, rtol=0, atol=5e-15)  # n eps spread
+    found = _newton(line, start, target)
     if offset > 1e-13:
         np.testing.assert_allclose(found, best, rtol=0, atol=1e-14)
-        assert np.abs(np.log(_spectrum(h, found)[0]) - target).max() < 1e-13
+        assert np.abs(line.logs(found) - target).max() < 1e-13
     else:
         assert found is start
 

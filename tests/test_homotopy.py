@@ -15,7 +15,7 @@ import pytest
 
 import pendpaper as pp
 from pendpaper.design import _homotopy
-from pendpaper.design._inverse import coupling_matrix
+from pendpaper.design._stages import coupling_matrix
 
 
 def tracked(monkeypatch, h, lam):

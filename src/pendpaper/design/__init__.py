@@ -16,16 +16,19 @@ such that ``D^{1/2} H D^{1/2}`` has the spectrum ``omega^2``.  The diagonal entr
 alone, and the normalized couplings ``kappa_j = H_{j,j+1}^2 / (H_jj H_{j+1,j+1})`` are fixed by the
 masses.
 
-**Realizability.**  Every 2 x 2 principal block ``[[c_j, -sqrt(kappa_j c_j c_{j+1})], ...]`` has
-eigenvalues in ``[omega_1^2, omega_n^2]`` (Cauchy interlacing) and an eigenvalue ratio at least
-``(1 + sqrt(kappa_j)) / (1 - sqrt(kappa_j))`` (equality when ``c_j = c_{j+1}``), so
+**Realizability.**  The lengths set ``d`` freely, so the least ``omega_n / omega_1`` of any chain with these
+masses is the least condition number of ``D^{1/2} H D^{1/2}`` over positive diagonal ``D``, square-rooted.  ``H`` is
+tridiagonal (property A), and by Forsythe and Straus (1955) the scaling to a unit diagonal is optimal:
 
-    ``omega_n / omega_1 >= max_j sqrt((1 + sqrt(kappa_j)) / (1 - sqrt(kappa_j)))``
+    ``omega_n / omega_1 >= sqrt((1 + rho) / (1 - rho))``,  ``rho`` the largest eigenvalue of the zero-diagonal
+    Jacobi matrix with off-diagonal ``sqrt(kappa_j)``,
 
-is necessary; for ``n = 2`` it is also sufficient, and reads ``omega_2 / omega_1 >= sqrt(q) + sqrt(1 + q)``
-with ``q = m_2 / m_1`` (fixed; ``1 + sqrt 2`` for equal masses, met by equal lengths) or
-``q = m_0 m_2 / (m_1 (m_0 + m_1 + m_2))`` (cart).  The frequencies must also be distinct (the
-problem is a Jacobi matrix's).
+met by the chain whose stages all have one frequency (``c_j`` equal).  :func:`realizability_bound` returns it:
+``cot(pi / (4 n))`` for equal masses on a fixed pivot (``kappa = (1/2, 1/4, ...)`` is the Jacobi matrix of the
+Chebyshev polynomials ``T_n``, ``rho = cos(pi / (2 n))``), else computed by dqds to ``8 N eps``.  For ``n = 2`` it
+reads ``omega_2 / omega_1 >= sqrt(q) + sqrt(1 + q)`` with ``q = m_2 / m_1`` (fixed; met by equal lengths) or
+``q = m_0 m_2 / (m_1 (m_0 + m_1 + m_2))`` (cart), and is also sufficient; beyond, it is necessary only (targets
+past a fold pass it and have no chain).  The frequencies must also be distinct (the problem is a Jacobi matrix's).
 
 **Multiplicity.**  The design equations ``e_k(D H) = e_k(omega^2)`` are multilinear in ``d`` and have
 exactly ``n!`` complex solutions counted with multiplicity (Friedland 1977), one per assignment of
@@ -37,12 +40,19 @@ realizable set), so near it the lengths are determined only to about the square 
 targets' error.
 
 **The solution returned.**  For ``n <= PERMUTED_MAX_LINKS`` every solution is found, by a complex
-homotopy from the decoupled stages (:mod:`pendpaper.design._homotopy`), each real one polished by
-Newton's method in ``ln d`` (Jacobian ``d ln omega_i^2 / d ln d_j = y_ij^2``, from the eigenvectors
-``y`` of ``D^{1/2} H D^{1/2}``); of the real positive ones, :func:`chain_for` returns the most nearly
-uniform (least ``max l / min l``; of two equally uniform, the one with the longer top link) and
-:func:`solutions` all, in that order.  Targets with no real positive solution among the ``n!`` are
-proven unrealizable (to the accuracy of the paths; the message says if any path was lost).
+homotopy from the decoupled stages (:mod:`pendpaper.design._homotopy`).  Each real positive end is polished by
+damped Newton's method in ``ln d`` (Jacobian ``d ln omega_i^2 / d ln d_j = y_ij^2``, from the eigenvectors ``y``
+of ``D^{1/2} H D^{1/2}``), its residual measured by dqds on the bidiagonal factor, which gives every
+``omega^2`` to ``8 N eps`` relative however widely the stages are spread (a dense eigensolver's error in the
+lowest is ``eps omega_n^2 / omega_1^2`` relative, 1e-6 at a spread of 1e5); two ends within twice their Newton
+steps' reach are one root (a double root is reached by two paths).  A chain is returned only if the forward
+solver gives back the targets to ``ACCEPT_RTOL`` (1e-12).  Of the real positive ones, :func:`chain_for`
+returns the most nearly uniform (least ``max l / min l``; of two equally uniform, the one with the longer top
+link) and :func:`solutions` all, in that order; a path that could not be followed, or that ended on a simple
+root another path had reached (it jumped), is counted lost: :func:`solutions` warns, and the refusal of
+:func:`chain_for` says how many.  Targets with no real positive solution among the ``n!`` are proven
+unrealizable to the accuracy of the paths.  Tested on widely spread chains (lengths over 1e5, masses over five
+decades), whose every solution is confirmed by 50-digit Newton (mpmath).
 
 Beyond ``PERMUTED_MAX_LINKS`` links the ``n!`` paths are too many.  Newton's method is then
 continued along the straight line in ``ln omega^2`` from the spectrum of a start to the targets,
@@ -55,7 +65,8 @@ exists: the targets are those chains'), it finds one for 10 of 10 fixed and 10 o
 """
 
 
-from ._inverse import chain_for, realizability_bound, solutions
+from ._inverse import chain_for, solutions
+from ._stages import realizability_bound
 
 __all__ = [
     "chain_for",

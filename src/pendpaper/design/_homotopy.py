@@ -24,8 +24,16 @@ from numpy.typing import NDArray
 Array = NDArray[np.float64]
 BETA = 0.7
 """The imaginary detour of the path ``u(tau)``; any value but finitely many works."""
-ENDGAME = 1e-4
-"""The paths are followed to ``tau = 1 - ENDGAME``, then Newton's method runs at ``u = 1`` (where double roots are)."""
+ENDGAME = 1e-8
+"""The paths are followed to ``tau = 1 - ENDGAME``, then Newton's method runs at ``u = 1`` (where double roots are).
+
+Small enough that no path's end there is nearer another root than its own: at ``1e-4`` two of the 120 paths of
+the issue's widely spread chain (29, item 4) ended on one complex root, eleven times, at ``1e-6`` none."""
+SIMPLE_COND = 1e8
+"""An end whose Jacobian's condition number is below this is a simple root: no two paths can end there."""
+COLLISION_RTOL = 1e-8
+"""Two ends this close (relative, each stage) are one root: ``eps`` times ``SIMPLE_COND``, the accuracy of a simple
+root's end, with a margin of 20."""
 
 
 def _subsets(n: int) -> NDArray[np.bool_]:
@@ -68,6 +76,11 @@ def _system(d: NDArray[np.complex128], member: NDArray[np.bool_], by_size: Array
 
 def all_solutions(h: Array, lam: Array, *, tol: float = 1e-11) -> tuple[NDArray[np.complex128], int]:
     """The ends at ``u = 1`` of the ``n!`` paths (rows, complex ``d``), and how many paths failed.
+
+    A path fails if it cannot be followed (its corrector does not converge at the least step), if Newton's
+    method at ``u = 1`` does not bring its residual below ``1e-12``, or if it ends on a simple root another
+    path ended on first (``COLLISION_RTOL``, ``SIMPLE_COND``): it jumped, and the root it leads to is missing.
+    Two paths may end on a double root (equal links of equal masses).
 
     ``lam`` should be scaled to order 1 (the caller divides by its geometric mean).
     """
@@ -114,9 +127,14 @@ def all_solutions(h: Array, lam: Array, *, tol: float = 1e-11) -> tuple[NDArray[
     for _ in range(120):
         f, jac = _system(ends, member, by_size, minors, target)
         ends = ends - np.nan_to_num(_solve(jac, f))
-    f, _ = _system(ends, member, by_size, minors, target)
+    f, jac = _system(ends, member, by_size, minors, target)
     converged = np.max(np.abs(f), axis=1) < 1e-12
-    return ends[converged], int((~alive).sum() + (~converged).sum())
+    ends, simple = ends[converged], np.linalg.cond(jac[converged]) < SIMPLE_COND
+    kept = np.ones(ends.shape[0], bool)
+    for i in range(ends.shape[0]):  # a second path ending on a simple root has jumped: its own root is lost
+        near = np.max(np.abs(ends[:i] - ends[i]), axis=1) <= COLLISION_RTOL * np.max(np.abs(ends[i]))
+        kept[i] = not np.any(near & kept[:i] & simple[:i])
+    return ends[kept], int((~alive).sum() + (~converged).sum() + (~kept).sum())
 
 
 def _solve(jac: NDArray[np.complex128], rhs: NDArray[np.complex128]) -> NDArray[np.complex128]:
