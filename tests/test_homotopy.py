@@ -150,3 +150,25 @@ def test_at_a_double_root_every_path_ends(n):
     assert lost == 0 and len(ends) == math.factorial(n)
     stages = chain.g * np.arange(n, 0, -1) / chain.lengths / scale
     assert min(np.abs(d - stages).max() for d in ends) < 1e-7 * stages.max()
+
+
+def test_paths_that_end_on_one_simple_root_are_followed_again():
+    """The aLIGO quad's frequencies rounded to 1 mHz, the lowest less 1 mHz (0.439, 0.990, 1.977, 3.383 Hz; a
+    case near a fold): at the full step two of the 24 paths end on one simple complex root (one jumped), which
+    ``_collided`` finds; ``all_solutions`` follows them again with shorter steps, and then all 24 ends are
+    distinct (farther apart than 1e-6, relative), so none is lost."""
+    masses = [22.1, 21.8, 39.6, 39.6]
+    lam = (2 * np.pi * np.array([0.439, 0.990, 1.977, 3.383])) ** 2
+    lam = lam / np.exp(np.log(lam).mean())
+    h = coupling_matrix(masses)
+    member = _homotopy._subsets(4)
+    by_size = (member.sum(axis=1)[:, None] == np.arange(1, 5)[None, :]).astype(float)
+    e = np.poly(-lam)[1:]  # e_k(lam): prod (x + lam_j)
+    system = (member, by_size, e)
+    starts = (np.array([lam[list(p)] for p in _homotopy.permutations(range(4))]) / np.diag(h)).astype(complex)
+    ends, ok = _homotopy._follow(h, starts, system, 1e-11, _homotopy.MAX_STEP)
+    assert ok.all() and _homotopy._collided(h, ends, ok, system).sum() == 2
+    ends, lost = _homotopy.all_solutions(h, lam)
+    assert lost == 0 and len(ends) == 24
+    gaps = [np.abs(a - b).max() / np.abs(a).max() for i, a in enumerate(ends) for b in ends[:i]]
+    assert min(gaps) > 1e-6

@@ -29,6 +29,10 @@ ENDGAME = 1e-8
 
 Small enough that no path's end there is nearer another root than its own: at ``1e-4`` two of the 120 paths of
 the issue's widely spread chain (29, item 4) ended on one complex root, eleven times, at ``1e-6`` none."""
+MAX_STEP = 0.05
+"""The longest step in ``tau``."""
+RETRY_SHRINK = 10
+"""Paths that ended on one simple root are followed again with steps this many times shorter."""
 SIMPLE_COND = 1e8
 """An end whose Jacobian's condition number is below this is a simple root: no two paths can end there."""
 COLLISION_RTOL = 1e-8
@@ -79,8 +83,9 @@ def all_solutions(h: Array, lam: Array, *, tol: float = 1e-11) -> tuple[NDArray[
 
     A path fails if it cannot be followed (its corrector does not converge at the least step), if Newton's
     method at ``u = 1`` does not bring its residual below ``1e-12``, or if it ends on a simple root another
-    path ended on first (``COLLISION_RTOL``, ``SIMPLE_COND``): it jumped, and the root it leads to is missing.
-    Two paths may end on a double root (equal links of equal masses).
+    path ended on (``COLLISION_RTOL``, ``SIMPLE_COND``): one of them jumped, and a root is missing.  Such
+    paths are followed again with steps ``RETRY_SHRINK`` times shorter; those that still meet are failures,
+    one each but the first.  Two paths may end on a double root (equal links of equal masses).
 
     ``lam`` should be scaled to order 1 (the caller divides by its geometric mean).
     """
@@ -93,17 +98,31 @@ def all_solutions(h: Array, lam: Array, *, tol: float = 1e-11) -> tuple[NDArray[
     coefficients[0] = 1.0
     for x in lam:
         coefficients[1:] = coefficients[1:] + x * coefficients[:-1]
-    target = coefficients[1:]
-    starts = np.array([lam[list(p)] for p in permutations(range(n))]) / np.diag(h)[None, :]
-    d = starts.astype(complex)
+    system = (member, by_size, coefficients[1:])
+    starts = (np.array([lam[list(p)] for p in permutations(range(n))]) / np.diag(h)[None, :]).astype(complex)
+    ends, ok = _follow(h, starts, system, tol, MAX_STEP)
+    jumped = _collided(h, ends, ok, system)
+    if jumped.any():
+        ends[jumped], ok[jumped] = _follow(h, starts[jumped], system, tol, MAX_STEP / RETRY_SHRINK)
+        jumped = _collided(h, ends, ok, system)
+    kept = ok & ~(jumped & _later(ends, jumped))
+    return ends[kept], int(starts.shape[0] - kept.sum())
+
+
+def _follow(h: Array, starts: NDArray[np.complex128], system: tuple[NDArray[np.bool_], Array, Array], tol: float,
+            max_step: float) -> tuple[NDArray[np.complex128], NDArray[np.bool_]]:
+    """Every path from ``starts`` to ``u = 1``, steps at most ``max_step`` in ``tau``: the ends, and which ended
+    (followed to ``1 - ENDGAME``, then Newton's residual at ``u = 1`` below ``1e-12``)."""
+    member, by_size, target = system
+    d = starts.copy()
     alive = np.ones(d.shape[0], bool)
-    tau, step = 0.0, 0.02
+    tau, step = 0.0, max_step * 0.4
 
     def u_of(t: float) -> complex:
         return t + 1j * BETA * t * (1 - t)
 
     end = 1.0 - ENDGAME
-    while tau < end:
+    while tau < end and alive.any():
         step = min(step, end - tau)
         minors, dminors = _minors(h, member, u_of(tau))
         _, jac = _system(d[alive], member, by_size, minors, target)
@@ -120,21 +139,37 @@ def all_solutions(h: Array, lam: Array, *, tol: float = 1e-11) -> tuple[NDArray[
             alive[idx[~ok]] = False  # these paths could not be followed (a near-collision): dropped, counted
             found, ok = found[ok], ok[ok]
         d[alive] = found
-        tau, step = tau + step, min(2 * step, 0.05)
+        tau, step = tau + step, min(2 * step, max_step)
     # endgame: Newton at u = 1 itself, judged by the residual (a double root converges linearly, so allow many steps)
     minors, _ = _minors(h, member, 1.0 + 0j)
-    ends = d[alive]
     for _ in range(120):
-        f, jac = _system(ends, member, by_size, minors, target)
-        ends = ends - np.nan_to_num(_solve(jac, f))
-    f, jac = _system(ends, member, by_size, minors, target)
-    converged = np.max(np.abs(f), axis=1) < 1e-12
-    ends, simple = ends[converged], np.linalg.cond(jac[converged]) < SIMPLE_COND
-    kept = np.ones(ends.shape[0], bool)
-    for i in range(ends.shape[0]):  # a second path ending on a simple root has jumped: its own root is lost
-        near = np.max(np.abs(ends[:i] - ends[i]), axis=1) <= COLLISION_RTOL * np.max(np.abs(ends[i]))
-        kept[i] = not np.any(near & kept[:i] & simple[:i])
-    return ends[kept], int((~alive).sum() + (~converged).sum() + (~kept).sum())
+        f, jac = _system(d, member, by_size, minors, target)
+        d = d - np.nan_to_num(_solve(jac, f))
+    f, _ = _system(d, member, by_size, minors, target)
+    return d, alive & (np.max(np.abs(f), axis=1) < 1e-12)
+
+
+def _collided(h: Array, ends: NDArray[np.complex128], ok: NDArray[np.bool_],
+              system: tuple[NDArray[np.bool_], Array, Array]) -> NDArray[np.bool_]:
+    """Which ended paths share their end, a simple root, with another (``COLLISION_RTOL``, ``SIMPLE_COND``)."""
+    member, by_size, target = system
+    _, jac = _system(ends, member, by_size, _minors(h, member, 1.0 + 0j)[0], target)
+    with np.errstate(all="ignore"):
+        simple = ok & (np.linalg.cond(jac) < SIMPLE_COND)
+    near = np.max(np.abs(ends[:, None, :] - ends[None, :, :]), axis=2) <= COLLISION_RTOL * np.max(
+        np.abs(ends), axis=1)[:, None]
+    np.fill_diagonal(near, False)
+    return ok & np.any(near & simple[:, None] & ok[None, :], axis=0)
+
+
+def _later(ends: NDArray[np.complex128], among: NDArray[np.bool_]) -> NDArray[np.bool_]:
+    """Of the paths ``among``, each whose end an earlier one of them shares (all but the first of each root)."""
+    later = np.zeros(ends.shape[0], bool)
+    rows = np.flatnonzero(among)
+    for k, i in enumerate(rows):
+        scale = COLLISION_RTOL * np.max(np.abs(ends[i]))
+        later[i] = any(np.max(np.abs(ends[j] - ends[i])) <= scale for j in rows[:k])
+    return later
 
 
 def _solve(jac: NDArray[np.complex128], rhs: NDArray[np.complex128]) -> NDArray[np.complex128]:
