@@ -431,3 +431,17 @@ def test_beyond_five_links_the_shuffled_starts_find_what_the_ordered_ones_miss(m
     target = pp.natural_frequencies(pp.Chain.fixed(masses, lengths))
     found = design.chain_for(target, masses)
     np.testing.assert_allclose(pp.natural_frequencies(found), target, rtol=1e-12)
+
+
+def test_lost_paths_are_reported(monkeypatch):
+    """A homotopy that loses paths (here: all six, by a stand-in) is not a proof: ``solutions`` warns with the count
+    and ``chain_for``'s refusal says so, beside the least ratio."""
+    from pendpaper.design import _inverse
+
+    monkeypatch.setattr(_inverse, "all_solutions", lambda h, lam: (np.empty((0, 3), complex), 6))
+    target = pp.natural_frequencies(pp.Chain.fixed([1.0, 2.0, 0.5], [1.0, 0.7, 1.3]))
+    with pytest.warns(RuntimeWarning, match="6 of the 6 homotopy paths could not be followed or jumped"):
+        assert design.solutions(target, [1.0, 2.0, 0.5]) == []
+    with pytest.raises(ValueError, match=r"passes the least ratio .* \(6 of the 6 homotopy paths could not be followed "
+                                         r"or jumped: not a proof\)"):
+        design.chain_for(target, [1.0, 2.0, 0.5])

@@ -15,7 +15,6 @@ import math
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .._linalg.dqds import relative_error_bound
 from .._linalg.lapack import bidiagonal_singular_values
 from .._namespace import set_module
 from .._validation import positive, positive_array
@@ -62,8 +61,8 @@ def squared_frequencies(ratios: Array, y: Array) -> Array:
     """The eigenvalues, ascending, of ``D^{1/2} H D^{1/2}`` for ``ln d = y`` (rows of ``y``: several at once).
 
     The singular values of the bidiagonal of the module's docstring, squared, by LAPACK's dqds (``dlasq1``):
-    each to a relative error of at most ``8 N eps`` (twice
-    :func:`pendpaper._linalg.dqds.relative_error_bound`, ``N`` the bidiagonal's order), whatever the spread.
+    each to a relative error of at most ``8 N eps`` (twice :func:`pendpaper._linalg.dqds.relative_error_bound`,
+    ``N`` the bidiagonal's order: ``n``, or ``n + 1`` on a cart), whatever the spread.
     """
     y = np.atleast_2d(y)
     root = np.exp(y / 2)
@@ -72,11 +71,6 @@ def squared_frequencies(ratios: Array, y: Array) -> Array:
     path = np.concatenate((path, np.zeros((y.shape[0], 1))), axis=1) if cart else path[:, 1:]
     values = bidiagonal_singular_values(path[:, 0::2], path[:, 1::2])[:, int(cart):] ** 2
     return values[0] if values.shape[0] == 1 else values
-
-
-def spectrum_error_bound(n: int, *, cart: bool) -> float:
-    """The bound on the relative error of each value :func:`squared_frequencies` returns: ``8 N eps``."""
-    return 2 * relative_error_bound(n + int(cart))
 
 
 @set_module("pendpaper.design")
