@@ -59,9 +59,10 @@ continued along the straight line in ``ln omega^2`` from the spectrum of a start
 and where that meets a fold Levenberg-Marquardt is run from the same start, for each start in turn:
 equal links, the decoupled stages in order (top stage softest), reversed, then ``SHUFFLED_STARTS``
 shuffles (a fixed seed).  The first root found is returned.  That is a search, not a proof.  Measured
-on ten chains per case, masses, lengths and cart masses drawn log-uniformly from 0.2-5 (so a solution
-exists: the targets are those chains'), it finds one for 10 of 10 fixed and 10 of 10 cart chains at
-6 links, 6 and 10 at 8, 0 and 5 at 12, 0 and 2 at 16.
+on ten chains per case, masses, lengths and cart masses drawn log-uniformly from 0.2-5 (seed ``n``, fixed
+chains first; so a solution exists: the targets are those chains'), it finds one for 10 of 10 fixed and 9 of
+10 cart chains at 6 links, 8 and 9 at 8, 1 and 4 at 12, 0 and 1 at 16 (with the dense eigensolver's residual
+that it used before, 6 fixed chains at 8 links and none at 12, the rest the same).
 """
 
 
