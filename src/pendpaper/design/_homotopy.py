@@ -11,7 +11,10 @@ its runs of consecutive indices, and depends on the off-diagonal only through it
 has (Friedland 1977).  Each is followed to ``u = 1`` along the complex path
 ``u(tau) = tau + i BETA tau (1 - tau)``, on which (for all but finitely many ``BETA``) no two paths
 meet, so every solution at ``u = 1`` is the end of one path; the real positive ones are the chains.
-All paths move together (one step size), by an Euler predictor and Newton's corrector.
+All paths move together (one step size), by an Euler predictor and Newton's corrector.  Two paths
+that end on one simple root betray a jump (a path drawn into a neighbour's basin, as happens where roots
+crowd: widely spread chains, targets near a fold); they are followed again with shorter steps, and what still
+meets is counted lost, so the count of real positive roots is complete or says it may not be.
 """
 
 from __future__ import annotations
