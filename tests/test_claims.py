@@ -119,7 +119,7 @@ def test_check_returns_the_table_and_raises_on_a_changed_verdict_when_enforcing(
     """The table's counts for "stiffness-nearer-bottom-higher" against a count made here: its families (the paper's
     tilt chains n = 2..12 and the random ones, from ``claims.toml``) and for each the dense test above."""
     cid = "stiffness-nearer-bottom-higher"
-    report = claims.check(ids=[cid], enforce=True)
+    report = claims.check(ids=[cid])
     assert capsys.readouterr().out == ""
     out = str(report).splitlines()
     assert out[0].split() == ["claim", "verdict", "tested", "contra"]
@@ -134,9 +134,9 @@ def test_check_returns_the_table_and_raises_on_a_changed_verdict_when_enforcing(
     assert report[0].id == cid and "<td" in report._repr_html_()
     changed = {**claims.CLAIMS, cid: dataclasses.replace(claims.CLAIMS[cid], expected="holds")}  # CLAIMS is read-only
     monkeypatch.setattr(_claims, "_catalogue", lambda: changed)
-    assert claims.check(ids=[cid]).failures == ("stiffness-nearer-bottom-higher: does not hold (expected holds)",)
+    assert claims.check(ids=[cid], enforce=False).failures == ("stiffness-nearer-bottom-higher: does not hold (expected holds)",)
     with pytest.raises(pp.CheckFailed, match="stiffness-nearer-bottom-higher: does not hold"):
-        claims.check(ids=[cid], enforce=True)
+        claims.check(ids=[cid])  # raising is the default
 
 
 def test_conclusions_table_holds_only_sect7_claims():

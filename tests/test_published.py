@@ -82,7 +82,7 @@ def test_selection():
 
 
 def test_check_returns_a_table_prints_nothing_and_raises_on_drift_when_enforcing(capsys, monkeypatch):
-    report = pub.check(section="3.1", enforce=True)
+    report = pub.check(section="3.1")
     assert capsys.readouterr().out == ""  # a library function returns; the CLI prints
     out = str(report)
     assert "3.1-eq41-omega1" in out and "3.527" in out and "3 numbers: 3 reproduced, 0 discrepancies" in out
@@ -92,11 +92,11 @@ def test_check_returns_a_table_prints_nothing_and_raises_on_drift_when_enforcing
     recs = registry._records()
     drifted = tuple(dataclasses.replace(r, expected="discrepancy") if r.id == "3.1-eq41-omega2" else r for r in recs)
     monkeypatch.setattr(registry, "_records", lambda: drifted)
-    report = pub.check(section="3.1")  # not enforcing: the drift is in the report
+    report = pub.check(section="3.1", enforce=False)  # not enforcing: the drift is in the report
     assert not report.ok and report.failures == ("3.1-eq41-omega2: reproduced, expected discrepancy",)
     assert "3.1-eq41-omega2" in str(report) and "<-- expected discrepancy" in str(report)
     with pytest.raises(pp.CheckFailed, match=r"3\.1-eq41-omega2") as caught:
-        pub.check(section="3.1", enforce=True)
+        pub.check(section="3.1")  # raising is the default
     assert caught.value.report.failures == report.failures
     assert not isinstance(caught.value, AssertionError)
 

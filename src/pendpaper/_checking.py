@@ -1,10 +1,11 @@
 """What the package's checks return: a :class:`Report` (a table of results with a plain and an HTML face), and
-the :class:`CheckFailed` it raises when asked to enforce.
+the :class:`CheckFailed` it raises when a result is not the expected one.
 
-:func:`pendpaper.published.check`, :func:`pendpaper.claims.check` and the symbolic ledger's ``check`` compute,
+:func:`pendpaper.published.check`, :func:`pendpaper.claims.check` and the book's equation ledger compute,
 compare each result with the one the book expects, and return a :class:`Report`; they print nothing.  The
-command line prints it (``pendpaper check``); a notebook shows it as an HTML table.  ``enforce=True`` (or
-:meth:`Report.enforce`) raises :class:`CheckFailed` when any row differs from what was expected.
+command line prints it (``pendpaper check``); a notebook shows it as an HTML table.  They raise
+:class:`CheckFailed` (:meth:`Report.enforce`) when any row differs from what was expected, unless called with
+``enforce=False``, which returns the report with its ``failures``.
 """
 
 from __future__ import annotations

@@ -215,7 +215,7 @@ def run_check(args: argparse.Namespace) -> int:
             print(f"The paper prints no number for Fig. {args.figure}{where}.")
             return 0
         print()
-    report = published.check(section=args.section, figure=args.figure)
+    report = published.check(section=args.section, figure=args.figure, enforce=False)
     print(report)
     if not report.ok:
         print(f"pendpaper check: {CheckFailed(report)}", file=sys.stderr)

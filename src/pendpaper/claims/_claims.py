@@ -103,7 +103,7 @@ def evaluate_all(conclusions_only: bool = False) -> list[ClaimResult]:
 
 
 @set_module("pendpaper.claims")
-def check(ids: Sequence[str] | None = None, conclusions_only: bool = False, *, enforce: bool = False) -> Report:
+def check(ids: Sequence[str] | None = None, conclusions_only: bool = False, *, enforce: bool = True) -> Report:
     """Test the claims and tabulate their verdicts: claim | verdict | systems tested | contradicting.
 
     Parameters
@@ -112,8 +112,9 @@ def check(ids: Sequence[str] | None = None, conclusions_only: bool = False, *, e
         The claims (default: every one in :data:`CLAIMS`).
     conclusions_only : bool, default False
         Only Sect. 7's conclusions (when ``ids`` is not given).
-    enforce : bool, default False
-        Raise :class:`~pendpaper.CheckFailed` if a verdict is not the one the book states.
+    enforce : bool, default True
+        Raise :class:`~pendpaper.CheckFailed` if a verdict is not the one the book states; ``enforce=False``
+        returns the report with its ``failures`` instead.
 
     Returns
     -------
@@ -124,12 +125,12 @@ def check(ids: Sequence[str] | None = None, conclusions_only: bool = False, *, e
     Raises
     ------
     CheckFailed
-        With ``enforce=True``, when ``failures`` is not empty.
+        Unless ``enforce=False``, when ``failures`` is not empty.
 
     Examples
     --------
-    >>> from pendpaper import claims
-    >>> print(claims.check(["stiffness-raises-frequencies"], enforce=True))
+    >>> import pendpaper as pp
+    >>> print(pp.claims.check(["stiffness-raises-frequencies"]))
     claim                         verdict  tested  contra
     stiffness-raises-frequencies  holds        20       0
     """

@@ -12,12 +12,11 @@ computation is shown, so the errata chapter links to it.
 """
 
 
-from ._errata import KINDS, Erratum, collect, errors, published_label
+from ._errata import KINDS, Erratum, collect, errors
 
 __all__ = [
     "KINDS",
     "Erratum",
     "collect",
     "errors",
-    "published_label",
 ]

@@ -58,9 +58,11 @@ class Erratum:
     summary: str = ""
 
 
-@set_module("pendpaper.errata")
 def published_label(section: str) -> str:
-    """The MyST target of the checked cell for a paper section: ``"6.1.2"`` -> ``"published-check-6-1"``."""
+    """The MyST target of the checked cell for a paper section: ``"6.1.2"`` -> ``"published-check-6-1"``.
+
+    Book machinery (the index page links each section's row to it), not part of the public namespace.
+    """
     return "published-check-" + "-".join(section.split(".")[:2])
 
 

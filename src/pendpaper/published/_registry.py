@@ -363,7 +363,7 @@ def summary(results: Iterable[Reproduction] | None = None) -> dict[str, int]:
 
 @set_module("pendpaper.published")
 def check(
-    section: str | None = None, figure: int | None = None, ids: Iterable[str] | None = None, *, enforce: bool = False
+    section: str | None = None, figure: int | None = None, ids: Iterable[str] | None = None, *, enforce: bool = True
 ) -> Report:
     """Compare the selected published numbers with the model: printed | computed | status, as a table.
 
@@ -375,8 +375,9 @@ def check(
     ----------
     section, figure, ids
         Which records, as for :func:`records` (default: all).
-    enforce : bool, default False
-        Raise :class:`~pendpaper.CheckFailed` if a status is not the expected one.
+    enforce : bool, default True
+        Raise :class:`~pendpaper.CheckFailed` if a status is not the expected one; ``enforce=False`` returns
+        the report with its ``failures`` instead.
 
     Returns
     -------
@@ -388,12 +389,12 @@ def check(
     Raises
     ------
     CheckFailed
-        With ``enforce=True``, when ``failures`` is not empty.
+        Unless ``enforce=False``, when ``failures`` is not empty.
 
     Examples
     --------
     >>> import pendpaper as pp
-    >>> print(pp.published.check(ids=["3.1-eq41-omega1"], enforce=True))
+    >>> print(pp.published.check(ids=["3.1-eq41-omega1"]))
     id                    printed          computed  status
     3.1-eq41-omega1         3.527             3.527  reproduced
     1 numbers: 1 reproduced, 0 discrepancies

@@ -2,30 +2,42 @@
 
 ``import pendpaper.symbolic`` loads sympy; ``import pendpaper`` does not.
 
-The steps of a derivation the book shows one by one (the pivot's position, a total time derivative, the
-gravitational and hinge parts of the potential, the linearized forcing, a Taylor polynomial) are in the
-private ``_lagrange`` and ``_series``; the paper's printed equations, transcribed, in ``_printed``; the ledger
-that compares them with the derived ones in ``_ledger``; the same derivation by
-:mod:`sympy.physics.mechanics` in ``_mechanics``.
+The derivation's steps, each a function: the pivot's and the bobs' positions and velocities
+(:func:`pivot_position`, :func:`positions`, :func:`velocities`, by :func:`time_derivative`), the energies
+(:func:`kinetic_energy`, :func:`gravitational_energy`, :func:`hinge_bending`, :func:`hinge_energy`,
+:func:`potential_energy`), the Lagrangian and its equations of motion (:func:`lagrangian`,
+:func:`euler_lagrange`, :func:`equations_of_motion`), the small-angle step (:func:`taylor_polynomial`,
+:func:`quadratic_lagrangian`, :func:`linearized_equations`) and the matrices (:func:`linearized_matrices`,
+:func:`linearized_forcing`); the same matrices by :mod:`sympy.physics.mechanics` (:func:`mechanics_matrices`);
+:func:`show` displays a result as rendered math.
 
->>> from pendpaper.symbolic import linearized_matrices
->>> M, K, sym = linearized_matrices("tilt", 1)
+>>> import pendpaper.symbolic
+>>> M, K, symbols = pendpaper.symbolic.linearized_matrices("tilt", 1)
 >>> K
 Matrix([[g*l_1*m_1 + k_r1]])
 """
 
+from ._display import show
 from ._lagrange import (
     equations_of_motion,
     euler_lagrange,
+    gravitational_energy,
+    hinge_bending,
+    hinge_energy,
     kinetic_energy,
     lagrangian,
     linearized_equations,
+    linearized_forcing,
     linearized_matrices,
+    pivot_position,
     positions,
     potential_energy,
     quadratic_lagrangian,
+    time_derivative,
     velocities,
 )
+from ._mechanics import mechanics_matrices
+from ._series import taylor_polynomial
 from ._symbols import ChainSymbols, chain_symbols
 
 __all__ = [
@@ -33,12 +45,21 @@ __all__ = [
     "chain_symbols",
     "equations_of_motion",
     "euler_lagrange",
+    "gravitational_energy",
+    "hinge_bending",
+    "hinge_energy",
     "kinetic_energy",
     "lagrangian",
     "linearized_equations",
+    "linearized_forcing",
     "linearized_matrices",
+    "mechanics_matrices",
+    "pivot_position",
     "positions",
     "potential_energy",
     "quadratic_lagrangian",
+    "show",
+    "taylor_polynomial",
+    "time_derivative",
     "velocities",
 ]

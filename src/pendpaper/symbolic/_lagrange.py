@@ -2,13 +2,15 @@
 
 Every function takes ``pivot`` (``"fixed"``, ``"cart"``, ``"tilt"``) and ``n`` (links,
 >= 1) and returns sympy expressions in the symbols of
-:func:`~pendpaper.symbolic._symbols.chain_symbols`; results are cached.
+:func:`~pendpaper.symbolic.chain_symbols`; results are cached.
 
-* positions of the bobs, eqs. (21), (60); their velocities, eqs. (22), (61);
-* kinetic and potential energy, eqs. (23)-(24), (62), (65)-(67);
+* the pivot's position, the bobs' positions, eqs. (21), (60); their velocities, eqs. (22), (61);
+* kinetic and potential energy, eqs. (23)-(24), (62), (65)-(67), the latter as its gravitational part and the
+  hinge springs' part, with the hinges' bending angles (eq. 59);
 * the Lagrangian, eqs. (25), (68), and the Euler-Lagrange equations, eq. (8);
 * the equations linearized about the hanging rest state, eqs. (36), (74);
-* ``M`` and ``K`` as Hessians of the energies at rest, eqs. (42)-(43), (75)-(76).
+* ``M`` and ``K`` as Hessians of the energies at rest, eqs. (42)-(43), (75)-(76), and the forcing the
+  prescribed tilt exerts in the linearized equations.
 
 The tilt pivot (Sects. 4-5) uses the absolute angles ``theta'_j`` after the tilt;
 the platform angle ``alpha(t)`` is prescribed.  The first hinge bends by
@@ -44,8 +46,12 @@ def _derivation(func: Callable[[str, int], R]) -> Callable[[str, int], R]:
     return wrapper
 
 
+@set_module("pendpaper.symbolic")
 def time_derivative(expr: sp.Expr, chains: Iterable[Triple]) -> sp.Expr:
     """``d expr / dt`` by the chain rule along ``(x, xdot, xddot)`` triples.
+
+    A rate is a symbol of its own (``thetadot_1``), so the total time derivative of an expression in the
+    coordinates and their rates is ``sum_x (d expr / dx) xdot + (d expr / dxdot) xddot``.
 
     Parameters
     ----------
@@ -55,11 +61,25 @@ def time_derivative(expr: sp.Expr, chains: Iterable[Triple]) -> sp.Expr:
         Triples ``(x, xdot, xddot)``: every time-dependent quantity in ``expr``, e.g.
         ``ChainSymbols.coordinates``.
 
+    Returns
+    -------
+    sympy expression
+        The total time derivative of ``expr``.
+
     Raises
     ------
     ValueError
         If ``expr`` contains an ``xddot`` (its derivative would need the third derivative).
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> import pendpaper.symbolic
+    >>> s = pendpaper.symbolic.chain_symbols("fixed", 1)
+    >>> pendpaper.symbolic.time_derivative(sp.sin(s.q[0]), s.coordinates)
+    thetadot_1*cos(theta_1)
     """
+    instance("expr", expr, sp.Basic, "a sympy expression")
     chains = tuple(chains)
     accelerations = {c[2] for c in chains} & expr.free_symbols
     if accelerations:
@@ -100,8 +120,34 @@ def euler_lagrange(
                                for q, qd, _ in coordinates])
 
 
+@set_module("pendpaper.symbolic")
+@_derivation
 def pivot_position(pivot: Pivot, n: int) -> Point:
-    """Where the top link hangs: ``(theta_0, 0)`` on the cart, the origin otherwise."""
+    """Where the top link hangs, ``(x_0, y_0)``: ``(theta_0, 0)`` on the cart, the origin otherwise.
+
+    Parameters
+    ----------
+    pivot : {"fixed", "cart", "tilt"}
+        The pivot.
+    n : int
+        Number of links, >= 1 (it fixes the symbols, see :func:`~pendpaper.symbolic.chain_symbols`).
+
+    Returns
+    -------
+    tuple of sympy expression
+        The pivot's horizontal and vertical position; the cart runs along ``y = 0``.
+
+    Raises
+    ------
+    ValueError
+        If ``pivot`` is unknown or ``n`` is not an integer >= 1.
+
+    Examples
+    --------
+    >>> import pendpaper.symbolic
+    >>> pendpaper.symbolic.pivot_position("cart", 1)
+    (theta_0, 0)
+    """
     s = chain_symbols(pivot, n)
     return (s.q[0] if pivot == "cart" else sp.Integer(0), sp.Integer(0))
 
@@ -140,23 +186,96 @@ def kinetic_energy(pivot: Pivot, n: int) -> sp.Expr:
     return bobs + (s.cart_mass * s.qd[0] ** 2 / 2 if s.cart_mass is not None else 0)
 
 
+@set_module("pendpaper.symbolic")
 @_derivation
 def gravitational_energy(pivot: Pivot, n: int) -> sp.Expr:
-    """``g sum m_i y_i`` (eqs. 24, 66); the pivot (and cart) at height 0."""
+    """The bobs' potential energy in gravity, ``g sum_i m_i y_i`` (eqs. 24, 66); the pivot (and cart) at height 0.
+
+    Parameters
+    ----------
+    pivot : {"fixed", "cart", "tilt"}
+        The pivot.
+    n : int
+        Number of links, >= 1.
+
+    Returns
+    -------
+    sympy expression
+
+    Raises
+    ------
+    ValueError
+        If ``pivot`` is unknown or ``n`` is not an integer >= 1.
+
+    Examples
+    --------
+    >>> import pendpaper.symbolic
+    >>> pendpaper.symbolic.gravitational_energy("fixed", 1)
+    -g*l_1*m_1*cos(theta_1)
+    """
     s = chain_symbols(pivot, n)
     return s.g * sum(m * y for m, (_, y) in zip(s.masses, positions(pivot, n), strict=True))
 
 
+@set_module("pendpaper.symbolic")
 def hinge_bending(n: int) -> tuple[sp.Expr, ...]:
-    """Bending angles of the tilt pivot's hinges: ``theta'_1 - alpha``, ``theta'_i - theta'_{i-1}``."""
-    s = chain_symbols("tilt", n)
+    """Bending angles of the tilt pivot's hinges: ``theta'_1 - alpha`` (eq. 59), then ``theta'_i - theta'_{i-1}``.
+
+    Parameters
+    ----------
+    n : int
+        Number of links, >= 1.
+
+    Returns
+    -------
+    tuple of sympy expression
+        One angle per hinge, top first, in the symbols of ``chain_symbols("tilt", n)``.
+
+    Raises
+    ------
+    ValueError
+        If ``n`` is not an integer >= 1.
+
+    Examples
+    --------
+    >>> import pendpaper.symbolic
+    >>> pendpaper.symbolic.hinge_bending(2)
+    (thetaprime_1 - alpha, -thetaprime_1 + thetaprime_2)
+    """
+    s = chain_symbols(*check_arguments("tilt", n))
     alpha = s.tilt[0]  # type: ignore[index]
     return tuple(b - a for a, b in zip((alpha, *s.q[:-1]), s.q, strict=True))
 
 
+@set_module("pendpaper.symbolic")
 @_derivation
 def hinge_energy(pivot: Pivot, n: int) -> sp.Expr:
-    """``1/2 sum k_ri (bending_i)^2`` for the tilt pivot (eq. 65); 0 for the others."""
+    """The hinge springs' potential energy, ``1/2 sum_i k_ri b_i^2`` for the tilt pivot (eq. 65); 0 for the others.
+
+    ``b_i`` are the bending angles of :func:`~pendpaper.symbolic.hinge_bending`.
+
+    Parameters
+    ----------
+    pivot : {"fixed", "cart", "tilt"}
+        The pivot.
+    n : int
+        Number of links, >= 1.
+
+    Returns
+    -------
+    sympy expression
+
+    Raises
+    ------
+    ValueError
+        If ``pivot`` is unknown or ``n`` is not an integer >= 1.
+
+    Examples
+    --------
+    >>> import pendpaper.symbolic
+    >>> pendpaper.symbolic.hinge_energy("tilt", 1)
+    k_r1*(thetaprime_1 - alpha)**2/2
+    """
     if pivot != "tilt":
         return sp.Integer(0)
     s = chain_symbols(pivot, n)
@@ -251,11 +370,37 @@ def linearized_matrices(pivot: Pivot, n: int) -> tuple[sp.ImmutableMatrix, sp.Im
     return sp.ImmutableMatrix(mass), sp.ImmutableMatrix(stiffness), s.parameters()
 
 
+@set_module("pendpaper.symbolic")
 @_derivation
 def linearized_forcing(pivot: Pivot, n: int) -> sp.ImmutableMatrix:
     """``f`` in the linearized equations ``M qddot + K q = f``: what the prescribed tilt drives.
 
     Zero for the fixed and cart pivots; ``k_r1 alpha`` on ``theta'_1`` for the tilt pivot.
+
+    Parameters
+    ----------
+    pivot : {"fixed", "cart", "tilt"}
+        The pivot.
+    n : int
+        Number of links, >= 1.
+
+    Returns
+    -------
+    sympy.ImmutableMatrix, shape (ndof, 1)
+        With ``M``, ``K`` of :func:`~pendpaper.symbolic.linearized_matrices`.
+
+    Raises
+    ------
+    ValueError
+        If ``pivot`` is unknown or ``n`` is not an integer >= 1.
+
+    Examples
+    --------
+    >>> import pendpaper.symbolic
+    >>> pendpaper.symbolic.linearized_forcing("tilt", 2)
+    Matrix([
+    [alpha*k_r1],
+    [         0]])
     """
     s = chain_symbols(pivot, n)
     mass, stiffness, _ = linearized_matrices(pivot, n)

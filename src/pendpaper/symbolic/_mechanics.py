@@ -5,7 +5,8 @@ about the z axis by its angle; each bob located a link length down that frame's
 y axis; velocities by the two-point theorem), gravity and the hinge springs enter
 as potential energies, and :class:`~sympy.physics.mechanics.LagrangesMethod`
 forms and linearizes the equations of motion.  Nothing is shared with
-:mod:`pendpaper.symbolic._lagrange` except the parameter symbols, so agreement
+the step-by-step derivation (:func:`~pendpaper.symbolic.linearized_matrices`) except the parameter symbols
+and the Taylor step, so agreement
 of the two is a check of both.  The Lagrangian is truncated at second order
 before the equations are formed, which leaves the linearization unchanged and
 keeps the work small.
@@ -19,21 +20,44 @@ from itertools import pairwise
 import sympy as sp
 from sympy.physics.mechanics import LagrangesMethod, Lagrangian, Particle, Point, ReferenceFrame, dynamicsymbols
 
+from .._namespace import set_module
 from ._series import taylor_polynomial
 from ._symbols import chain_symbols, check_arguments
 
 
-def linearized_matrices(pivot: str, n: int) -> tuple[sp.ImmutableMatrix, sp.ImmutableMatrix, sp.ImmutableMatrix]:
-    """``M``, ``K`` and the tilt forcing column ``B`` from ``LagrangesMethod.linearize``.
+@set_module("pendpaper.symbolic")
+def mechanics_matrices(pivot: str, n: int) -> tuple[sp.ImmutableMatrix, sp.ImmutableMatrix, sp.ImmutableMatrix]:
+    """``M``, ``K`` and the tilt forcing column ``B`` by :mod:`sympy.physics.mechanics` (``LagrangesMethod``).
 
-    The linearized equations read ``M qddot + K q = B alpha`` in the coordinates of
-    :func:`~pendpaper.symbolic._symbols.chain_symbols` (``B`` has no columns unless
-    ``pivot == "tilt"``), in the same parameter symbols.
+    The chain is built from reference frames, points and particles, and
+    ``LagrangesMethod.linearize`` forms the linearized equations, which read
+    ``M qddot + K q = B alpha`` in the coordinates of :func:`~pendpaper.symbolic.chain_symbols`
+    and in the same parameter symbols.  It is an independent route to the matrices of
+    :func:`~pendpaper.symbolic.linearized_matrices`.
+
+    Parameters
+    ----------
+    pivot : {"fixed", "cart", "tilt"}
+        The pivot.
+    n : int
+        Number of links, >= 1.
+
+    Returns
+    -------
+    M, K : sympy.ImmutableMatrix, shape (ndof, ndof)
+    B : sympy.ImmutableMatrix, shape (ndof, 1) for the tilt pivot, (ndof, 0) otherwise
 
     Raises
     ------
     ValueError
         If ``pivot`` is unknown or ``n`` is not an integer >= 1.
+
+    Examples
+    --------
+    >>> import pendpaper.symbolic
+    >>> M, K, B = pendpaper.symbolic.mechanics_matrices("tilt", 1)
+    >>> K, B
+    (Matrix([[g*l_1*m_1 + k_r1]]), Matrix([[k_r1]]))
     """
     return _linearized_matrices(*check_arguments(pivot, n))
 

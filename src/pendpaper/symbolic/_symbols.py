@@ -6,7 +6,7 @@ the paper's name for it), the link angles from the downward vertical are
 absolute angles *after* the tilt, ``theta'_1 ... theta'_n``, and the platform
 angle ``alpha`` with its rates is a prescribed input, not a coordinate.  A rate
 is a separate symbol (``thetadot_1`` prints as a dotted theta); the time
-derivative is taken by the chain rule in :func:`pendpaper.symbolic._lagrange.time_derivative`.
+derivative is taken by the chain rule in :func:`pendpaper.symbolic.time_derivative`.
 """
 
 from __future__ import annotations
@@ -85,7 +85,7 @@ class ChainSymbols:
         return {s: 0 for triple in self.coordinates + self.prescribed for s in triple}
 
     def parameters(self) -> dict[str, object]:
-        """The ``symbols`` dict of :func:`~pendpaper.symbolic._lagrange.linearized_matrices`.
+        """The ``symbols`` dict of :func:`~pendpaper.symbolic.linearized_matrices`.
 
         Keys ``"masses"``, ``"lengths"``, ``"g"``, ``"coordinates"``, and ``"cart_mass"`` (cart)
         or ``"stiffness"`` and ``"tilt"`` (tilt pivot).

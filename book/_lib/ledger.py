@@ -21,7 +21,7 @@ from importlib.resources import files
 
 import sympy as sp
 
-from .._checking import Column, Report
+from pendpaper._checking import Column, Report
 
 ERRATA_FOLDER = "data/errata"
 
@@ -63,13 +63,6 @@ def trig_normal_form(expr: sp.Expr) -> sp.Expr:
 
     return sp.expand(expanded.replace(
         lambda e: e.is_Pow and isinstance(e.base, sp.sin) and e.exp.is_Integer and e.exp >= 2, reduce))
-
-
-def show(lhs: str, expr: sp.Basic) -> None:
-    """Display ``lhs = expr`` as rendered math (``lhs`` is LaTeX)."""
-    from IPython.display import Math, display
-
-    display(Math(f"{lhs} = {sp.latex(expr)}"))
 
 
 @cache
@@ -184,11 +177,11 @@ class Ledger:
         """Record an equation that states a definition or an assumption, not a result."""
         self._row(label, kind, None)
 
-    def check(self, *, enforce: bool = False) -> Report:
+    def check(self, *, enforce: bool = True) -> Report:
         """The table ``eq. | status | check``, one line per label in the order recorded, as a :class:`Report`.
 
-        Its ``failures`` are the wrong outcomes and the equations not accounted for; ``enforce=True`` raises
-        :class:`~pendpaper.CheckFailed` if there are any.
+        Its ``failures`` are the wrong outcomes and the equations not accounted for; it raises
+        :class:`~pendpaper.CheckFailed` if there are any, unless ``enforce=False``.
         """
         rows = list(self.rows.values())
         problems = [f"({r.label}): {r.check_text()}" for r in rows if not r.ok]

@@ -12,7 +12,7 @@ is clear, a repaired one is given beside it (``EQ33_REPAIRED``); the errata are
 listed in ``pendpaper/data/errata/equations.toml``.
 
 :func:`instantiate` turns a formula into an expression in the symbols of
-:func:`~pendpaper.symbolic._symbols.chain_symbols` for a given ``n`` and given indices;
+:func:`~pendpaper.symbolic.chain_symbols` for a given ``n`` and given indices;
 :func:`matrix` fills a matrix from an element formula such as ``EQ44``.
 """
 
@@ -22,7 +22,8 @@ import sympy as sp
 from sympy import KroneckerDelta as delta
 from sympy import Max, Rational, Sum, cos, sin
 
-from ._symbols import chain_symbols, check_arguments
+from pendpaper.symbolic import chain_symbols
+from pendpaper.symbolic._symbols import check_arguments
 
 i, j, k, p, mu, nu = sp.symbols("i j k p mu nu", integer=True)
 n = sp.Symbol("n", integer=True, positive=True)
@@ -136,7 +137,7 @@ _INDICES = {"i": i, "j": j, "k": k, "mu": mu, "nu": nu}
 
 
 def _values(pivot: str, count: int, l0: sp.Expr) -> dict[sp.Basic, sp.Expr]:
-    """Indexed paper symbols -> the symbols of :func:`~pendpaper.symbolic._symbols.chain_symbols`."""
+    """Indexed paper symbols -> the symbols of :func:`~pendpaper.symbolic.chain_symbols`."""
     s = chain_symbols(pivot, count)
     out: dict[sp.Basic, sp.Expr] = {g: s.g}
     for index in range(1, count + 1):
