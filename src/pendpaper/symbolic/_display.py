@@ -34,5 +34,5 @@ def show(lhs: str, expr: sp.Basic) -> None:
     from IPython.display import Math, display
 
     instance("lhs", lhs, str, "a string of LaTeX")
-    instance("expr", expr, sp.Basic, "a sympy expression or matrix")
+    instance("expr", expr, (sp.Basic, sp.MatrixBase), "a sympy expression or matrix")
     display(Math(f"{lhs} = {sp.latex(expr)}"))
