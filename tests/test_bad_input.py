@@ -53,7 +53,6 @@ from pendpaper.figures.style import new_figure
 from pendpaper.nonlinear import branching_family
 from pendpaper.nonlinear._model import equations_of_motion
 from pendpaper.published._registry import chain_for
-from pendpaper.symbolic._series import taylor_polynomial
 from pendpaper.veering import link_mode
 
 NUMPY_INTEGERS = [np.int64(2), np.int32(2), np.uint8(2), np.array(2)]
@@ -367,7 +366,7 @@ ENTRIES: list[Row] = [  # (function, its other arguments, the argument checked, 
         symbolic.velocities)),
     (symbolic.euler_lagrange, {"coordinates": []}, "lagrangian", "L", None),
     (symbolic.euler_lagrange, {"lagrangian": Q ** 2}, "coordinates", "q", [symbolic.chain_symbols("fixed", 1).q]),
-    (taylor_polynomial, {"expr": Q ** 3, "variables": [Q]}, "degree", 2.0, -1),
+    (symbolic.taylor_polynomial, {"expr": Q ** 3, "variables": [Q]}, "degree", 2.0, -1),
 ]
 
 

@@ -134,7 +134,8 @@ def test_check_returns_the_table_and_raises_on_a_changed_verdict_when_enforcing(
     assert report[0].id == cid and "<td" in report._repr_html_()
     changed = {**claims.CLAIMS, cid: dataclasses.replace(claims.CLAIMS[cid], expected="holds")}  # CLAIMS is read-only
     monkeypatch.setattr(_claims, "_catalogue", lambda: changed)
-    assert claims.check(ids=[cid], enforce=False).failures == ("stiffness-nearer-bottom-higher: does not hold (expected holds)",)
+    report = claims.check(ids=[cid], enforce=False)
+    assert report.failures == ("stiffness-nearer-bottom-higher: does not hold (expected holds)",)
     with pytest.raises(pp.CheckFailed, match="stiffness-nearer-bottom-higher: does not hold"):
         claims.check(ids=[cid])  # raising is the default
 

@@ -1,6 +1,11 @@
-"""Symbolic derivations (pendpaper.symbolic): against the numeric core, sympy.physics.mechanics and the paper."""
+"""Symbolic derivations (pendpaper.symbolic): against the numeric core, sympy.physics.mechanics and the paper.
+
+The paper's printed equations and the ledger that compares them are the book's own tooling (``book/_lib``, on the
+notebooks' path); the tests reach them through ``sys.path``, as they reach ``book/_ext``.
+"""
 
 import json
+import sys
 import tomllib
 from functools import cache
 from importlib.resources import files
@@ -15,15 +20,14 @@ from profiles import examples
 
 import pendpaper as pp
 from pendpaper import symbolic as sym
-from pendpaper.symbolic import _mechanics as mechanics
-from pendpaper.symbolic import _printed as printed
-from pendpaper.symbolic._lagrange import linearized_forcing, time_derivative
-from pendpaper.symbolic._ledger import Ledger, agree, trig_normal_form
-from pendpaper.symbolic._series import taylor_polynomial
+
+BOOK = Path(__file__).resolve().parent.parent / "book"
+sys.path.insert(0, str(BOOK))
+from _lib import printed  # noqa: E402
+from _lib.ledger import Ledger, agree, trig_normal_form  # noqa: E402
 
 PIVOTS = ("fixed", "cart", "tilt")
 N = range(1, 6)
-BOOK = Path(__file__).resolve().parent.parent / "book"
 
 
 def zero(matrix: sp.Matrix) -> bool:
@@ -70,7 +74,7 @@ def test_symbolic_matrices_equal_the_numeric_core(pivot, n, data):
 @pytest.mark.parametrize("n", range(1, 5))
 def test_mechanics_derivation_agrees(pivot, n):
     M, K, symbols = sym.linearized_matrices(pivot, n)
-    M_mech, K_mech, B_mech = mechanics.linearized_matrices(pivot, n)
+    M_mech, K_mech, B_mech = sym.mechanics_matrices(pivot, n)
     assert zero(M - M_mech) and zero(K - K_mech)
     if pivot == "tilt":  # the prescribed tilt drives theta'_1 through the first hinge, and nothing else
         assert B_mech == sp.Matrix([symbols["stiffness"][0], *[0] * (n - 1)])
@@ -106,8 +110,8 @@ def test_the_tilt_drops_out_of_M_and_K_and_is_a_forcing():
         M, K, symbols = sym.linearized_matrices("tilt", n)
         assert not (M.free_symbols | K.free_symbols) & set(s.tilt)
         assert symbols["tilt"] == s.tilt
-        assert linearized_forcing("tilt", n) == sp.Matrix([s.stiffness[0] * s.tilt[0], *[0] * (n - 1)])
-        assert linearized_forcing("cart", n).is_zero_matrix
+        assert sym.linearized_forcing("tilt", n) == sp.Matrix([s.stiffness[0] * s.tilt[0], *[0] * (n - 1)])
+        assert sym.linearized_forcing("cart", n).is_zero_matrix
 
 
 def test_cart_single_pendulum_closed_form():
@@ -179,14 +183,14 @@ def test_agree_decides_trigonometric_identities():
 def test_taylor_polynomial_matches_series():
     x, y = sp.symbols("x y")
     expr = sp.cos(x + y) * sp.exp(x) + sp.sin(x) * y
-    got = taylor_polynomial(expr, [x, y], 3).subs(y, 2 * x)
+    got = sym.taylor_polynomial(expr, [x, y], 3).subs(y, 2 * x)
     assert sp.expand(got - sp.series(expr.subs(y, 2 * x), x, 0, 4).removeO()) == 0
 
 
 def test_time_derivative_and_euler_lagrange():
     s = sym.chain_symbols("fixed", 1)
     (q, qd, qdd), m, length, g = s.coordinates[0], s.masses[0], s.lengths[0], s.g
-    assert time_derivative(sp.sin(q), s.coordinates) == sp.cos(q) * qd
+    assert sym.time_derivative(sp.sin(q), s.coordinates) == sp.cos(q) * qd
     eom = sym.euler_lagrange(m * length**2 * qd**2 / 2 + m * g * length * sp.cos(q), s.coordinates)
     assert sp.expand(eom[0] - (m * length**2 * qdd + m * g * length * sp.sin(q))) == 0
 
@@ -197,12 +201,12 @@ def test_time_derivative_and_euler_lagrange():
         (lambda: sym.linearized_matrices("hinge", 2), "pivot must be one of"),
         (lambda: sym.linearized_matrices("cart", 0), "n must be an integer >= 1, got 0"),
         (lambda: sym.chain_symbols("tilt", -1), "n must be an integer >= 1, got -1"),
-        (lambda: mechanics.linearized_matrices("tilt", 0), "n must be an integer >= 1, got 0"),
+        (lambda: sym.mechanics_matrices("tilt", 0), "n must be an integer >= 1, got 0"),
         (lambda: printed.instantiate(printed.EQ36, "cart", 2, q=1), r"indices must be among .*, got \['q'\]"),
         (lambda: printed.matrix(printed.EQ44, "cart", 0), "n must be an integer >= 1, got 0"),
-        (lambda: taylor_polynomial(sp.Symbol("x"), [sp.Symbol("x")], -1), "degree must be an integer >= 0, got -1"),
-        (lambda: taylor_polynomial(1 / (1 + sp.Symbol("x")), [sp.Symbol("x")], 2), "expr must be a polynomial"),
-        (lambda: time_derivative(sym.chain_symbols("fixed", 1).qdd[0], sym.chain_symbols("fixed", 1).coordinates),
+        (lambda: sym.taylor_polynomial(sp.Symbol("x"), [sp.Symbol("x")], -1), "degree must be an integer >= 0, got -1"),
+        (lambda: sym.taylor_polynomial(1 / (1 + sp.Symbol("x")), [sp.Symbol("x")], 2), "expr must be a polynomial"),
+        (lambda: sym.time_derivative(sym.chain_symbols("fixed", 1).qdd[0], sym.chain_symbols("fixed", 1).coordinates),
          "expr must not contain accelerations"),
         (lambda: sym.chain_symbols("cart", 2).values(pp.Chain.uniform(3, "cart")),
          "chain must have pivot='cart' and n=2"),
@@ -225,14 +229,14 @@ def test_ledger_raises_on_a_changed_outcome_and_on_a_missing_equation(capsys):
     ledger = Ledger([1, 2])
     assert ledger.compare("1", sp.sin(x) ** 2 + sp.cos(x) ** 2, 1, show=False)
     assert not ledger.compare("2", x, -x, erratum="eq52-repeated", show=False)
-    assert "erratum eq52-repeated" in str(ledger.check(enforce=True))
+    assert "erratum eq52-repeated" in str(ledger.check())
     with pytest.raises(ValueError, match="erratum must be an id"):
         ledger.compare("2", x, x, erratum="no-such-erratum", show=False)
     wrong = Ledger([1, 2])
     wrong.compare("1", x, 2 * x, show=False)
-    assert not wrong.check().ok
+    assert not wrong.check(enforce=False).ok
     with pytest.raises(pp.CheckFailed, match=r"\(1\).*equations not accounted for: \[2\]"):
-        wrong.check(enforce=True)
+        wrong.check()  # raising is the default
 
 
 def test_every_equation_erratum_has_its_target_in_a_chapter():
