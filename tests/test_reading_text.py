@@ -4,8 +4,10 @@ Read from the notebooks' JSON and the MyST pages, without building the book:
 
 * a code cell the book shows (not tagged ``remove-cell`` or ``remove-input``; ``hide-input`` code can be
   expanded, so it counts as shown) holds no test machinery: no nbval marker, no ``glue(...)``, no
-  ``prose.check(...)``, no ``raise AssertionError``, no import of ``pendpaper.prose``.  Those live in cells
-  tagged ``remove-cell`` (nbval markers become the ``nbval-check-output`` tag);
+  ``prose.check(...)``, no ``assert`` or ``raise AssertionError``, no ``enforce=True`` (the checks raise by
+  default), no import of ``pendpaper.prose`` or of the book's ``_lib``.  Those live in cells tagged
+  ``remove-cell`` or ``remove-input`` (nbval markers become the ``nbval-check-output`` tag);
+* the text the book shows cites no test file (``tests/...``) and tells no review history ("A reviewer ...");
 * no text the book renders shows MyST syntax as text: a role, a directive, a target or a glue reference left
   unparsed, in a Markdown cell, a MyST page, or an output the book shows (a stream, ``text/plain``, or a
   ``text/markdown`` output, which myst-nb renders as CommonMark unless the cell asks for MyST with
@@ -35,12 +37,20 @@ MACHINERY = {
     "glue(...)": re.compile(r"\bglue\w*\("),
     "prose.*(...)": re.compile(r"\bprose\.\w+\("),
     "raise AssertionError": re.compile(r"\braise\s+AssertionError\b"),
+    "an assert": re.compile(r"^\s*assert\b", re.MULTILINE),
+    "enforce=True": re.compile(r"\benforce\s*=\s*True\b"),
+    "an import of the book's _lib": re.compile(r"^\s*(from|import)\s+_lib\b", re.MULTILINE),
     "an import of pendpaper.prose": re.compile(r"^\s*(from\s+pendpaper\._?prose\s+import|from\s+pendpaper\s+import\s+"
                                                r"[^\n]*\bprose\b|import\s+pendpaper\._?prose)", re.MULTILINE),
 }
 
 ROLE = re.compile(r"\{[A-Za-z][\w.:+-]*\}`")
 """A role as MyST writes it, ``{ref}`...```: rendered as text only where it was not parsed."""
+BACKSTAGE = {
+    "a test file": re.compile(r"\btests/[\w/]+\.py\b"),
+    "review history": re.compile(r"\b[Aa] reviewer\b"),
+}
+"""What the reading text must not tell: where the tests live, who asked for a change."""
 RAW = {
     "a role": ROLE,
     "a directive": re.compile(r"^\s*(```|:::)\s*\{[A-Za-z][\w.:+-]*\}", re.MULTILINE),
@@ -131,6 +141,8 @@ def notebook_problems(path: Path) -> list[str]:
             continue
         if cell["cell_type"] == "markdown":
             problems += [f"{where}: {p}" for p in unparsed(text(cell["source"]))]
+            problems += [f"{where}: text shows {what}: {m.group(0)!r}" for what, pattern in BACKSTAGE.items()
+                         for m in pattern.finditer(text(cell["source"]))]
         elif cell["cell_type"] == "code":
             if "remove-input" not in tags(cell):
                 problems += [f"{where}: shown code holds {what}" for what in machinery(text(cell["source"]))]
@@ -179,12 +191,21 @@ def _problems(tmp_path: Path, *made: dict) -> list[str]:
 
 @pytest.mark.parametrize("source", [
     "# NBVAL_CHECK_OUTPUT\nprint(1)", 'glue("k", 1.0)', 'prose.check("x.ipynb")', "from pendpaper._prose import glue",
-    "from pendpaper import _prose as prose", 'if x:\n    raise AssertionError("no")'])
+    "from pendpaper import _prose as prose", 'if x:\n    raise AssertionError("no")', "assert x == 1",
+    "for x in y:\n    assert x", 'print(pp.published.check(section="6.1", enforce=True))',
+    "from _lib.ledger import Ledger"])
 @pytest.mark.parametrize("tag_list", [(), ("hide-input",)])
 def test_shown_machinery_is_caught(tmp_path, source, tag_list):
     assert _problems(tmp_path, _cell("code", source, tag_list))
     assert not _problems(tmp_path, _cell("code", source, ("remove-cell",)))
     assert not _problems(tmp_path, _cell("code", source, ("remove-input",)))
+
+
+@pytest.mark.parametrize("source", ["See `tests/test_peers_pydy.py` for the check.",
+                                    "A reviewer suggested a log axis."])
+def test_backstage_text_is_caught(tmp_path, source):
+    assert _problems(tmp_path, _cell("markdown", source))
+    assert not _problems(tmp_path, _cell("markdown", source, ("remove-cell",)))
 
 
 def _markdown_output(body: str) -> dict:
