@@ -246,3 +246,36 @@ def test_every_equation_erratum_has_its_target_in_a_chapter():
     for entry in entries:
         assert entry["label"] == f"erratum-{entry['id']}"
         assert f"({entry['label']})=" in sources, entry["id"]
+
+
+@pytest.mark.parametrize("pivot", PIVOTS)
+@pytest.mark.parametrize("n", [1, 3])
+def test_the_potential_is_gravity_plus_hinges_and_the_chain_starts_at_the_pivot(pivot, n):
+    s = sym.chain_symbols(pivot, n)
+    gravity, hinges = sym.gravitational_energy(pivot, n), sym.hinge_energy(pivot, n)
+    assert sp.expand(gravity + hinges - sym.potential_energy(pivot, n)) == 0
+    assert (hinges == 0) == (pivot != "tilt")
+    x0, y0 = sym.pivot_position(pivot, n)
+    (x1, y1), *_ = sym.positions(pivot, n)
+    angle, length = s.angles[0], s.lengths[0]
+    assert sp.simplify(x1 - x0 - length * sp.sin(angle)) == 0 and sp.simplify(y1 - y0 + length * sp.cos(angle)) == 0
+    assert y0 == 0 and x0 == (s.q[0] if pivot == "cart" else 0)
+
+
+def test_the_hinge_bendings_add_up_to_the_bottom_links_angle_to_the_platform():
+    s = sym.chain_symbols("tilt", 4)
+    bending = sym.hinge_bending(4)
+    assert len(bending) == 4 and sp.expand(sum(bending) - (s.q[-1] - s.tilt[0])) == 0
+    assert sp.expand(sym.hinge_energy("tilt", 4)
+                     - sum(k * b**2 for k, b in zip(s.stiffness, bending, strict=True)) / 2) == 0
+    with pytest.raises(ValueError, match="n must be an integer >= 1, got 0"):
+        sym.hinge_bending(0)
+
+
+def test_show_displays_the_equation_and_names_a_bad_argument(capsys):
+    sym.show(r"\omega^2", sp.Symbol("g") / sp.Symbol("l"))
+    assert "Math object" in capsys.readouterr().out
+    with pytest.raises(TypeError, match="lhs must be a string of LaTeX, got 1"):
+        sym.show(1, sp.Symbol("g"))
+    with pytest.raises(TypeError, match="expr must be a sympy expression or matrix, got 'g'"):
+        sym.show("g", "g")

@@ -96,6 +96,9 @@ def test_the_wheel_holds_the_package_data_and_the_command(dist: Path) -> None:
     assert tomls and set(tomls) <= set(names)  # every data file of the tree, the errata files included
     assert set(PACKAGE_DATA) <= set(names)
     assert not [n for n in names if n.startswith(("tests/", "book/", "tools/"))]
+    book_tooling = ("ledger", "printed")  # the equation ledger and the paper's printed equations (book/_lib)
+    assert not [n for n in names if n.startswith("pendpaper/symbolic/") and any(t in n for t in book_tooling)]
+    assert "pendpaper/symbolic/_lagrange.py" in names  # what the derivations teach is installed
     entry = zipfile.ZipFile(wheel).read("pendpaper-0.1.0.dist-info/entry_points.txt").decode()
     assert "pendpaper = pendpaper.cli:main" in entry
 

@@ -10,7 +10,10 @@ from .._validation import instance
 
 @set_module("pendpaper.symbolic")
 def show(lhs: str, expr: sp.Basic) -> None:
-    r"""Display ``lhs = expr`` as rendered math (in Jupyter; elsewhere IPython prints it as text).
+    r"""Display ``lhs = expr`` as rendered math.
+
+    In Jupyter the equation is typeset; outside a notebook IPython prints only the object's name, and
+    without IPython installed the LaTeX is printed.
 
     Parameters
     ----------
@@ -29,10 +32,15 @@ def show(lhs: str, expr: sp.Basic) -> None:
     >>> import sympy as sp
     >>> import pendpaper.symbolic
     >>> g, l = sp.symbols("g l", positive=True)
-    >>> pendpaper.symbolic.show(r"\omega^2", g / l)  # doctest: +SKIP
+    >>> pendpaper.symbolic.show(r"\omega^2", g / l)  # in a notebook: the typeset equation
+    <IPython.core.display.Math object>
     """
-    from IPython.display import Math, display
-
     instance("lhs", lhs, str, "a string of LaTeX")
     instance("expr", expr, (sp.Basic, sp.MatrixBase), "a sympy expression or matrix")
-    display(Math(f"{lhs} = {sp.latex(expr)}"))
+    equation = f"{lhs} = {sp.latex(expr)}"
+    try:
+        from IPython.display import Math, display
+    except ImportError:  # pendpaper[symbolic] without IPython: the LaTeX as text
+        print(equation)
+        return
+    display(Math(equation))

@@ -45,7 +45,10 @@ def mechanics_matrices(pivot: str, n: int) -> tuple[sp.ImmutableMatrix, sp.Immut
     Returns
     -------
     M, K : sympy.ImmutableMatrix, shape (ndof, ndof)
-    B : sympy.ImmutableMatrix, shape (ndof, 1) for the tilt pivot, (ndof, 0) otherwise
+        The mass and stiffness matrices.
+    B : sympy.ImmutableMatrix
+        The input column of the tilt ``alpha``, shape ``(ndof, 1)`` for the tilt pivot and ``(ndof, 0)``
+        otherwise.
 
     Raises
     ------
