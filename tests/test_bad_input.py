@@ -347,6 +347,8 @@ ENTRIES: list[Row] = [  # (function, its other arguments, the argument checked, 
     (chain_for, {}, "system", [("pivot", "cart")], {"pivot": "cart", "n": 0}),
     (claims.evaluate, {}, "claim_id", 1, "no-such-claim"),
     (claims.check, {}, "ids", 1, ["no-such-claim"]),
+    (claims.tilt_middle_mass_rule, {"n": 4}, "k", "2", 4),
+    (claims.tilt_middle_mass_rule, {"k": 2}, "n", 4.0, 2),
     # figures and symbolic
     (figures.figure, {}, "ref", 1.5, 99),
     (figures.figure_data, {}, "ref", 2.5, 0),
@@ -363,7 +365,13 @@ ENTRIES: list[Row] = [  # (function, its other arguments, the argument checked, 
     *((derivation, {"pivot": "tilt"}, "n", "2", -1) for derivation in (
         symbolic.equations_of_motion, symbolic.kinetic_energy, symbolic.lagrangian, symbolic.linearized_equations,
         symbolic.linearized_matrices, symbolic.positions, symbolic.potential_energy, symbolic.quadratic_lagrangian,
-        symbolic.velocities)),
+        symbolic.velocities, symbolic.pivot_position, symbolic.gravitational_energy, symbolic.hinge_energy,
+        symbolic.linearized_forcing, symbolic.mechanics_matrices)),
+    (symbolic.hinge_bending, {}, "n", "2", 0),
+    (symbolic.time_derivative, {"chains": symbolic.chain_symbols("fixed", 1).coordinates}, "expr", "x",
+     symbolic.chain_symbols("fixed", 1).qdd[0]),
+    (symbolic.show, {"expr": Q}, "lhs", 1, None),
+    (symbolic.show, {"lhs": "x"}, "expr", "x", None),
     (symbolic.euler_lagrange, {"coordinates": []}, "lagrangian", "L", None),
     (symbolic.euler_lagrange, {"lagrangian": Q ** 2}, "coordinates", "q", [symbolic.chain_symbols("fixed", 1).q]),
     (symbolic.taylor_polynomial, {"expr": Q ** 3, "variables": [Q]}, "degree", 2.0, -1),
@@ -402,8 +410,9 @@ def test_a_wrong_type_is_a_type_error_and_a_wrong_value_a_value_error(function, 
 
 
 def test_every_public_function_has_a_row():
-    """A public function added without a row in :data:`ENTRIES` fails here (``errata.collect`` takes nothing)."""
-    rowed = {id(function) for function, *_ in ENTRIES} | {id(pp.errata.collect)}
+    """A public function added without a row in :data:`ENTRIES` fails here (``errata.collect`` and
+    ``errata.errors`` take nothing)."""
+    rowed = {id(function) for function, *_ in ENTRIES} | {id(pp.errata.collect), id(pp.errata.errors)}
     namespaces = [pp, *(obj for n in pp.__all__ if isinstance(obj := getattr(pp, n), ModuleType))]
     missing = [f"{namespace.__name__}.{name}" for namespace in namespaces for name in namespace.__all__
                if isinstance(obj := getattr(namespace, name), FunctionType | functools._lru_cache_wrapper)

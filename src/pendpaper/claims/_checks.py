@@ -13,6 +13,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from .._namespace import set_module
+from .._validation import integer
 from ..model import Chain
 from ..sweep import chain_at
 from ._framework import N_MAX, RTOL, Witness, _elastic, _sweep, describe_chain
@@ -145,11 +146,38 @@ def _tilt_top_mass(chain: Chain) -> Witness | None:
 
 @set_module("pendpaper.claims")
 def tilt_middle_mass_rule(n: int, k: int) -> dict[int, str]:
-    """Sect. 6.2.2's rule for raising m_k (1 < k < n) under tilt: mode -> "rise" / "fall".
+    """Sect. 6.2.2's rule for raising ``m_k`` (``1 < k < n``) under tilt: mode -> ``"rise"`` / ``"fall"``.
 
     The bottom-most ``k - 1`` modes (``n - k + 2 ... n``) and the top mode rise, the
-    rest fall; except for ``k = n - 1`` with ``n > 4``, where the top mode falls.
+    rest fall; except for ``k = n - 1`` with ``n > 4``, where the top mode falls.  The claim
+    ``"tilt-middle-mass"`` tests it against the model.
+
+    Parameters
+    ----------
+    n : int
+        Number of links, >= 3.
+    k : int
+        The link whose mass is raised, ``1 < k < n``.
+
+    Returns
+    -------
+    dict
+        Mode number (1 ... n, ascending frequency) -> ``"rise"`` or ``"fall"``.
+
+    Raises
+    ------
+    TypeError
+        If ``n`` or ``k`` is not an integer.
+    ValueError
+        If ``n < 3`` or ``k`` is not a middle link.
+
+    Examples
+    --------
+    >>> import pendpaper as pp
+    >>> pp.claims.tilt_middle_mass_rule(4, 2)
+    {1: 'rise', 2: 'fall', 3: 'fall', 4: 'rise'}
     """
+    n, k = integer("n", n, low=3), integer("k", k, low=2)
     if not 1 < k < n:
         raise ValueError(f"k must be a middle link 2..{n - 1} of the {n}-pendulum, got {k!r}")
     rising = set(range(n - k + 2, n + 1))
