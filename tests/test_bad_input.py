@@ -54,7 +54,6 @@ from pendpaper.figures.style import new_figure
 from pendpaper.nonlinear import branching_family
 from pendpaper.nonlinear._model import equations_of_motion
 from pendpaper.published._registry import chain_for
-from pendpaper.symbolic._series import taylor_polynomial
 from pendpaper.veering import link_mode
 
 NUMPY_INTEGERS = [np.int64(2), np.int32(2), np.uint8(2), np.array(2)]
@@ -377,7 +376,6 @@ ENTRIES: list[Row] = [  # (function, its other arguments, the argument checked, 
     (claims.check, {}, "ids", 1, ["no-such-claim"]),
     (claims.tilt_middle_mass_rule, {"k": 2}, "n", 2.0, 2),
     (claims.tilt_middle_mass_rule, {"n": 4}, "k", "2", 4),
-    (pp.errata.published_label, {}, "section", 6.1, "6.x"),
     # figures and symbolic
     (figures.figure, {}, "ref", 1.5, 99),
     (figures.figure_data, {}, "ref", 2.5, 0),
@@ -394,10 +392,16 @@ ENTRIES: list[Row] = [  # (function, its other arguments, the argument checked, 
     *((derivation, {"pivot": "tilt"}, "n", "2", -1) for derivation in (
         symbolic.equations_of_motion, symbolic.kinetic_energy, symbolic.lagrangian, symbolic.linearized_equations,
         symbolic.linearized_matrices, symbolic.positions, symbolic.potential_energy, symbolic.quadratic_lagrangian,
-        symbolic.velocities)),
+        symbolic.velocities, symbolic.pivot_position, symbolic.gravitational_energy, symbolic.hinge_energy,
+        symbolic.linearized_forcing, symbolic.mechanics_matrices)),
+    (symbolic.hinge_bending, {}, "n", "2", 0),
+    (symbolic.time_derivative, {"chains": symbolic.chain_symbols("fixed", 1).coordinates}, "expr", "x",
+     symbolic.chain_symbols("fixed", 1).qdd[0]),
+    (symbolic.show, {"expr": Q}, "lhs", 1, None),
+    (symbolic.show, {"lhs": "x"}, "expr", "x", None),
     (symbolic.euler_lagrange, {"coordinates": []}, "lagrangian", "L", None),
     (symbolic.euler_lagrange, {"lagrangian": Q ** 2}, "coordinates", "q", [symbolic.chain_symbols("fixed", 1).q]),
-    (taylor_polynomial, {"expr": Q ** 3, "variables": [Q]}, "degree", 2.0, -1),
+    (symbolic.taylor_polynomial, {"expr": Q ** 3, "variables": [Q]}, "degree", 2.0, -1),
 ]
 
 

@@ -60,12 +60,11 @@ class Erratum:
     summary: str = ""
 
 
-@set_module("pendpaper.errata")
 def published_label(section: str) -> str:
-    """The MyST target of the checked cell for a paper section: ``"6.1.2"`` -> ``"published-check-6-1"``."""
-    instance("section", section, str, "a section number such as '6.1.2'")
-    if not re.fullmatch(r"\d+(\.\d+)*", section):
-        raise ValueError(f"section must be a section number such as '6.1.2', got {section!r}")
+    """The MyST target of the checked cell for a paper section: ``"6.1.2"`` -> ``"published-check-6-1"``.
+
+    Book machinery (the index page links each section's row to it), not part of the public namespace.
+    """
     return "published-check-" + "-".join(section.split(".")[:2])
 
 
