@@ -2,14 +2,12 @@
 
 from __future__ import annotations
 
-import re
 import tomllib
 from collections import Counter
 from dataclasses import dataclass
 from importlib.resources import files
 
 from .._namespace import set_module
-from .._validation import instance
 from ..published import Reproduction, reproduce
 
 KINDS = ("number", "equation", "unit", "caption", "claim", "scope", "text")
