@@ -46,6 +46,7 @@ sphinx:
     figure_data: book/_ext
     image_links: book/_ext
     navigation: book/_ext
+    prose_numbers: book/_ext
   config:
     # The full list: Jupyter Book's defaults without sphinx_thebe (its inline
     # `const THEBE_JS_URL` is registered after the builder starts and Sphinx 7.4
