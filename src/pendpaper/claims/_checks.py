@@ -149,6 +149,12 @@ def tilt_middle_mass_rule(n: int, k: int) -> dict[int, str]:
 
     The bottom-most ``k - 1`` modes (``n - k + 2 ... n``) and the top mode rise, the
     rest fall; except for ``k = n - 1`` with ``n > 4``, where the top mode falls.
+
+    Examples
+    --------
+    >>> import pendpaper as pp
+    >>> pp.claims.tilt_middle_mass_rule(5, 3)
+    {1: 'rise', 2: 'fall', 3: 'fall', 4: 'rise', 5: 'rise'}
     """
     if not 1 < k < n:
         raise ValueError(f"k must be a middle link 2..{n - 1} of the {n}-pendulum, got {k!r}")

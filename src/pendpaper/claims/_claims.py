@@ -85,7 +85,17 @@ CLAIMS: Mapping[str, Claim] = _Catalogue()
 @set_module("pendpaper.claims")
 @cache
 def evaluate(claim_id: str) -> ClaimResult:
-    """Test one claim over all its families (cached: the systems are fixed)."""
+    """Test one claim over all its families (cached: the systems are fixed).
+
+    Examples
+    --------
+    >>> import pendpaper as pp
+    >>> result = pp.claims.evaluate("cart-top-mass")
+    >>> result.verdict
+    'does not hold'
+    >>> result.counterexample.change, result.counterexample.direction
+    ('m_1 from 1 to 10 kg', 'rise')
+    """
     claim = CLAIMS[one_of("claim_id", claim_id, sorted(CLAIMS))]
     families, first = [], None
     for name, systems, paper in claim.families:

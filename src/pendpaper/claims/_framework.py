@@ -124,7 +124,15 @@ REPORT_WIDTH = 110
 
 @dataclass(frozen=True, eq=False)
 class ClaimResult:
-    """The outcome of testing a claim; ``str(result)`` is its report (verdict, counts, proof, counterexample)."""
+    """The outcome of testing a claim; ``str(result)`` is its report (verdict, counts, proof, counterexample).
+
+    Examples
+    --------
+    >>> import pendpaper as pp
+    >>> result = pp.claims.evaluate("cart-mass-fixed-limit")
+    >>> result.verdict, result.counterexample is None
+    ('holds', True)
+    """
 
     id: str
     claim: str

@@ -23,6 +23,14 @@ def hanging_chain_roots(k: int, cart_ratio: float | None = None) -> NDArray[np.f
     ``cart_ratio=None`` is the fixed top, ``J0(z) = 0``; otherwise ``mu = cart_ratio``
     (cart mass over chain mass, > 0) and ``(mu z / 2) J0(z) + J1(z) = 0``, whose k-th
     root lies between ``j_{0,k}`` and ``j_{1,k}``.
+
+    Examples
+    --------
+    >>> import pendpaper as pp
+    >>> pp.continuum.hanging_chain_roots(3).round(6)
+    array([2.404826, 5.520078, 8.653728])
+    >>> pp.continuum.hanging_chain_roots(2, cart_ratio=1.0).round(6)
+    array([2.949601, 5.841132])
     """
     k = integer("k", k, low=1)
     zeros0 = jn_zeros(0, k)
@@ -68,7 +76,8 @@ def hanging_chain_frequencies(
 
     Examples
     --------
-    >>> hanging_chain_frequencies(3, 1.0).round(4)
+    >>> import pendpaper as pp
+    >>> pp.continuum.hanging_chain_frequencies(3, 1.0).round(4)
     array([ 3.7661,  8.6447, 13.5521])
     """
     length, g = positive("length", length), positive("g", g)
@@ -84,7 +93,15 @@ def hanging_chain_frequencies(
 
 @set_module("pendpaper.continuum")
 def hanging_chain_shape(height: ArrayLike, omega: float, g: float = STANDARD_GRAVITY) -> NDArray[np.float64]:
-    """The hanging chain's mode shape ``J0(2 omega sqrt(x / g))`` at heights ``x >= 0`` above the lower end."""
+    """The hanging chain's mode shape ``J0(2 omega sqrt(x / g))`` at heights ``x >= 0`` above the lower end.
+
+    Examples
+    --------
+    >>> import pendpaper as pp
+    >>> w = pp.continuum.hanging_chain_frequencies(1, 1.0)[0]
+    >>> pp.continuum.hanging_chain_shape([0.0, 0.25, 0.5], w).round(6)
+    array([1.      , 0.66993 , 0.397714])
+    """
     x = real_array("height", height)
     if np.any(x < 0) or not np.all(np.isfinite(x)):
         raise ValueError(f"height must be finite and >= 0 (measured up from the lower end), got {height!r}")
@@ -110,6 +127,13 @@ def uniform_chain(
     :meth:`~pendpaper.model.Chain.uniform` for a given whole length and mass (the continuum limit's parameters).
 
     ``pivot`` is ``"fixed"`` or ``"cart"`` (then ``cart_mass`` in kg is required).
+
+    Examples
+    --------
+    >>> import pendpaper as pp
+    >>> chain = pp.continuum.uniform_chain(4, total_length=2.0, total_mass=1.0)
+    >>> chain.lengths, chain.masses
+    (array([0.5, 0.5, 0.5, 0.5]), array([0.25, 0.25, 0.25, 0.25]))
     """
     n = integer("n", n, low=1)
     length, mass = positive("total_length", total_length), positive("total_mass", total_mass)
@@ -179,6 +203,13 @@ def convergence(
         The order is fitted over ``N >= fit_from`` only: below, the higher modes
         are not yet in the asymptotic regime (a mode needs many links per
         half-wave).  At least two distinct counts must reach it.
+
+    Examples
+    --------
+    >>> import pendpaper as pp
+    >>> c = pp.continuum.convergence([10, 20, 40], 2, fit_from=10)
+    >>> c.limit.round(6), c.order.round(2)
+    (array([3.766067, 8.644696]), array([0.97, 0.92]))
     """
     k = integer("k", k, low=1)
     ns = np.array(integers("counts", counts, low=1), dtype=int)

@@ -44,6 +44,13 @@ class Erratum:
     summary : str
         What differs, in one line (the gallery's verdict on a figure, ``pendpaper check --figure``); ``""``
         for the errata that concern no figure and give none.
+
+    Examples
+    --------
+    >>> import pendpaper as pp
+    >>> e = pp.errata.collect()[0]
+    >>> e.id, e.kind
+    ('number-6.1.2-fig11-bottom', 'number')
     """
 
     id: str
@@ -60,7 +67,14 @@ class Erratum:
 
 @set_module("pendpaper.errata")
 def published_label(section: str) -> str:
-    """The MyST target of the checked cell for a paper section: ``"6.1.2"`` -> ``"published-check-6-1"``."""
+    """The MyST target of the checked cell for a paper section: ``"6.1.2"`` -> ``"published-check-6-1"``.
+
+    Examples
+    --------
+    >>> import pendpaper as pp
+    >>> pp.errata.published_label("6.1.2")
+    'published-check-6-1'
+    """
     return "published-check-" + "-".join(section.split(".")[:2])
 
 
@@ -121,6 +135,13 @@ def collect() -> list[Erratum]:
     ------
     ValueError
         If an entry lacks a field, has an unknown kind, or two entries share an id.
+
+    Examples
+    --------
+    >>> import pendpaper as pp
+    >>> errata = pp.errata.collect()
+    >>> sorted({e.kind for e in errata}) == sorted(pp.errata.KINDS)
+    True
     """
     items = _from_registry() + _from_files()
     dupes = [i for i, c in Counter(e.id for e in items).items() if c > 1]
@@ -131,5 +152,12 @@ def collect() -> list[Erratum]:
 
 @set_module("pendpaper.errata")
 def errors() -> list[Erratum]:
-    """The errata that are errors in the paper: every kind but ``"scope"`` (claims that only overreach)."""
+    """The errata that are errors in the paper: every kind but ``"scope"`` (claims that only overreach).
+
+    Examples
+    --------
+    >>> import pendpaper as pp
+    >>> all(e.kind != "scope" for e in pp.errata.errors())
+    True
+    """
     return [e for e in collect() if e.kind != "scope"]

@@ -25,6 +25,17 @@ class Modes(NamedTuple):
         Mode shapes in the paper's coordinates (``theta_0`` first for the cart),
         one per column, M-orthonormal: ``shapes.T @ M @ shapes = I``.  Each column
         is signed so that its largest-magnitude entry is positive.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import pendpaper as pp
+    >>> chain = pp.Chain.uniform(2, "fixed")
+    >>> m = pp.modes(chain)
+    >>> m.frequencies.round(6)
+    array([2.397199, 5.787351])
+    >>> bool(np.allclose(m.shapes.T @ chain.mass_matrix() @ m.shapes, np.eye(2)))
+    True
     """
 
     frequencies: Array

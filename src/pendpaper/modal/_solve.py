@@ -252,6 +252,15 @@ def modes(chain: Chain, k: int | None = None, method: str = "auto", *, unit: str
     Memory is ``O(n k)`` except for more than ``LANCZOS_MAX_MODES`` shapes of a
     tilt chain, where the banded eigensolver's reduction to tridiagonal form keeps
     an ``n x n`` matrix (``method="dense"`` needs ``O(n^2)`` always).
+
+    Examples
+    --------
+    >>> import pendpaper as pp
+    >>> frequencies, shapes = pp.modes(pp.Chain.uniform(2, "cart"), unit="Hz")
+    >>> frequencies.round(6)
+    array([0.      , 0.561314, 1.084375])
+    >>> shapes.shape
+    (3, 3)
     """
     found = _solve(chain, _check(chain, k, method, True, unit), method, vectors=True)
     return Modes(from_angular(found.frequencies, unit), found.shapes)

@@ -334,6 +334,13 @@ class ChainArrays(NamedTuple):
     stiffness : ndarray, shape (p, n), or None
         Hinge stiffnesses (tilt pivot).
     g : ndarray, shape (p,)
+
+    Examples
+    --------
+    >>> import pendpaper as pp
+    >>> batch = pp.model.ChainArrays.from_chain(pp.Chain.uniform(2, "cart"), 3)
+    >>> batch.masses.shape, batch.chain(2)
+    ((3, 2), Chain(pivot='cart', masses=[1., 1.], lengths=[1., 1.], cart_mass=1.0, g=9.81))
     """
 
     pivot: Pivot

@@ -41,13 +41,31 @@ def simple_pendulum_ratio(amplitude: ArrayLike) -> NDArray[np.float64]:
 
     ``K`` is the complete elliptic integral of the first kind (parameter ``m``);
     for small ``A`` the ratio is ``1 - A^2/16 + ...``.  ``amplitude`` in rad, in [0, pi).
+
+    Examples
+    --------
+    >>> import pendpaper as pp
+    >>> pp.nonlinear.simple_pendulum_ratio([0.0, 0.5, 3.0]).round(6)
+    array([1.      , 0.984395, 0.388918])
     """
     a = angles("amplitude", amplitude)
     return np.pi / (2.0 * scipy.special.ellipk(np.sin(a / 2.0) ** 2))
 
 
 class Backbone(NamedTuple):
-    """Frequency and stability of a nonlinear normal mode against amplitude, from :func:`backbone`."""
+    """Frequency and stability of a nonlinear normal mode against amplitude, from :func:`backbone`.
+
+    Examples
+    --------
+    >>> import pendpaper as pp
+    >>> b = pp.nonlinear.backbone(pp.Chain.uniform(1, "fixed"), 1, [0.1, 1.0])
+    >>> (b.frequency / pp.natural_frequencies(pp.Chain.uniform(1, "fixed"))[0]).round(6)
+    array([0.999375, 0.937792])
+    >>> pp.nonlinear.simple_pendulum_ratio([0.1, 1.0]).round(6)
+    array([0.999375, 0.937792])
+    >>> b.stable.tolist()
+    [True, True]
+    """
 
     amplitude: NDArray[np.float64]
     """Amplitude in rad: the largest link angle, or the chosen link's angle."""
@@ -96,6 +114,13 @@ def backbone(
     -------
     Backbone
         In the order of ``amplitudes``; a ``RuntimeError`` if the family ends or folds back in amplitude.
+
+    Examples
+    --------
+    >>> import pendpaper as pp
+    >>> b = pp.nonlinear.backbone(pp.Chain.uniform(2, "cart"), 1, [0.05, 0.3])
+    >>> b.frequency.round(6), b.stable.tolist()
+    (array([3.525315, 3.473653]), [True, True])
     """
     chain, unit = check_chain("chain", chain), check_unit(unit)
     column, link = _mode_index(chain, mode), None if link is None else integer("link", link, low=1, high=chain.n)

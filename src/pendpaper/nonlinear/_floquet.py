@@ -273,6 +273,15 @@ def floquet_multipliers(
     -------
     ndarray, shape (2 (n - 1),)
         Largest modulus first; a ``ValueError`` if the motion misses ``q0`` at ``2 pi / frequency`` by 1e-6.
+
+    Examples
+    --------
+    >>> import pendpaper as pp
+    >>> chain = pp.Chain.uniform(2, "fixed")
+    >>> b = pp.nonlinear.backbone(chain, 1, [0.2])
+    >>> m = pp.nonlinear.floquet_multipliers(chain, b.q0[0], b.frequency[0])
+    >>> abs(m).round(6)
+    array([1., 1.])
     """
     chain = check_chain("chain", chain)
     q, frequency = vector("q0", q0, chain.ndof), positive("frequency", frequency)
@@ -318,6 +327,18 @@ def branching_family(
     -------
     Branch
         Starting at the branch point; a ``RuntimeError`` if it cannot be followed.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import pendpaper as pp
+    >>> cart2 = pp.Chain.uniform(2, "cart")
+    >>> point = pp.nonlinear.backbone(cart2, 1, np.radians([34.0])).branch_points[0]
+    >>> point.family, f"{point.amplitude:.4f}"
+    ('odd', '0.5681')
+    >>> branch = pp.nonlinear.branching_family(cart2, point, max_amplitude=0.6, step=0.04, max_points=2)
+    >>> branch.amplitude.round(4), branch.stable.tolist()
+    (array([0.5681, 0.5717]), [False, True])
     """
     chain = check_chain("chain", chain)
     if not isinstance(point, BranchPoint) or np.shape(point.q0) != (chain.ndof,):

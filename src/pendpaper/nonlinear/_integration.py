@@ -42,6 +42,16 @@ class Trajectory:
         Coordinates and their rates (paper's coordinates, ``theta_0`` first for the cart).
     alpha : ndarray, shape (samples,)
         Platform tilt in rad at each sample (zero except for a tilted tilt pivot).
+
+    Examples
+    --------
+    >>> import pendpaper as pp
+    >>> chain = pp.Chain.uniform(1, "fixed")
+    >>> trajectory = pp.nonlinear.simulate(chain, [0.1], t_end=10.0, samples=101)
+    >>> trajectory.t.shape, trajectory.q.shape
+    ((101,), (101, 1))
+    >>> f"{trajectory.q[0, 0]:.6g}"
+    '0.1'
     """
 
     chain: Chain
@@ -185,6 +195,12 @@ def excite_modes(chain: Chain, amplitude: float, modes: ArrayLike | None = None)
     ndarray, shape (ndof,)
         Initial angles (and cart position) for :func:`simulate`: released from
         rest there, a small-amplitude response shows every selected mode.
+
+    Examples
+    --------
+    >>> import pendpaper as pp
+    >>> pp.nonlinear.excite_modes(pp.Chain.uniform(2, "fixed"), 0.1, modes=[1]).round(6)
+    array([0.070711, 0.1     ])
     """
     chain = check_chain("chain", chain)
     amplitude = positive("amplitude", amplitude)

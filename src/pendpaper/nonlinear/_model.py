@@ -142,6 +142,17 @@ def mass_matrix_at(chain: Chain, q: ArrayLike) -> NDArray[np.float64]:
     -------
     ndarray, shape (..., ndof, ndof)
         Symmetric positive definite; equal to ``chain.mass_matrix()`` at ``q = 0``.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import pendpaper as pp
+    >>> chain = pp.Chain.uniform(2, "fixed")
+    >>> bool(np.array_equal(pp.nonlinear.mass_matrix_at(chain, [0.0, 0.0]), chain.mass_matrix()))
+    True
+    >>> pp.nonlinear.mass_matrix_at(chain, [0.0, 1.0]).round(6)
+    array([[2.      , 0.540302],
+           [0.540302, 1.      ]])
     """
     chain = check_chain("chain", chain)
     q = _configurations(chain, q)
@@ -165,6 +176,17 @@ def stiffness_matrix_at(chain: Chain, q: ArrayLike) -> NDArray[np.float64]:
     -------
     ndarray, shape (..., ndof, ndof)
         Equal to ``chain.stiffness_matrix()`` at ``q = 0``.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import pendpaper as pp
+    >>> chain = pp.Chain.uniform(2, "fixed")
+    >>> bool(np.array_equal(pp.nonlinear.stiffness_matrix_at(chain, [0.0, 0.0]), chain.stiffness_matrix()))
+    True
+    >>> pp.nonlinear.stiffness_matrix_at(chain, [0.5, 0.0]).round(6)
+    array([[17.21817,  0.     ],
+           [ 0.     ,  9.81   ]])
     """
     chain = check_chain("chain", chain)
     q = _configurations(chain, q)
@@ -210,6 +232,16 @@ def energy(chain: Chain, y: ArrayLike, alpha: ArrayLike = 0.0) -> NDArray[np.flo
         One value per state (shape ``y.shape[:-1]``); conserved when the tilt is
         constant.  The kinetic part is computed from the bob velocities,
         independently of :func:`mass_matrix_at`.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import pendpaper as pp
+    >>> chain = pp.Chain.uniform(1, "fixed")
+    >>> trajectory = pp.nonlinear.simulate(chain, [1.0], t_end=5.0, samples=11)
+    >>> e = pp.nonlinear.energy(chain, np.concatenate([trajectory.q, trajectory.qdot], axis=-1))
+    >>> f"{e[0]:.6f}", bool(np.ptp(e) < 1e-9)
+    ('4.509634', True)
     """
     chain = check_chain("chain", chain)
     y = _states(chain, y)

@@ -57,6 +57,14 @@ def spectrum(trajectory: Trajectory, coordinate: int | str | ArrayLike = BOTTOM_
     pad : int
         Zero-padding factor (>= 1): the spectrum is sampled ``pad`` times finer
         than the resolution ``trajectory.resolution``.
+
+    Examples
+    --------
+    >>> import pendpaper as pp
+    >>> chain = pp.Chain.uniform(1, "fixed")
+    >>> s = pp.nonlinear.spectrum(pp.nonlinear.simulate(chain, [0.01], t_end=50.0))
+    >>> f"{s.frequencies[s.amplitude.argmax()]:.2f}", f"{pp.natural_frequencies(chain)[0]:.2f}"
+    ('3.13', '3.13')
     """
     instance("trajectory", trajectory, Trajectory, "a Trajectory from simulate()")
     pad = integer("pad", pad, low=1)
@@ -93,6 +101,17 @@ def peak_frequencies(
     -------
     ndarray, shape (count,)
         Peak frequencies in rad/s, ascending.
+
+    Examples
+    --------
+    >>> import pendpaper as pp
+    >>> chain = pp.Chain.uniform(2, "fixed")
+    >>> q0 = pp.nonlinear.excite_modes(chain, 0.01, modes=[1, 2])
+    >>> trajectory = pp.nonlinear.simulate(chain, q0, t_end=50.0)
+    >>> pp.nonlinear.peak_frequencies(trajectory, 2).round(3)
+    array([2.397, 5.787])
+    >>> pp.natural_frequencies(chain).round(3)
+    array([2.397, 5.787])
     """
     spec = spectrum(trajectory, coordinate, pad=pad)
     count = trajectory.chain.n if count is None else integer("count", count, low=1)

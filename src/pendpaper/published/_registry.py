@@ -104,6 +104,13 @@ class Record:
         ``"reproduced"`` or ``"discrepancy"``: what the model gives (held by the tests).
     note : str
         For a discrepancy: what the paper claims, what the model gives, the likely cause.
+
+    Examples
+    --------
+    >>> import pendpaper as pp
+    >>> record = pp.published.records(ids=["3.1-eq41-omega0"])[0]
+    >>> record.section, record.equation, record.printed
+    ('3.1', '41', '0')
     """
 
     id: str
@@ -203,7 +210,15 @@ class Record:
 
 @dataclass(frozen=True)
 class Reproduction(Record):
-    """A :class:`Record` with the model's value: ``computed``, ``difference``, ``status``."""
+    """A :class:`Record` with the model's value: ``computed``, ``difference``, ``status``.
+
+    Examples
+    --------
+    >>> import pendpaper as pp
+    >>> r = pp.published.reproduce(figure=12)[0]
+    >>> r.id, r.printed, f"{r.computed:.4f}", r.status
+    ('6.1.2-fig12-start-top', '3.527', '3.5268', 'reproduced')
+    """
 
     computed: float = field(default=float("nan"))
     status: str = ""
@@ -318,7 +333,14 @@ def _select(section: str | None, figure: int | None, ids: Iterable[str] | None) 
 
 @set_module("pendpaper.published")
 def records(section: str | None = None, figure: int | None = None, ids: Iterable[str] | None = None) -> list[Record]:
-    """The registry's records, optionally those of a section (prefix match), a figure or given ids."""
+    """The registry's records, optionally those of a section (prefix match), a figure or given ids.
+
+    Examples
+    --------
+    >>> import pendpaper as pp
+    >>> [r.id for r in pp.published.records(figure=12)][:2]
+    ['6.1.2-fig12-start-top', '6.1.2-fig12-start-bottom']
+    """
     return _select(section, figure, ids)
 
 
@@ -337,6 +359,12 @@ def reproduce(
         another record of its group to their printed digits (their
         :meth:`Record.interval` overlap; every record of the group is computed,
         selected or not); otherwise ``"discrepancy"``.
+
+    Examples
+    --------
+    >>> import pendpaper as pp
+    >>> sorted({r.status for r in pp.published.reproduce(section="3")})
+    ['reproduced']
     """
     selected = _select(section, figure, ids)
     groups = {r.group for r in selected if r.group}

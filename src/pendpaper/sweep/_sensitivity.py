@@ -200,6 +200,16 @@ class Sensitivity:
         Mode numbers (integers), 1 = the lowest non-zero frequency.
     frequencies : ndarray, shape (k,)
         Those modes' frequencies, rad/s.
+
+    Examples
+    --------
+    >>> import pendpaper as pp
+    >>> s = pp.sweep.sensitivity(pp.Chain.uniform(2, "cart"))
+    >>> s.parameters, s.modes.tolist()
+    (('m_1', 'm_2', 'l_1', 'l_2', 'm_0', 'g'), [1, 2])
+    >>> s.values.round(4)
+    array([[ 0.0305,  0.1362, -0.1057, -0.3943, -0.1667,  0.5   ],
+           [-0.1138,  0.2805, -0.3943, -0.1057, -0.1667,  0.5   ]])
     """
 
     values: Array

@@ -200,6 +200,15 @@ class Extremum(NamedTuple):
     interior : bool
         True for a stationary point inside the range; False when the extremum
         is at an end of it (then ``at`` is that end).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import pendpaper as pp
+    >>> chain = pp.Chain.uniform(8, "cart")
+    >>> e = pp.sweep.extremum(chain, "length", np.linspace(0.1, 1.0, 91), (5, 4), link=7)
+    >>> f"{e.at:.6f}", f"{e.value:.6f}", e.interior
+    ('0.751831', '1.702289', True)
     """
 
     at: float

@@ -135,6 +135,16 @@ def reference_frequencies(chain: Chain, indices: Sequence[int], digits: int = 30
         (for the cart, 0 is the rigid-body mode, whose frequency is exactly 0).
     digits : int
         Working precision in decimal digits; the result is good to about that many.
+
+    Examples
+    --------
+    >>> import mpmath
+    >>> import pendpaper as pp
+    >>> chain = pp.Chain.uniform(2, "cart")
+    >>> [mpmath.nstr(w, 20) for w in pp.testing.reference_frequencies(chain, [1, 2])]
+    ['3.526837333610569908', '6.8133265313098482527']
+    >>> [f"{w:.10f}" for w in pp.natural_frequencies(chain)[1:]]
+    ['3.5268373336', '6.8133265313']
     """
     import mpmath
 
@@ -158,6 +168,15 @@ def hanging_chain_limit(k: int, cart_ratio: float | None = None, g: float = 9.81
     ``omega = (z / 2) sqrt(g / L)`` with ``z`` the roots of ``J0(z) = 0`` (fixed top)
     or of ``(mu z / 2) J0(z) + J1(z) = 0`` for a cart of ``mu = cart_ratio`` times the
     chain's mass (see :mod:`pendpaper.continuum`).
+
+    Examples
+    --------
+    >>> import mpmath
+    >>> import pendpaper as pp
+    >>> [mpmath.nstr(w, 20) for w in pp.testing.hanging_chain_limit(2)]
+    ['3.7660673884208431351', '8.6446961136775230592']
+    >>> [f"{w:.10f}" for w in pp.continuum.hanging_chain_frequencies(2, 1.0)]
+    ['3.7660673884', '8.6446961137']
     """
     import mpmath
 
@@ -192,6 +211,13 @@ def long_chain_reference(
     -------
     list of mpmath.mpf
         The ``k`` lowest non-zero frequencies (rad/s).
+
+    Examples
+    --------
+    >>> import mpmath
+    >>> import pendpaper as pp
+    >>> [mpmath.nstr(w, 12) for w in pp.testing.long_chain_reference(2000, 2)]
+    ['3.76559675533', '8.64361636978']
     """
     import mpmath
 

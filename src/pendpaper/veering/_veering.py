@@ -59,7 +59,8 @@ def mac(phi_a: ArrayLike, phi_b: ArrayLike, mass: ArrayLike | None = None) -> ND
 
     Examples
     --------
-    >>> mac([1.0, 0.0], [[1.0, 1.0], [0.0, 1.0]]).round(3)
+    >>> import pendpaper as pp
+    >>> pp.veering.mac([1.0, 0.0], [[1.0, 1.0], [0.0, 1.0]]).round(3)
     array([[1. , 0.5]])
     """
     a, b = _columns("phi_a", phi_a), _columns("phi_b", phi_b)
@@ -109,6 +110,15 @@ class ModeSweep:
     solve : callable, optional
         ``solve(value) -> (frequencies, shapes, mass)``; lets :func:`veering_points`
         locate a closest approach between grid points.
+
+    Examples
+    --------
+    >>> import pendpaper as pp
+    >>> s = pp.veering.ModeSweep.of(pp.Chain.uniform(3, "cart"), "mass", [1.0, 2.0, 3.0], link=1)
+    >>> s.frequencies.shape, s.shapes.shape
+    ((3, 3), (3, 4, 3))
+    >>> s.frequencies[0].round(6)
+    array([3.02992 , 5.694387, 8.724307])
     """
 
     values: NDArray[np.float64]
@@ -196,6 +206,14 @@ class TrackedModes(NamedTuple):
         MAC of branch ``j``'s shape between steps ``i`` and ``i + 1``.
     first_mode : int
         Mode number of sorted column 0.
+
+    Examples
+    --------
+    >>> import pendpaper as pp
+    >>> s = pp.veering.ModeSweep.of(pp.Chain.uniform(3, "cart"), "mass", [1.0, 2.0, 3.0], link=1)
+    >>> tracked = pp.veering.track_modes(s)
+    >>> tracked.order.tolist(), f"{tracked.mac.min():.3f}"
+    ([[0, 1, 2], [0, 1, 2], [0, 1, 2]], '0.849')
     """
 
     values: NDArray[np.float64]
@@ -219,8 +237,8 @@ def track_modes(sweep: ModeSweep) -> TrackedModes:
     Examples
     --------
     >>> import pendpaper as pp
-    >>> s = ModeSweep.of(pp.Chain.uniform(3, "cart"), "mass", [1.0, 2.0, 3.0], link=1)
-    >>> track_modes(s).order.tolist()
+    >>> s = pp.veering.ModeSweep.of(pp.Chain.uniform(3, "cart"), "mass", [1.0, 2.0, 3.0], link=1)
+    >>> pp.veering.track_modes(s).order.tolist()
     [[0, 1, 2], [0, 1, 2], [0, 1, 2]]
     """
     p, m = instance("sweep", sweep, ModeSweep, "a ModeSweep").frequencies.shape
@@ -254,6 +272,15 @@ class Veering(NamedTuple):
         MAC of mode ``lower`` before with ``lower`` after, and of ``lower + 1`` with ``lower + 1``.
     mac_exchange : tuple of float
         MAC of mode ``lower`` before with ``lower + 1`` after, and of ``lower + 1`` before with ``lower`` after.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import pendpaper as pp
+    >>> sweep = pp.veering.ModeSweep.of(pp.Chain.uniform(8, "cart"), "length", np.linspace(0.1, 1.0, 91), link=7)
+    >>> v = pp.veering.veering_points(sweep)[0]
+    >>> v.lower, f"{v.at:.4f}", f"{v.gap:.4f}", v.exchanged
+    (4, '0.7518', '1.7023', False)
     """
 
     lower: int
@@ -320,6 +347,14 @@ def veering_points(sweep: ModeSweep, pairs: Sequence[int] | None = None, *, spre
         Ordered by pair, then by parameter.  :attr:`Veering.exchanged` tells a
         veering (the modes swap shapes) from a mere shallow approach.  With a
         ``solve`` the location is refined between grid points.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import pendpaper as pp
+    >>> sweep = pp.veering.ModeSweep.of(pp.Chain.uniform(8, "cart"), "length", np.linspace(0.1, 1.0, 91), link=7)
+    >>> [(v.lower, round(v.at, 3)) for v in pp.veering.veering_points(sweep)]
+    [(4, 0.752), (5, 0.438), (6, 0.274), (7, 0.18)]
     """
     instance("sweep", sweep, ModeSweep, "a ModeSweep")
     if not finite("spread", spread) > 1:
@@ -364,6 +399,13 @@ def link_mode(chain: Chain, link: int) -> tuple[float, NDArray[np.float64]]:
         The higher natural frequency of the clamped two-mass system (rad/s).
     shape : ndarray, shape (ndof,)
         Its shape in horizontal positions (cart first), zero off the link's masses.
+
+    Examples
+    --------
+    >>> import pendpaper as pp
+    >>> w, shape = pp.veering.link_mode(pp.Chain.uniform(3, "fixed"), 2)
+    >>> f"{w:.6f}", shape.round(6)
+    ('7.821498', array([-0.850651,  0.525731,  0.      ]))
     """
     link = integer("link", link, low=1, high=chain.n, what="a link number")
     pm = mass_spring_line(chain)
