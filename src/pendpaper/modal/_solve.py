@@ -69,8 +69,7 @@ def batch_frequencies(arrays: ChainArrays, *, workers: int = 1) -> Array:
     omega^2 / omega_1^2`` relative, wherever that is the smaller of the two (below
     ``omega^3 = omega_1^2 omega_max``).
 
-    Each chain is solved in the reduced units of :func:`pendpaper.modal.reduced`
-    (powers of two: exact), so that masses, lengths or ``g`` near the ends of the
+    Each chain is solved in reduced units (masses, lengths and ``g`` scaled by powers of two: exactly), so that masses, lengths or ``g`` near the ends of the
     double range neither overflow nor underflow on the way.
 
     Parameters
@@ -89,8 +88,7 @@ def batch_frequencies(arrays: ChainArrays, *, workers: int = 1) -> Array:
     ------
     ValueError
         Naming the parameters, for a chain whose frequencies cannot be computed
-        within the double range (see :func:`pendpaper.modal.reduced` and
-        :func:`pendpaper.modal.restored_frequencies`).
+        within the double range even in reduced units.
 
     Examples
     --------
@@ -148,7 +146,7 @@ def _structured(chain: Chain, count: int, vectors: bool, workers: int = 1) -> Mo
 
 
 def _solve(chain: Chain, count: int, method: str, vectors: bool, workers: int = 1) -> Modes:
-    """The ``count`` lowest modes, solved in reduced units (:func:`pendpaper.modal.reduced`) and scaled back.
+    """The ``count`` lowest modes, solved in reduced units (``_units.reduced``) and scaled back.
 
     Angles scale with ``1 / sqrt(m l^2)`` and the cart's travel with ``1 / sqrt(m)`` (M-normalization).
     """
@@ -207,8 +205,8 @@ def natural_frequencies(chain: Chain, k: int | None = None, method: str = "auto"
     Raises
     ------
     ValueError
-        For a bad ``k`` or ``method``, or a chain beyond the double range (see
-        :func:`pendpaper.modal.reduced`): a bob lighter than about ``1e-307``
+        For a bad ``k`` or ``method``, or a chain beyond the double range even in
+        reduced units: a bob lighter than about ``1e-307``
         of the heaviest (a subnormal ratio: a ``1e-320`` kg bob beside a 1 kg one),
         a link shorter than about ``1e-307`` of the longest, a cart mass or a hinge
         stiffness (relative to ``m g l``) beyond ``1e+-307``, squared frequencies

@@ -91,10 +91,11 @@ def backbone(
 ) -> Backbone:
     """Backbone curve of mode ``mode``: frequency, Floquet multipliers and stability against amplitude.
 
-    The family is followed from ``A = 0`` at zero tilt (module text) in steps of at most :data:`MAX_STEP` rad, at most
+    The family is followed from ``A = 0`` at zero tilt (module text) in steps of at most 0.1 rad, at most
     a quarter of the way to where a multiplier would reach +1 or -1, or two multipliers of opposite Krein
     signature would meet; each crossing and each Krein collision is located to about 1e-10 rad, and the
-    family branching at each crossing of +1 classified by the half-period map (:data:`FAMILIES`).
+    family branching at each crossing of +1 classified by the half-period map (``"brake"``, ``"odd"``, ``"non-reversible"``, ``"period-doubling"`` or
+    ``"Krein"``: ``BranchPoint.family``).
 
     Parameters
     ----------

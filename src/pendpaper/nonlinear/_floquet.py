@@ -302,7 +302,7 @@ def branching_family(
     """The family of periodic motions that branches off a backbone where a multiplier pair passes +1.
 
     A "brake" or "odd" family is reversible but lacks the symmetry ``q(t + T/2) = -q(t)``; a
-    "non-reversible" one keeps that symmetry and breaks both time reversals (:data:`FAMILIES`).  It is
+    "non-reversible" one keeps that symmetry and breaks both time reversals.  It is
     followed by pseudo-arclength continuation of the half-period shooting problem (for the
     non-reversible family ``y(T/2) = -y(0)``, with the largest link at its turning point at ``t = 0``),
     from the null direction of its Jacobian orthogonal to the backbone, until it meets a symmetric

@@ -113,7 +113,7 @@ def simulate(
     samples : int
         Number of uniformly spaced output times, including 0 and ``t_end`` (>= 2).
     alpha : float or callable
-        Platform tilt (tilt pivot only); see :func:`equations_of_motion`.
+        Platform tilt (tilt pivot only): a constant angle in rad, or a function of time ``alpha(t)``.
     rtol, atol : float
         Integrator tolerances (> 0).
     method : str

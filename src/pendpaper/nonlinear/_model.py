@@ -161,7 +161,7 @@ def mass_matrix_at(chain: Chain, q: ArrayLike) -> NDArray[np.float64]:
 
 @set_module("pendpaper.nonlinear")
 def stiffness_matrix_at(chain: Chain, q: ArrayLike) -> NDArray[np.float64]:
-    """The tangent stiffness, the Hessian of :func:`potential_energy`: ``K(q) = d^2 V / dq^2``.
+    r"""The tangent stiffness, the Hessian of the potential energy: :math:`K(q) = \partial^2 V / \partial q^2`.
 
     Gravity contributes ``g l_j T_j cos(theta_j)`` on the diagonal (it weakens as a
     link swings out and changes sign past the horizontal); the hinge springs
@@ -222,7 +222,7 @@ def energy(chain: Chain, y: ArrayLike, alpha: ArrayLike = 0.0) -> NDArray[np.flo
     ----------
     chain : Chain
     y : array_like, shape (..., 2 * ndof)
-        States ``(q, qdot)`` along the last axis (the layout of :func:`equations_of_motion`).
+        States ``(q, qdot)`` along the last axis (the layout of :func:`simulate`'s ``q`` and ``qdot``).
     alpha : float or array_like
         Platform tilt in rad at each state (tilt pivot only).
 

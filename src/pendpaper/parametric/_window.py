@@ -144,7 +144,7 @@ def upright_window(chain: Chain, amplitude: float, *, unit: str = "rad/s") -> tu
     reaches to infinity while ``a < 0.454 g / omega_N^2``.  Each end is found to 1e-9 relative (within the
     multipliers' own accuracy, far better than 1e-6).
 
-    The drive frequencies are scanned up to :data:`FREQUENCY_LIMIT` times the larger of the averaged
+    The drive frequencies are scanned up to 100 times the larger of the averaged
     (Kapitza) threshold and the hanging chain's highest natural frequency; the window reported is the stable
     band of the highest drive frequencies (the one the averaged theory describes).
 
