@@ -10,6 +10,8 @@ Each rule is one test whose message lists every offender:
   which must exist too) and the public docstrings, or a cross-reference role there (``:func:`~pendpaper.x.y```,
   ``{func}`modes```; a role without the package's prefix is resolved as Sphinx does, in the docstring's class,
   its module, then the builtins);
+* the reading text (the same pages and docstrings, the internals pages and the performance chapter aside)
+  names a private module or object (``pendpaper.symbolic._printed``);
 * a public function or class (every name of each public namespace's ``__all__``) has no *Examples* section.
   Excepted: the fifty ``figNN``, each drawing one figure of the paper (``figures.figure``'s example shows how they
   are called; every one is drawn in tests/test_figures_phone.py and the notebooks), and type aliases.  Public
@@ -322,6 +324,26 @@ def test_prose_and_docstrings_name_only_what_exists():
         for missing in named(doc, contexts):
             offenders.append(f"docstring of {name}: {missing}")
     assert not offenders, f"{len(offenders)} names that do not resolve:\n" + "\n".join(dict.fromkeys(offenders))
+
+
+PRIVATE = re.compile(r"(?<![\w/.\-])(?:pp|pendpaper)(?:\.[A-Za-z]\w*)*\._[a-z]\w*(?:\.\w+)*")
+"""A private name under the package: ``pendpaper.sweep._vary``, ``pendpaper._linalg.dqds``, ``pp.modal._forms.x``."""
+ABOUT_INTERNALS = {"book/api/internals.md", "book/api/figure-internals.md", "CONTRIBUTING.md", "book/performance.ipynb"}
+"""Pages about the internals, which name them: the two internals pages of the API, the contributors' guide, and
+the performance chapter, which times the numerical kernels and links each to its internals entry (its code
+cells still use only public names)."""
+
+
+def test_reading_text_names_no_private_module():
+    """A page or public docstring a user reads points at the public API only: a private module is the
+    internals pages' business (:data:`ABOUT_INTERNALS`)."""
+    texts = [(str(p.relative_to(ROOT)), without_code_blocks(p.read_text(encoding="utf-8"))) for p in prose_files()]
+    texts += [(f"{p.relative_to(ROOT)} cell {n}", "".join(c["source"])) for p in notebooks()
+              for n, c in enumerate(cells(p)) if c["cell_type"] == "markdown"]
+    texts += [(f"docstring of {name}", doc) for name, (doc, _) in public_docstrings().items()]
+    offenders = [f"{where}: {name}" for where, text in texts if where.split(" cell ")[0] not in ABOUT_INTERNALS
+                 for name in dict.fromkeys(PRIVATE.findall(text))]
+    assert not offenders, f"{len(offenders)} private names in the reading text:\n" + "\n".join(offenders)
 
 
 # --- examples ----------------------------------------------------------------------------------------------------

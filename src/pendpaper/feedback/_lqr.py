@@ -287,7 +287,7 @@ def lqr(chain: Chain, *, Q: ArrayLike | None = None, R: float = 1.0,
         upright: bool = True) -> Controller:
     """The linear-quadratic regulator that holds a chain on a cart upright (or hanging) by the force on the cart.
 
-    Minimizes ``integral of x^T Q x + R F^2`` for the linearized chain (:mod:`pendpaper.feedback._plant`),
+    Minimizes :math:`\int (x^T Q x + R F^2)\, dt` for the linearized chain on its cart,
     with python-control: the plant ``control.ss``, the gain ``control.lqr``.
 
     Parameters

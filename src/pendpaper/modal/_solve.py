@@ -50,27 +50,26 @@ def _check(chain: Chain, k: int | None, method: str, vectors: bool, unit: str = 
 
 @set_module("pendpaper.modal")
 def batch_frequencies(arrays: ChainArrays, *, workers: int = 1) -> Array:
-    """Every natural frequency (rad/s, ascending) of each chain of a batch, by the structured solver.
+    r"""Every natural frequency (rad/s, ascending) of each chain of a batch, by the structured solver.
 
-    Fixed and cart chains: the singular values of the bidiagonal ``C``, by dqds
-    (LAPACK ``dlasq1``), to high relative accuracy.  For one long chain (at least
-    ``SLICED_MIN_LINKS``, with at most ``SLICED_MAX_SHARE`` of its modes below the
-    cut) in one pass cut at ``SLICE`` times the Gershgorin bound ``G`` of ``C^T C``:
-    dqds until its shift passes the cut (:mod:`pendpaper._linalg.dqds`), then LAPACK's
-    ``dsterf`` on the rows it leaves, whose error of order ``eps G`` is at most
-    ``eps / SLICE`` (``9e-13``) relative to each ``omega^2`` above the cut.  That
+    Fixed and cart chains: the singular values of the bidiagonal :math:`C`, by dqds
+    (LAPACK ``dlasq1``), to high relative accuracy.  For one long chain (thousands of links, with few of its
+    modes below the cut) in one pass cut at a small fraction :math:`s` of the Gershgorin bound :math:`G` of
+    :math:`C^T C`: dqds until its shift passes the cut, then LAPACK's
+    ``dsterf`` on the rows it leaves, whose error of order :math:`\varepsilon G` is at most
+    :math:`\varepsilon / s` (:math:`9 \times 10^{-13}`) relative to each :math:`\omega^2` above the cut.  That
     takes about as long as ``dsterf`` alone on every mode, against 1.2 times that
     for dqds on every mode.
-    Tilt chains: the singular values of the tridiagonal ``T`` whose ``T^T T`` is
-    ``M^{-1/2} K M^{-1/2}`` (reduced to a bidiagonal by LAPACK's ``dgbbrd``, then as
-    above), each within a small multiple of ``eps omega_max``; the
-    ``FLEXIBLE_MODES`` lowest from the flexibility ``K^{-1} M`` (Lanczos; for
-    one chain on a second thread with ``workers=2``), with error bound ``eps
-    omega^2 / omega_1^2`` relative, wherever that is the smaller of the two (below
-    ``omega^3 = omega_1^2 omega_max``).
+    Tilt chains: the singular values of the tridiagonal :math:`T` whose :math:`T^T T` is
+    :math:`M^{-1/2} K M^{-1/2}` (reduced to a bidiagonal by LAPACK's ``dgbbrd``, then as
+    above), each within a small multiple of :math:`\varepsilon\, \omega_{max}`; the
+    lowest from the flexibility :math:`K^{-1} M` (Lanczos; for
+    one chain on a second thread with ``workers=2``), with error bound
+    :math:`\varepsilon\, \omega^2 / \omega_1^2` relative, wherever that is the smaller of the two (below
+    :math:`\omega^3 = \omega_1^2 \omega_{max}`).
 
-    Each chain is solved in reduced units (masses, lengths and ``g`` scaled by powers of two: exactly), so that masses, lengths or ``g`` near the ends of the
-    double range neither overflow nor underflow on the way.
+    Each chain is solved in reduced units (masses, lengths and :math:`g` scaled by powers of two: exactly), so
+    that masses, lengths or :math:`g` near the ends of the double range neither overflow nor underflow on the way.
 
     Parameters
     ----------
@@ -174,7 +173,7 @@ def _solve(chain: Chain, count: int, method: str, vectors: bool, workers: int = 
 @set_module("pendpaper.modal")
 def natural_frequencies(chain: Chain, k: int | None = None, method: str = "auto", *, unit: str = "rad/s",
                         workers: int = 1) -> Array:
-    """Natural frequencies of a chain, ascending: angular frequencies in rad/s, or in Hz with ``unit="Hz"``.
+    r"""Natural frequencies of a chain, ascending: angular frequencies in rad/s, or in Hz with ``unit="Hz"``.
 
     Parameters
     ----------
@@ -183,13 +182,13 @@ def natural_frequencies(chain: Chain, k: int | None = None, method: str = "auto"
     k : int, optional
         Return only the ``k`` lowest (``1 <= k <= chain.ndof``).
     method : {"auto", "structured", "dense"}
-        ``"dense"`` solves ``det(K - w^2 M) = 0`` with the paper's matrices;
+        ``"dense"`` solves :math:`\det(K - \omega^2 M) = 0` with the paper's matrices;
         ``"auto"`` and ``"structured"`` use the structured solvers described in
-        :mod:`pendpaper.modal` (high relative accuracy; ``O(n^2)`` for every
-        frequency, ``O(n k)`` for the ``k`` lowest of a long chain).
+        :mod:`pendpaper.modal` (high relative accuracy; :math:`O(n^2)` for every
+        frequency, :math:`O(n k)` for the ``k`` lowest of a long chain).
     unit : {"rad/s", "Hz"}
-        The unit of the result: angular frequency ``omega`` (the default) or
-        ordinary frequency ``f = omega / (2 pi)``.
+        The unit of the result: angular frequency :math:`\omega` (the default) or
+        ordinary frequency :math:`f = \omega / 2\pi`.
     workers : int, default 1
         Threads, as in SciPy: a tilt chain's lowest modes (from its flexibility) and
         the rest are computed side by side with ``workers >= 2`` (``-1``: every core),
@@ -206,24 +205,24 @@ def natural_frequencies(chain: Chain, k: int | None = None, method: str = "auto"
     ------
     ValueError
         For a bad ``k`` or ``method``, or a chain beyond the double range even in
-        reduced units: a bob lighter than about ``1e-307``
-        of the heaviest (a subnormal ratio: a ``1e-320`` kg bob beside a 1 kg one),
-        a link shorter than about ``1e-307`` of the longest, a cart mass or a hinge
-        stiffness (relative to ``m g l``) beyond ``1e+-307``, squared frequencies
+        reduced units: a bob lighter than about :math:`10^{-307}`
+        of the heaviest (a subnormal ratio: a :math:`10^{-320}` kg bob beside a 1 kg one),
+        a link shorter than about :math:`10^{-307}` of the longest, a cart mass or a hinge
+        stiffness (relative to :math:`m g l`) beyond :math:`10^{\pm 307}`, squared frequencies
         overflowing in the reduced units, or a frequency in rad/s beyond the double
         range.  ``method="dense"`` may also refuse a chain whose paper matrices are
         not numerically positive definite; a ``unit`` other than ``"rad/s"`` or ``"Hz"``;
         ``workers`` not an integer >= 1 or -1.
     MemoryError
         Before anything is allocated, if the solve would need more memory than is
-        available (see ``pendpaper._memory``: about 320 bytes a link for a fixed or
+        available (about 320 bytes a link for a fixed or
         cart chain, 1,800 for a tilt chain), naming what it would need.
 
     Notes
     -----
     The ``k`` lowest of a fixed or cart chain (``k`` up to a fifth of the modes)
     come from dqds stopped early, the full spectrum from dqds run to the end (or,
-    for one chain of at least ``SLICED_MIN_LINKS`` links, from dqds stopped at a
+    for one chain of thousands of links, from dqds stopped at a
     cut and LAPACK's ``dsterf`` on the rest): the two agree to rounding, not to the bit.
 
     Examples

@@ -108,7 +108,7 @@ class Chart:
 
     @property
     def stable(self) -> NDArray[np.bool_]:
-        """Where every multiplier is on the unit circle (to :data:`~pendpaper.parametric._window.STABILITY_TOL`)."""
+        r"""Where every multiplier is on the unit circle: :math:`|\lambda| \le 1 + 10^{-7}`."""
         return self.radius <= 1.0 + STABILITY_TOL
 
     @property
@@ -117,10 +117,11 @@ class Chart:
         return linear(self.chain).hanging_frequencies()
 
     def tongues(self, order: int = 1) -> tuple[Tongue, ...]:
-        """The resonance tongues of orders ``1 ... order`` (hanging chain), by centre; none for the upright one.
+        r"""The resonance tongues of orders ``1 ... order`` (hanging chain), by centre; none for the upright one.
 
-        A combination tongue is listed where its coupling ``B_ij`` is not zero (to 1e-12 of the largest); the
-        difference tongues ``omega_j - omega_i`` are absent (see :mod:`pendpaper.parametric._chart`).
+        A combination tongue is listed where its coupling :math:`B_{ij}` is not zero (to :math:`10^{-12}` of the
+        largest); the difference tongues, at :math:`\omega_j - \omega_i`, are absent: there the two modes have
+        the same Krein signature, and the multiple-scales growth rate is imaginary (no growth, no tongue).
         """
         order = integer("order", order, low=1)
         if self.upright:
