@@ -1,4 +1,4 @@
-"""The continuum limit: a uniform chain of many links tends to the hanging chain.
+r"""The continuum limit: a uniform chain of many links tends to the hanging chain.
 
 A heavy uniform chain (flexible rope) of length ``L`` hanging from a fixed point
 swings, at small amplitude, in the modes ``u(x) = J0(2 omega sqrt(x / g))`` with
@@ -6,9 +6,9 @@ swings, at small amplitude, in the modes ``u(x) = J0(2 omega sqrt(x / g))`` with
 
     omega_k = (j_{0,k} / 2) sqrt(g / L),
 
-with ``j_{0,k}`` the k-th zero of the Bessel function ``J0`` (D. Bernoulli 1733,
+with :math:`j_{0,k}` the k-th zero of the Bessel function ``J0`` (D. Bernoulli 1733,
 Euler).  Hung from a free cart of mass ``m_0`` instead, the top moves: the cart's
-equation ``m_0 u_tt(L) = -rho g L u_x(L)`` turns the condition into
+equation :math:`m_0 u_{tt}(L) = -\rho g L\, u_x(L)` turns the condition into
 
     (mu z / 2) J0(z) + J1(z) = 0,  z = 2 omega sqrt(L / g),  mu = m_0 / (rho L),
 

@@ -22,7 +22,7 @@ def hanging_chain_roots(k: int, cart_ratio: float | None = None) -> NDArray[np.f
 
     ``cart_ratio=None`` is the fixed top, ``J0(z) = 0``; otherwise ``mu = cart_ratio``
     (cart mass over chain mass, > 0) and ``(mu z / 2) J0(z) + J1(z) = 0``, whose k-th
-    root lies between ``j_{0,k}`` and ``j_{1,k}``.
+    root lies between :math:`j_{0,k}` and :math:`j_{1,k}`.
 
     Examples
     --------
@@ -60,7 +60,7 @@ def hanging_chain_roots(k: int, cart_ratio: float | None = None) -> NDArray[np.f
 def hanging_chain_frequencies(
     k: int, length: float, g: float = STANDARD_GRAVITY, *, cart_ratio: float | None = None
 ) -> NDArray[np.float64]:
-    """The first ``k`` non-zero natural frequencies of a uniform hanging chain, rad/s.
+    r"""The first ``k`` non-zero natural frequencies of a uniform hanging chain, rad/s.
 
     Parameters
     ----------
@@ -72,7 +72,7 @@ def hanging_chain_frequencies(
         Gravitational acceleration, m/s^2.
     cart_ratio : float, optional
         Hang the chain from a free cart of ``cart_ratio`` times the chain's mass;
-        default a fixed top: ``omega_k = (j_{0,k} / 2) sqrt(g / L)``.
+        default a fixed top: :math:`\omega_k = \frac{j_{0,k}}{2} \sqrt{g / L}`.
 
     Examples
     --------
@@ -93,7 +93,7 @@ def hanging_chain_frequencies(
 
 @set_module("pendpaper.continuum")
 def hanging_chain_shape(height: ArrayLike, omega: float, g: float = STANDARD_GRAVITY) -> NDArray[np.float64]:
-    """The hanging chain's mode shape ``J0(2 omega sqrt(x / g))`` at heights ``x >= 0`` above the lower end.
+    r"""The hanging chain's mode shape ``J0(2 omega sqrt(x / g))`` at heights :math:`x \ge 0` above the lower end.
 
     Examples
     --------

@@ -1,4 +1,4 @@
-"""Control from the cart: controllability, the LQR that balances a chain on its cart, and active damping.
+r"""Control from the cart: controllability, the LQR that balances a chain on its cart, and active damping.
 
 The paper's Section 8 asks for "control strategies for stabilization".  Here the pivot is the paper's cart,
 and the horizontal force on it is the input.  :func:`controllable` says whether that force reaches every mode

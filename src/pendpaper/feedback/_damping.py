@@ -152,13 +152,13 @@ class ActiveDamping:
         return np.abs(self._response(positive("gain", gain, allow_zero=True), omega)[1]) * x
 
     def balanced_gain(self, frequency: float, sensor_noise: float, ground: float, *, unit: str = "Hz") -> float:
-        """The gain, N s/m, at which the sensor's noise and the ground move the bottom bob equally at
+        r"""The gain, N s/m, at which the sensor's noise and the ground move the bottom bob equally at
         ``frequency``: below it the ground's motion dominates there, above it the sensor's noise.
 
         Raises
         ------
         ValueError
-            If no gain from 1e-6 to 1e6 times ``m_total omega_1`` balances them.
+            If no gain from 1e-6 to 1e6 times :math:`m_{total}\, \omega_1` balances them.
         """
         f = positive("frequency", frequency)
         n, x = positive("sensor_noise", sensor_noise), positive("ground", ground)

@@ -154,11 +154,11 @@ class ClosedLoop:
 
 @dataclass(frozen=True, eq=False)
 class Controller:
-    """A linear-quadratic regulator ``F = -K x`` for a chain on a cart, from :func:`lqr`.
+    r"""A linear-quadratic regulator ``F = -K x`` for a chain on a cart, from :func:`lqr`.
 
     The state ``x`` is the paper's coordinates then their rates: the cart's position ``theta_0`` (m), each
-    link's angle from the vertical ``theta_1 ... theta_n`` (rad; upright: from the upward vertical, positive
-    on the side of ``+x``), then ``theta_0' ... theta_n'``.
+    link's angle from the vertical :math:`\theta_1 \ldots \theta_n` (rad; upright: from the upward vertical, positive
+    on the side of ``+x``), then :math:`\dot\theta_0 \ldots \dot\theta_n`.
 
     Attributes
     ----------
@@ -167,11 +167,11 @@ class Controller:
     a, b : ndarray
         The linear plant ``x' = A x + B F``.
     q, r : ndarray
-        The weights of the cost ``integral of x^T Q x + F^T R F``.
+        The weights of the cost :math:`\int (x^T Q x + F^T R F)\, dt`.
     gain : ndarray, shape (2 ndof,)
         ``K``, N per unit of each state.
     riccati : ndarray, shape (2 ndof, 2 ndof)
-        The solution ``S`` of the algebraic Riccati equation (``K = R^-1 B^T S``).
+        The solution ``S`` of the algebraic Riccati equation (:math:`K = R^{-1} B^T S`).
     poles : ndarray of complex, shape (2 ndof,)
         The closed-loop eigenvalues, those of ``A - B K``, 1/s.
 
@@ -285,7 +285,7 @@ class Controller:
 @set_module("pendpaper.feedback")
 def lqr(chain: Chain, *, Q: ArrayLike | None = None, R: float = 1.0,
         upright: bool = True) -> Controller:
-    """The linear-quadratic regulator that holds a chain on a cart upright (or hanging) by the force on the cart.
+    r"""The linear-quadratic regulator that holds a chain on a cart upright (or hanging) by the force on the cart.
 
     Minimizes :math:`\int (x^T Q x + R F^2)\, dt` for the linearized chain on its cart,
     with python-control: the plant ``control.ss``, the gain ``control.lqr``.

@@ -1,4 +1,4 @@
-"""The linearized chain in bob-position coordinates, where its structure shows.
+r"""The linearized chain in bob-position coordinates, where its structure shows.
 
 The paper writes the linearized equations in the link angles ``theta``: there the
 stiffness is diagonal (tridiagonal with hinge springs) and the mass matrix dense.
@@ -6,9 +6,9 @@ In the horizontal bob positions ``u_i = x_i`` (``u_0`` the cart) it is the other
 way round, and both matrices become sparse:
 
 * kinetic energy ``sum_i m_i u_i'^2 / 2``: the mass matrix is diagonal;
-* link ``j`` (length ``l_j``, carrying the weight ``g T_j`` of the bobs below it)
+* link ``j`` (length ``l_j``, carrying the weight :math:`g T_j` of the bobs below it)
   acts as a horizontal spring of stiffness ``d_j = g T_j / l_j`` between
-  ``u_{j-1}`` and ``u_j``, since ``theta_j = (u_j - u_{j-1}) / l_j``;
+  ``u_{j-1}`` and ``u_j``, since :math:`\theta_j = (u_j - u_{j-1}) / l_j`;
 * a hinge spring ``k_rj (theta_j - theta_{j-1})^2 / 2`` (tilt pivot) couples
   ``u_{j-2}, u_{j-1}, u_j``.
 
@@ -120,10 +120,10 @@ def _add_gram(band: Array, weights: Array, coefficients: list[Array]) -> None:
 
 
 def hinged_band(arrays: ChainArrays) -> Array:
-    """``M^{-1/2} K M^{-1/2}`` of the tilt chain in bob positions: pentadiagonal, lower band storage.
+    r"""``M^{-1/2} K M^{-1/2}`` of the tilt chain in bob positions: pentadiagonal, lower band storage.
 
     Gravity contributes ``d_j (u_j - u_{j-1})^2`` and hinge ``j`` contributes
-    ``k_rj (theta_j - theta_{j-1})^2`` with ``theta_j = (u_j - u_{j-1}) / l_j`` and
+    ``k_rj (theta_j - theta_{j-1})^2`` with :math:`\theta_j = (u_j - u_{j-1}) / l_j` and
     ``theta_0 = 0`` (the platform at zero tilt).
 
     Returns

@@ -118,12 +118,12 @@ def hinged_frequencies(arrays: ChainArrays, workers: int = 1) -> Array:
 
 
 def _hinged_modes(chain: Chain, count: int) -> Modes:
-    """Tilt chain: banded eigensolver on ``M^{-1/2} K M^{-1/2}`` in bob positions.
+    r"""Tilt chain: banded eigensolver on ``M^{-1/2} K M^{-1/2}`` in bob positions.
 
     A few modes by bisection and inverse iteration (``dsbevx``), many by divide and
     conquer on them all (``dsbevd``); both form the ``n x n`` reduction to tridiagonal.
     The eigenvectors ``z = M^{1/2} u`` are orthonormal, so the angles
-    ``theta_j = (u_j - u_{j-1}) / l_j`` are M-orthonormal and accurate relative to the
+    :math:`\theta_j = (u_j - u_{j-1}) / l_j` are M-orthonormal and accurate relative to the
     highest mode (``eps omega_max^2 / gap``).  The frequencies are :func:`hinged_frequencies`'.
     """
     arrays = ChainArrays.from_chain(chain)

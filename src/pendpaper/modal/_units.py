@@ -77,8 +77,8 @@ def reduced(arrays: ChainArrays) -> tuple[ChainArrays, Units]:
 
     The natural frequencies depend only on the mass ratios, the length ratios,
     the hinge stiffnesses relative to ``m g l`` and on ``sqrt(g / l)``: so masses
-    of ``1e308`` kg (whose sum overflows), a ``g`` of ``1e308`` or links of
-    ``1e-300`` m are solved in these units and the frequencies scaled back by
+    of :math:`10^{308}` kg (whose sum overflows), a ``g`` of :math:`10^{308}` or links of
+    :math:`10^{-300}` m are solved in these units and the frequencies scaled back by
     ``2**time`` (:func:`restored_frequencies`).  Power-of-two scaling rounds
     nothing, so a chain that needs no rescaling gives the same result either way.
 
@@ -86,8 +86,8 @@ def reduced(arrays: ChainArrays) -> tuple[ChainArrays, Units]:
     ------
     ValueError
         Naming the parameter, if a ratio that the frequencies depend on is not a
-        normal double (a mass below about ``1e-307`` times the heaviest bob's, a
-        length below about ``1e-307`` times the longest, a cart mass or a non-zero
+        normal double (a mass below about :math:`10^{-307}` times the heaviest bob's, a
+        length below about :math:`10^{-307}` times the longest, a cart mass or a non-zero
         hinge stiffness beyond ``1e+-307`` times its reference): it would hold
         fewer digits than a double, or none.  Or if, even so, a squared frequency
         in these units overflows (a very light bob under a very heavy load, a link
@@ -147,8 +147,8 @@ def reduced_chain(chain: Chain) -> tuple[Chain, Units]:
     The natural frequencies depend only on the mass ratios, the length ratios, the hinge stiffnesses relative
     to ``m g l`` and on ``sqrt(g / l)``: every solver of :mod:`pendpaper.modal`, and the forced response of
     :mod:`pendpaper.response`, works on this chain and scales back by the powers of two in ``units``
-    (frequencies by ``2**units.time``).  Power-of-two scaling rounds nothing, so bobs of ``1e308`` kg (whose sum
-    overflows), a ``g`` of ``1e308`` or links of ``1e-300`` m give the right frequencies.
+    (frequencies by ``2**units.time``).  Power-of-two scaling rounds nothing, so bobs of :math:`10^{308}` kg (whose sum
+    overflows), a ``g`` of :math:`10^{308}` or links of :math:`10^{-300}` m give the right frequencies.
 
     Parameters
     ----------
@@ -167,7 +167,7 @@ def reduced_chain(chain: Chain) -> tuple[Chain, Units]:
     ------
     ValueError
         Naming the parameter, if a ratio the frequencies depend on is not a normal double (a mass below about
-        ``1e-307`` times the heaviest bob's, ...), or the squared frequencies overflow even in these units.
+        :math:`10^{-307}` times the heaviest bob's, ...), or the squared frequencies overflow even in these units.
 
     Examples
     --------

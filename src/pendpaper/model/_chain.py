@@ -45,7 +45,7 @@ def _readonly(arr: NDArray[np.float64]) -> NDArray[np.float64]:
 
 @dataclass(frozen=True, eq=False)
 class Chain:
-    """A chain of point masses on rigid massless links below a pivot.
+    r"""A chain of point masses on rigid massless links below a pivot.
 
     Build one with :meth:`fixed`, :meth:`cart`, :meth:`tilt` or :meth:`uniform`
     rather than calling the class directly.
@@ -55,13 +55,13 @@ class Chain:
     pivot : {"fixed", "cart", "tilt"}
         What the top link hangs from.
     masses : array_like, shape (n,)
-        Bob masses ``m_1 ... m_n`` in kg, top first; each > 0.
+        Bob masses :math:`m_1 \ldots m_n` in kg, top first; each > 0.
     lengths : array_like, shape (n,)
-        Link lengths ``l_1 ... l_n`` in m, top first; each > 0.
+        Link lengths :math:`l_1 \ldots l_n` in m, top first; each > 0.
     cart_mass : float, optional
         Cart mass ``m_0`` in kg (> 0); required for, and only for, ``pivot="cart"``.
     stiffness : float or array_like, shape (n,), optional
-        Hinge stiffnesses ``k_r1 ... k_rn`` in N m/rad (>= 0; a scalar applies to
+        Hinge stiffnesses :math:`k_{r1} \ldots k_{rn}` in N m/rad (>= 0; a scalar applies to
         every hinge); required for, and only for, ``pivot="tilt"``.
     g : float, default 9.81
         Gravitational acceleration in m/s^2 (> 0).
@@ -196,7 +196,7 @@ class Chain:
 
     @property
     def hanging_mass(self) -> NDArray[np.float64]:
-        """``T_j = m_j + ... + m_n``: the mass below (and at) bob ``j``; link ``j`` carries ``g T_j``."""
+        r""":math:`T_j = m_j + \ldots + m_n`: the mass below (and at) bob ``j``; link ``j`` carries :math:`g T_j`."""
         return np.cumsum(self.masses[::-1])[::-1]
 
     @property
@@ -378,5 +378,5 @@ class ChainArrays(NamedTuple):
 
     @property
     def hanging_mass(self) -> Array:
-        """``T_j = m_j + ... + m_n``, shape (p, n)."""
+        r""":math:`T_j = m_j + \ldots + m_n`, shape (p, n)."""
         return np.cumsum(self.masses[:, ::-1], axis=1)[:, ::-1]

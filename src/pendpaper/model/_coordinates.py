@@ -1,8 +1,8 @@
-"""The chain as a line of masses and springs, in horizontal positions with the pivot included.
+r"""The chain as a line of masses and springs, in horizontal positions with the pivot included.
 
 Write ``u_0`` for the horizontal position of the pivot (the cart, or the point of
 suspension of a fixed or tilting pivot) and ``u_i = x_i`` for bob ``i``.  To first
-order the link angles are ``theta_j = (u_j - u_{j-1}) / l_j`` (the matrix ``G`` of
+order the link angles are :math:`\theta_j = (u_j - u_{j-1}) / l_j` (the matrix ``G`` of
 :func:`link_angles`), so the paper's energies (eqs. 40, 44-45, 77-78) become
 
 * kinetic ``sum m_i u_i'^2 / 2`` (plus ``m_0 u_0'^2 / 2`` for a cart): a diagonal mass;
@@ -37,7 +37,7 @@ Array = NDArray[np.float64]
 
 @set_module("pendpaper.model")
 def relative_positions(lengths: ArrayLike, theta: ArrayLike) -> Array:
-    """Bob positions relative to the pivot, to first order in the link angles: ``u_i - u_0 = sum_{j<=i} l_j theta_j``.
+    r"""Bob positions relative to the pivot, to first order: :math:`u_i - u_0 = \sum_{j \le i} l_j \theta_j`.
 
     Parameters
     ----------
@@ -67,16 +67,16 @@ def relative_positions(lengths: ArrayLike, theta: ArrayLike) -> Array:
 
 
 class MassSpringLine(NamedTuple):
-    """Mass and stiffness of a chain in the horizontal positions ``u_0 (pivot), u_1 ... u_n``: what
+    r"""Mass and stiffness of a chain in the horizontal positions :math:`u_0` (pivot), :math:`u_1 \ldots u_n`: what
     :func:`mass_spring_line` returns.
 
     Attributes
     ----------
     masses : ndarray, shape (n + 1,)
         The diagonal of the mass matrix: the cart mass (0 for a fixed or tilting
-        pivot, whose position is not a degree of freedom), then ``m_1 ... m_n``.
+        pivot, whose position is not a degree of freedom), then :math:`m_1 \ldots m_n`.
     stiffness : ndarray, shape (n + 1, n + 1)
-        Symmetric and banded; it annihilates a rigid translation ``u_0 = ... = u_n``.
+        Symmetric and banded; it annihilates a rigid translation :math:`u_0 = \ldots = u_n`.
 
     Examples
     --------
@@ -91,7 +91,7 @@ class MassSpringLine(NamedTuple):
 
 
 def link_angles(chain: Chain) -> NDArray[np.float64]:
-    """The ``n x (n + 1)`` matrix ``G`` with ``theta = G u``: ``theta_j = (u_j - u_{j-1}) / l_j``."""
+    r"""The ``n x (n + 1)`` matrix ``G`` with ``theta = G u``: :math:`\theta_j = (u_j - u_{j-1}) / l_j`."""
     n = chain.n
     g = np.zeros((n, n + 1))
     idx = np.arange(n)
@@ -102,10 +102,10 @@ def link_angles(chain: Chain) -> NDArray[np.float64]:
 
 @set_module("pendpaper.model")
 def mass_spring_line(chain: Chain) -> MassSpringLine:
-    """The chain's mass and stiffness in horizontal positions, pivot first; see :class:`MassSpringLine`.
+    r"""The chain's mass and stiffness in horizontal positions, pivot first; see :class:`MassSpringLine`.
 
-    To first order the link angles are ``theta = G u``, ``theta_j = (u_j - u_{j-1}) / l_j``; the stiffness is
-    ``G^T K_theta G``, with ``K_theta`` the angle block of ``chain.stiffness_matrix()``.
+    To first order the link angles are ``theta = G u``, :math:`\theta_j = (u_j - u_{j-1}) / l_j`; the stiffness is
+    :math:`G^T K_\theta G`, with ``K_theta`` the angle block of ``chain.stiffness_matrix()``.
 
     Parameters
     ----------
@@ -158,7 +158,7 @@ def dof_masses(chain: Chain) -> NDArray[np.float64]:
 
 @set_module("pendpaper.model")
 def horizontal_displacements(chain: Chain, shapes: ArrayLike) -> NDArray[np.float64]:
-    """Horizontal displacements of the degrees of freedom, for shapes given in the paper's coordinates.
+    r"""Horizontal displacements of the degrees of freedom, for shapes given in the paper's coordinates.
 
     Parameters
     ----------
@@ -171,7 +171,7 @@ def horizontal_displacements(chain: Chain, shapes: ArrayLike) -> NDArray[np.floa
     Returns
     -------
     ndarray, shape like ``shapes``
-        ``x_0`` (the cart, cart pivot only), then ``x_i = x_0 + sum_{j<=i} l_j theta_j``.
+        ``x_0`` (the cart, cart pivot only), then :math:`x_i = x_0 + \sum_{j \le i} l_j \theta_j`.
 
     Examples
     --------

@@ -1,12 +1,12 @@
-"""The linearized mass and stiffness matrices in the paper's coordinates.
+r"""The linearized mass and stiffness matrices in the paper's coordinates.
 
-Coordinates are the link angles ``theta_1 ... theta_n`` from the downward
+Coordinates are the link angles :math:`\theta_1 \ldots \theta_n` from the downward
 vertical, preceded by the cart displacement ``theta_0`` for the cart pivot (the
-paper's eq. 40 ordering).  With ``T_j = m_j + ... + m_n`` the mass hanging from
+paper's eq. 40 ordering).  With :math:`T_j = m_j + \ldots + m_n` the mass hanging from
 link ``j``:
 
-* mass, eqs. (40), (45), (78): ``M_{ij} = l_i l_j T_{max(i,j)}``, and for the
-  cart ``M_00 = m_0 + sum m``, ``M_0j = l_j T_j``;
+* mass, eqs. (40), (45), (78): :math:`M_{ij} = l_i l_j T_{\max(i,j)}`, and for the
+  cart :math:`M_{00} = m_0 + \sum m`, ``M_0j = l_j T_j``;
 * gravity stiffness, eq. (44): ``K_{jj} = g l_j T_j`` (zero for ``theta_0``);
 * hinge springs, eq. (77): ``k_r1 theta_1^2 / 2 + sum_i k_ri (theta_i - theta_{i-1})^2 / 2``.
 
@@ -32,10 +32,11 @@ if TYPE_CHECKING:
 
 @set_module("pendpaper.model")
 def hinge_difference(n: int) -> NDArray[np.float64]:
-    """The ``n x n`` matrix ``D`` with ``(D theta)_1 = theta_1``, ``(D theta)_i = theta_i - theta_{i-1}``.
+    r"""The ``n x n`` matrix ``D`` with :math:`(D\theta)_1 = \theta_1`, :math:`(D\theta)_i = \theta_i - \theta_{i-1}`.
 
     ``D theta`` are the angles across the hinges of a tilting pivot at zero tilt (hinge 1 joins the top link
-    to the platform), so the hinge springs store ``(D theta)^T diag(k_r) (D theta) / 2`` (eq. 77).
+    to the platform), so the hinge springs store
+    :math:`\tfrac12 (D\theta)^T \operatorname{diag}(k_r) (D\theta)` (eq. 77).
 
     Parameters
     ----------
@@ -61,9 +62,9 @@ def hinge_difference(n: int) -> NDArray[np.float64]:
 
 @set_module("pendpaper.model")
 def angle_mass_matrix(chain: Chain) -> NDArray[np.float64]:
-    """The linearized mass matrix over the link angles only: ``M_{ij} = l_i l_j T_{max(i,j)}`` (eq. 78).
+    r"""The linearized mass matrix over the link angles only: :math:`M_{ij} = l_i l_j T_{\max(i,j)}` (eq. 78).
 
-    ``T_j = m_j + ... + m_n`` is the mass hanging from link ``j``.  For a fixed or tilting pivot it is
+    :math:`T_j = m_j + \ldots + m_n` is the mass hanging from link ``j``.  For a fixed or tilting pivot it is
     ``chain.mass_matrix()``; for the cart it is that matrix without the cart's row and column.
 
     Parameters
@@ -111,7 +112,7 @@ def mass_matrix(chain: Chain) -> NDArray[np.float64]:
 
 @set_module("pendpaper.model")
 def gravity_stiffness(chain: Chain) -> NDArray[np.float64]:
-    """``g l_j T_j``: the gravity stiffness of each link angle, the diagonal of eq. (44).
+    """:math:`g l_j T_j`: the gravity stiffness of each link angle, the diagonal of eq. (44).
 
     Parameters
     ----------
@@ -135,7 +136,7 @@ def gravity_stiffness(chain: Chain) -> NDArray[np.float64]:
 
 @set_module("pendpaper.model")
 def hinge_stiffness(chain: Chain) -> NDArray[np.float64] | None:
-    """The hinge springs' stiffness over the link angles: ``D^T diag(k_r) D`` (eq. 77; ``D``:
+    r"""The hinge springs' stiffness over the link angles: :math:`D^T \operatorname{diag}(k_r)\, D` (eq. 77; ``D``:
     :func:`hinge_difference`).
 
     Parameters

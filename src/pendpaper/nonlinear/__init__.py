@@ -1,21 +1,21 @@
-"""The nonlinear chain: equations of motion, time integration, spectra and backbone curves.
+r"""The nonlinear chain: equations of motion, time integration, spectra and backbone curves.
 
 The paper linearizes its Lagrangians (eqs. 26-28, 69-70) and studies only the
 small-oscillation frequencies.  Here the Lagrangians are kept whole.
 
-Coordinates are the paper's: the link angles ``theta_1 ... theta_n`` from the
+Coordinates are the paper's: the link angles :math:`\theta_1 \ldots \theta_n` from the
 downward vertical (absolute angles, top link first), preceded for the cart pivot
 by the cart position ``theta_0`` in metres.  For the tilt pivot the angle of link
-1 is its absolute angle ``theta'_1 = theta_1 + alpha`` (eq. 59), which is the
-paper's ``theta_1`` at zero tilt.  With ``T_j = m_j + ... + m_n``:
+1 is its absolute angle :math:`\theta'_1 = \theta_1 + \alpha` (eq. 59), which is the
+paper's ``theta_1`` at zero tilt.  With :math:`T_j = m_j + \ldots + m_n`:
 
-* kinetic energy ``T = qdot^T M(q) qdot / 2`` with
-  ``M_ij = l_i l_j T_max(i,j) cos(theta_i - theta_j)`` and, for the cart,
-  ``M_00 = m_0 + sum m`` and ``M_0j = l_j T_j cos(theta_j)`` (eqs. 23, 62);
+* kinetic energy :math:`T = \tfrac12 \dot q^T M(q)\, \dot q` with
+  :math:`M_{ij} = l_i l_j T_{\max(i,j)} \cos(\theta_i - \theta_j)` and, for the cart,
+  :math:`M_{00} = m_0 + \sum m` and :math:`M_{0j} = l_j T_j \cos\theta_j` (eqs. 23, 62);
 * potential energy, zero in the hanging rest state,
-  ``V = g sum_j l_j T_j (1 - cos theta_j)`` (eqs. 24, 66), plus for the tilt
+  :math:`V = g \sum_j l_j T_j (1 - \cos\theta_j)` (eqs. 24, 66), plus for the tilt
   pivot the hinge springs
-  ``k_r1 (theta_1 - alpha)^2 / 2 + sum_{i>=2} k_ri (theta_i - theta_{i-1})^2 / 2``
+  :math:`\tfrac12 k_{r1} (\theta_1 - \alpha)^2 + \tfrac12 \sum_{i \ge 2} k_{ri} (\theta_i - \theta_{i-1})^2`
   (eq. 67), with the platform tilt ``alpha(t)`` a prescribed input (default 0:
   free vibration).
 
@@ -23,7 +23,7 @@ The Euler-Lagrange equations are ``M(q) qddot = f(q, qdot, t)`` with
 
 * ``f_j = -sum_k l_j l_k T_max(j,k) sin(theta_j - theta_k) thetadot_k^2
   - g l_j T_j sin(theta_j) - dV_hinge/dtheta_j`` for the angles,
-* ``f_0 = sum_j l_j T_j sin(theta_j) thetadot_j^2`` for the cart.
+* :math:`f_0 = \sum_j l_j T_j \sin\theta_j\, \dot\theta_j^2` for the cart.
 
 At ``q = 0`` the matrix ``M(q)`` and the Hessian of ``V`` are the paper's linear
 ``M`` and ``K`` (:mod:`pendpaper.model`).

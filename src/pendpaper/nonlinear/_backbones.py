@@ -37,10 +37,10 @@ from ._krein import KREIN_TOL, _half_period_spectrum
 
 @set_module("pendpaper.nonlinear")
 def simple_pendulum_ratio(amplitude: ArrayLike) -> NDArray[np.float64]:
-    """Exact ``omega(A) / omega_0 = pi / (2 K(sin^2(A/2)))`` of a single pendulum on a fixed pivot.
+    r"""Exact ``omega(A) / omega_0 = pi / (2 K(sin^2(A/2)))`` of a single pendulum on a fixed pivot.
 
     ``K`` is the complete elliptic integral of the first kind (parameter ``m``);
-    for small ``A`` the ratio is ``1 - A^2/16 + ...``.  ``amplitude`` in rad, in [0, pi).
+    for small ``A`` the ratio is :math:`1 - A^2/16 + \ldots`.  ``amplitude`` in rad, in [0, pi).
 
     Examples
     --------
@@ -89,13 +89,13 @@ def backbone(
     chain: Chain, mode: int, amplitudes: ArrayLike, *, link: int | None = None, rtol: float = 1e-11,
     atol: float = 1e-13, unit: str = "rad/s",
 ) -> Backbone:
-    """Backbone curve of mode ``mode``: frequency, Floquet multipliers and stability against amplitude.
+    r"""Backbone curve of mode ``mode``: frequency, Floquet multipliers and stability against amplitude.
 
     The family is followed from ``A = 0`` at zero tilt (module text) in steps of at most 0.1 rad, at most
     a quarter of the way to where a multiplier would reach +1 or -1, or two multipliers of opposite Krein
     signature would meet; each crossing and each Krein collision is located to about 1e-10 rad, and the
-    family branching at each crossing of +1 classified by the half-period map (``"brake"``, ``"odd"``, ``"non-reversible"``, ``"period-doubling"`` or
-    ``"Krein"``: ``BranchPoint.family``).
+    family branching at each crossing of +1 classified by the half-period map
+    (``"brake"``, ``"odd"``, ``"non-reversible"``, ``"period-doubling"`` or ``"Krein"``: ``BranchPoint.family``).
 
     Parameters
     ----------
@@ -109,7 +109,7 @@ def backbone(
     rtol, atol : float
         Integrator tolerances (> 0).
     unit : {"rad/s", "Hz"}
-        The unit of ``Backbone.frequency``: angular (the default) or ordinary, ``omega / (2 pi)``.
+        The unit of ``Backbone.frequency``: angular (the default) or ordinary, :math:`\omega / 2\pi`.
 
     Returns
     -------

@@ -257,7 +257,7 @@ def _place_cart(chain: Chain, angles: NDArray[np.float64]) -> NDArray[np.float64
 def floquet_multipliers(
     chain: Chain, q0: ArrayLike, frequency: float, *, rtol: float = 1e-11, atol: float = 1e-13
 ) -> NDArray[np.complex128]:
-    """Nontrivial Floquet multipliers of the periodic motion released from rest at ``q0`` (no symmetry used).
+    r"""Nontrivial Floquet multipliers of the periodic motion released from rest at ``q0`` (no symmetry used).
 
     Parameters
     ----------
@@ -272,7 +272,8 @@ def floquet_multipliers(
     Returns
     -------
     ndarray, shape (2 (n - 1),)
-        Largest modulus first; a ``ValueError`` if the motion misses ``q0`` at ``2 pi / frequency`` by 1e-6.
+        Largest modulus first; a ``ValueError`` if the motion misses ``q0`` at :math:`2\pi / \mathrm{frequency}`
+        by :math:`10^{-6}`.
 
     Examples
     --------

@@ -72,7 +72,7 @@ class Trajectory:
 
     @property
     def resolution(self) -> float:
-        """Frequency resolution ``2 pi / duration`` of the record's spectrum, rad/s."""
+        r"""Frequency resolution :math:`2\pi / \mathrm{duration}` of the record's spectrum, rad/s."""
         return 2.0 * np.pi / self.duration
 
     def energy(self) -> NDArray[np.float64]:
@@ -99,7 +99,7 @@ def simulate(
     lift: Lift | None = None,
     force: CartForce | None = None,
 ) -> Trajectory:
-    """Integrate the nonlinear equations of motion from ``(q0, qdot0)`` over ``[0, t_end]``.
+    r"""Integrate the nonlinear equations of motion from ``(q0, qdot0)`` over ``[0, t_end]``.
 
     Parameters
     ----------
@@ -121,7 +121,7 @@ def simulate(
         explicit Runge-Kutta method of order 8.
     lift : callable, optional
         A vertically driven pivot: its vertical acceleration ``y0''(t)`` in m/s^2, upward positive
-        (for ``y0 = a cos(Omega t)``, ``lambda t: -a * Omega**2 * np.cos(Omega * t)``).  In the pivot's
+        (for :math:`y_0 = a \cos(\Omega t)`, ``lambda t: -a * Omega**2 * np.cos(Omega * t)``).  In the pivot's
         frame gravity is ``g + y0''(t)`` (:mod:`pendpaper.parametric`).  Default: none, the pivot does not
         move vertically.  :meth:`Trajectory.energy` is then the energy in the pivot's frame, which the
         drive does not conserve.

@@ -36,7 +36,7 @@ def _square(name: str, value: ArrayLike) -> NDArray[np.float64]:
 def krein_signatures(
     monodromy: ArrayLike, form: ArrayLike, *, tol: float = KREIN_TOL
 ) -> tuple[NDArray[np.complex128], NDArray[np.int8]]:
-    """Eigenvalues of a symplectic matrix and the Krein signature of each.
+    r"""Eigenvalues of a symplectic matrix and the Krein signature of each.
 
     Parameters
     ----------
@@ -63,7 +63,7 @@ def krein_signatures(
     Examples
     --------
     Two oscillators over 1 s, of frequencies 1 and 2 rad/s, the second of negative energy
-    (``H = (p1^2 + q1^2) / 2 - (p2^2 + 4 q2^2) / 2``):
+    (:math:`H = \tfrac12 (p_1^2 + q_1^2) - \tfrac12 (p_2^2 + 4 q_2^2)`):
 
     >>> import numpy as np
     >>> from scipy.linalg import expm

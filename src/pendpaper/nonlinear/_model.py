@@ -163,9 +163,9 @@ def mass_matrix_at(chain: Chain, q: ArrayLike) -> NDArray[np.float64]:
 def stiffness_matrix_at(chain: Chain, q: ArrayLike) -> NDArray[np.float64]:
     r"""The tangent stiffness, the Hessian of the potential energy: :math:`K(q) = \partial^2 V / \partial q^2`.
 
-    Gravity contributes ``g l_j T_j cos(theta_j)`` on the diagonal (it weakens as a
+    Gravity contributes :math:`g l_j T_j \cos\theta_j` on the diagonal (it weakens as a
     link swings out and changes sign past the horizontal); the hinge springs
-    contribute the constant ``D^T diag(k_r) D`` of eq. (77).
+    contribute the constant :math:`D^T \operatorname{diag}(k_r)\, D` of eq. (77).
 
     Parameters
     ----------

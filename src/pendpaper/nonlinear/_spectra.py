@@ -17,7 +17,7 @@ BOTTOM_X = "bottom-x"
 KAISER_BETA = 14.0
 """Shape of the Kaiser window of :func:`spectrum`: side lobes below -105 dB."""
 MAIN_LOBE = 4.6
-"""Half-width of that window's main lobe (its first zero), in resolution bins ``2 pi / duration``."""
+r"""Half-width of that window's main lobe (its first zero), in resolution bins :math:`2\pi / \mathrm{duration}`."""
 
 
 class Spectrum(NamedTuple):

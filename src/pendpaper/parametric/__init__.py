@@ -1,9 +1,10 @@
-"""The chain on a vertically driven pivot: Floquet stability, Kapitza's window, Ince-Strutt charts.
+r"""The chain on a vertically driven pivot: Floquet stability, Kapitza's window, Ince-Strutt charts.
 
 The paper's Section 8 asks for "the stability of the pendulum systems under different motion conditions".
 Here the pivot moves vertically, ``y0(t) = a cos(Omega t)``: in the pivot's frame gravity becomes
 ``g + y0''(t)``, and the linearized chain about the hanging state (or the upright one, every link above
-the pivot) is ``M theta'' + (K_h + s (1 + y0''/g) K_g) theta = 0``, a linear system with the drive's period
+the pivot) is :math:`M \ddot\theta + (K_h + s (1 + \ddot y_0 / g) K_g)\, \theta = 0`, a linear system with the
+drive's period
 (``K_g`` gravity's stiffness, ``K_h`` the hinge springs, ``s = +1`` hanging, ``-1`` upright).  Its Floquet
 multipliers (:func:`multipliers`) decide its stability; :func:`upright_window` finds the drive frequencies
 that hold the chain upright (Stephenson 1908, Kapitza 1951, Acheson 1993), and :func:`chart` draws the

@@ -164,8 +164,8 @@ class Chart:
         return out.getvalue()
 
     def plot(self, ax: Axes | None = None, *, tongues: bool = True) -> Axes:
-        """The chart on ``ax`` (or a new figure): unstable points shaded by ``ln |lambda|`` per period, stable ones
-        white; labelled tongue centres (hanging) or the averaged threshold and Acheson's bound (upright).
+        r"""The chart on ``ax`` (or a new figure): unstable points shaded by :math:`\ln|\lambda|` a period, stable
+        ones white; labelled tongue centres (hanging) or the averaged threshold and Acheson's bound (upright).
 
         Returns
         -------

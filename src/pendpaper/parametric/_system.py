@@ -41,7 +41,7 @@ class Linear:
     hinge : ndarray, shape (n, n)
         The hinge springs' stiffness ``K_h`` (zero but for the tilt pivot), N m/rad.
     gravity : ndarray, shape (n,)
-        ``g l_j T_j``, the gravity stiffness of each angle at rest, N m/rad.
+        :math:`g l_j T_j`, the gravity stiffness of each angle at rest, N m/rad.
     a_hinge, a_gravity : ndarray, shape (n, n)
         ``L^-1 K_h L^-T`` and ``L^-1 K_g L^-T`` (``M = L L^T``), s^-2.
     g : float

@@ -62,11 +62,11 @@ def spectral_radius(parts: Linear, amplitude: NDArray[np.float64], frequency: ND
 @set_module("pendpaper.parametric")
 def multipliers(chain: Chain, amplitude: ArrayLike, frequency: ArrayLike, *, upright: bool = False,
                 unit: str = "rad/s", method: str = "monodromy") -> NDArray[np.complex128]:
-    """The Floquet multipliers of a chain whose pivot moves vertically as ``y0(t) = a cos(Omega t)``.
+    r"""The Floquet multipliers of a chain whose pivot moves vertically as ``y0(t) = a cos(Omega t)``.
 
     The linearized chain about the hanging (or the upright) state is a linear system with the drive's
-    period ``2 pi / Omega``; its monodromy matrix maps the state over one period, and its eigenvalues, the
-    multipliers, say how a small motion grows per period: stable where every ``|lambda| <= 1``.  They come
+    period :math:`2\pi / \Omega`; its monodromy matrix maps the state over one period, and its eigenvalues, the
+    multipliers, say how a small motion grows per period: stable where every :math:`|\lambda| \le 1`.  They come
     in pairs ``lambda``, ``1/lambda`` (the system is Hamiltonian), so a stable chain has every multiplier on
     the unit circle.  For a cart, the cart's rigid-body pair (+1, +1) is left out: the cart's momentum is
     conserved, and the ``2n`` multipliers are those of the link angles.
@@ -134,14 +134,14 @@ def _refine(parts: Linear, amplitude: float, brackets: list[tuple[float, float]]
 
 @set_module("pendpaper.parametric")
 def upright_window(chain: Chain, amplitude: float, *, unit: str = "rad/s") -> tuple[float, float]:
-    """The drive frequencies ``(low, high)`` between which a vertically driven pivot holds the chain upright.
+    r"""The drive frequencies ``(low, high)`` between which a vertically driven pivot holds the chain upright.
 
-    Kapitza's pendulum, for any chain: the pivot moves as ``y0 = a cos(Omega t)`` and the upright state is
+    Kapitza's pendulum, for any chain: the pivot moves as :math:`y_0 = a \cos(\Omega t)` and the upright state is
     stable (every Floquet multiplier of :func:`multipliers` on the unit circle) for ``low < Omega < high``.
-    For one link of length ``l``, ``low`` tends to Kapitza's ``sqrt(2 g l) / a`` as ``a / l -> 0``, with a
-    relative excess ``(7/32) (a/l)^2``; for ``N`` links without hinge springs, to Acheson's
+    For one link of length ``l``, ``low`` tends to Kapitza's :math:`\sqrt{2 g l} / a` as :math:`a / l \to 0`, with a
+    relative excess :math:`\tfrac{7}{32} (a/l)^2`; for ``N`` links without hinge springs, to Acheson's
     ``sqrt(2) g / (a omega_1)`` (``omega_1`` the lowest frequency of the hanging chain), and the window
-    reaches to infinity while ``a < 0.454 g / omega_N^2``.  Each end is found to 1e-9 relative (within the
+    reaches to infinity while :math:`a < 0.454\, g / \omega_N^2`.  Each end is found to 1e-9 relative (within the
     multipliers' own accuracy, far better than 1e-6).
 
     The drive frequencies are scanned up to 100 times the larger of the averaged

@@ -1,4 +1,4 @@
-"""Exact eigenvalue sensitivities: ``d omega_k / d p`` from the modes, and the logarithmic sensitivity matrix.
+r"""Exact eigenvalue sensitivities: :math:`\partial\omega_k / \partial p` from the modes; the logarithmic ones.
 
 For ``K u = omega^2 M u`` with ``u^T M u = 1`` the derivative of a simple eigenvalue is
 ``d(omega^2)/dp = u^T (dK/dp - omega^2 dM/dp) u`` (Rayleigh; Fox and Kapoor 1968), and
@@ -7,7 +7,7 @@ quadratic forms of the mode shapes in the bob positions ``x`` (pivot ``x_0`` fir
 mass is diagonal, ``sum m_i x_i^2`` (plus ``m_0 x_0^2`` for a cart), and the link angles
 ``theta_j = (x_j - x_{j-1}) / l_j`` carry the potential
 ``sum_j g T_j l_j theta_j^2 + sum_j k_rj (theta_j - theta_{j-1})^2`` (halves dropped;
-``T_j = m_j + ... + m_n``, ``theta_0 = 0``: the platform at zero tilt).  With ``h = D^T k_r D theta``
+:math:`T_j = m_j + \ldots + m_n`, ``theta_0 = 0``: the platform at zero tilt).  With ``h = D^T k_r D theta``
 the hinge force on each link (:func:`pendpaper.model.hinge_difference`):
 
 =================  =====================================================  ===================
@@ -103,7 +103,7 @@ def _clusters(omega: Array) -> list[tuple[int, int]]:
 
 
 def _derivatives(chain: Chain, parameter: str, found: Modes) -> Array:
-    """``d omega_k / d p`` for every mode (columns) and every instance of ``parameter`` (rows), from ``found``."""
+    r""":math:`\partial\omega_k / \partial p` of every mode (columns), each instance of ``parameter`` (rows)."""
     omega, shapes = found
     lam = omega**2
     dk, dm = _forms(chain, shapes, shapes, parameter)
@@ -125,7 +125,7 @@ def _derivatives(chain: Chain, parameter: str, found: Modes) -> Array:
 
 @set_module("pendpaper.sweep")
 def derivative(chain: Chain, parameter: str, *, link: int | None = None, unit: str = "rad/s") -> Array:
-    """The exact derivative ``d omega_k / d p`` of every natural frequency, from the modes.
+    r"""The exact derivative :math:`\partial \omega_k / \partial p` of every natural frequency, from the modes.
 
     Parameters
     ----------
@@ -139,13 +139,13 @@ def derivative(chain: Chain, parameter: str, *, link: int | None = None, unit: s
         For ``"mass"``, ``"length"`` and ``"stiffness"`` (and only for them, where it is
         required): the link, 1-based from the top.
     unit : {"rad/s", "Hz"}
-        The unit of the frequency in the derivative: rad/s (``d omega / d p``, the
-        default) or Hz (``d f / d p = (d omega / d p) / (2 pi)``).
+        The unit of the frequency in the derivative: rad/s (:math:`\partial \omega / \partial p`, the
+        default) or Hz (:math:`\partial f / \partial p = (\partial \omega / \partial p) / 2\pi`).
 
     Returns
     -------
     ndarray, shape (chain.ndof,)
-        ``d omega_k / d p`` in rad/s (or Hz) per unit of the parameter, in the order of
+        :math:`\partial \omega_k / \partial p` in rad/s (or Hz) per unit of the parameter, in the order of
         :func:`~pendpaper.modal.natural_frequencies`; the cart's rigid mode has derivative 0.
         Within a cluster of frequencies closer than ``CLUSTER_RTOL`` (relative) the values are
         the eigenvalues of the projected problem, sorted ascending: the one-sided derivatives
@@ -187,7 +187,7 @@ def derivative(chain: Chain, parameter: str, *, link: int | None = None, unit: s
 
 @dataclass(frozen=True, eq=False)
 class Sensitivity:
-    """Logarithmic sensitivities ``d ln omega_k / d ln p_j`` of a chain, as :func:`sensitivity` returns them.
+    r"""Logarithmic sensitivities :math:`\partial \ln \omega_k / \partial \ln p_j` of a chain (:func:`sensitivity`).
 
     Attributes
     ----------
@@ -265,7 +265,7 @@ def _tex(label: str) -> str:
 
 @set_module("pendpaper.sweep")
 def sensitivity(chain: Chain) -> Sensitivity:
-    """The matrix of logarithmic sensitivities ``d ln omega_k / d ln p_j`` over every parameter of the chain.
+    r"""The logarithmic sensitivities :math:`\partial \ln \omega_k / \partial \ln p_j` to every parameter of a chain.
 
     Each link's mass and length, each hinge stiffness (tilt), the cart mass (cart) and g; the
     cart's rigid mode (``ln 0``) is left out.  A zero hinge stiffness has sensitivity 0.

@@ -95,7 +95,7 @@ def vary(
     chain: Chain, parameter: str, values: ArrayLike, *, link: int | None = None, method: str = "auto",
     unit: str = "rad/s",
 ) -> NDArray[np.float64]:
-    """Natural frequencies along a one-parameter sweep.
+    r"""Natural frequencies along a one-parameter sweep.
 
     The structured solver (``method="auto"`` or ``"structured"``) builds the
     factors of every point at once (:class:`pendpaper.model.ChainArrays`) and
@@ -124,7 +124,7 @@ def vary(
     method : {"auto", "structured", "dense"}
         The solver (see above); all three give the same frequencies to rounding.
     unit : {"rad/s", "Hz"}
-        The unit of the frequencies returned: angular (the default) or ordinary, ``omega / (2 pi)``.
+        The unit of the frequencies returned: angular (the default) or ordinary, :math:`\omega / 2\pi`.
 
     Returns
     -------

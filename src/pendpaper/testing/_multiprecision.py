@@ -1,10 +1,10 @@
-"""High-precision reference frequencies (mpmath), to check the double-precision solvers against.
+r"""High-precision reference frequencies (mpmath), to check the double-precision solvers against.
 
 The chain is rebuilt in ``mpmath`` arithmetic from its parameters, as energies in
 the bob positions ``u`` (the cart's ``u_0`` included): kinetic
 ``sum m_i u_i'^2 / 2``; gravity ``sum g T_j l_j theta_j^2 / 2`` and hinges
 ``sum k_rj (theta_j - theta_{j-1})^2 / 2`` (paper eqs. 44, 77), with
-``theta_j = (u_j - u_{j-1}) / l_j``.  The number of eigenvalues of the banded pencil
+:math:`\theta_j = (u_j - u_{j-1}) / l_j`.  The number of eigenvalues of the banded pencil
 ``(K, M)`` below ``lambda`` is the number of negative pivots of ``K - lambda M``
 (Sylvester's law of inertia), and bisection on that count pins each
 ``lambda = omega^2`` down to the working precision.  Nothing here shares code
@@ -163,9 +163,9 @@ def reference_frequencies(chain: Chain, indices: Sequence[int], digits: int = 30
 
 @set_module("pendpaper.testing")
 def hanging_chain_limit(k: int, cart_ratio: float | None = None, g: float = 9.81, digits: int = 30) -> list[Any]:
-    """The continuum limit of a uniform chain of unit length: the first ``k`` frequencies, as ``mpmath.mpf``.
+    r"""The continuum limit of a uniform chain of unit length: the first ``k`` frequencies, as ``mpmath.mpf``.
 
-    ``omega = (z / 2) sqrt(g / L)`` with ``z`` the roots of ``J0(z) = 0`` (fixed top)
+    :math:`\omega = \frac{z}{2} \sqrt{g / L}` with ``z`` the roots of ``J0(z) = 0`` (fixed top)
     or of ``(mu z / 2) J0(z) + J1(z) = 0`` for a cart of ``mu = cart_ratio`` times the
     chain's mass (see :mod:`pendpaper.continuum`).
 
@@ -197,11 +197,11 @@ def hanging_chain_limit(k: int, cart_ratio: float | None = None, g: float = 9.81
 def long_chain_reference(
     n: int, k: int, pivot: str = "fixed", *, nodes: Sequence[int] = (100, 200, 400, 800), digits: int = 30
 ) -> list[Any]:
-    """Reference frequencies of a uniform chain too long for :func:`reference_frequencies`.
+    r"""Reference frequencies of a uniform chain too long for :func:`reference_frequencies`.
 
     The chain has ``n`` links of length ``1 / n`` and bobs of mass ``1 / n`` (for the
     cart a cart of mass 1).  Its relative deviation from the continuum limit,
-    ``delta(h) = omega(h) / omega_inf - 1`` with ``h = 1 / n``, is smooth in ``h``
+    :math:`\delta(h) = \omega(h) / \omega_\infty - 1` with ``h = 1 / n``, is smooth in ``h``
     (``delta ~ -h / 4`` for the fixed top): the polynomial through ``delta(0) = 0``
     and the ``mpmath`` values at ``nodes`` is evaluated at ``h = 1 / n``.  As
     ``1 / n`` lies between the nodes and 0 this interpolates; comparing the result
@@ -216,8 +216,10 @@ def long_chain_reference(
     --------
     >>> import mpmath
     >>> import pendpaper as pp
-    >>> [mpmath.nstr(w, 12) for w in pp.testing.long_chain_reference(2000, 2)]
-    ['3.76559675533', '8.64361636978']
+    >>> [mpmath.nstr(w, 9) for w in pp.testing.long_chain_reference(2000, 2, nodes=(50, 100, 200), digits=20)]
+    ['3.76559676', '8.64361637']
+    >>> [f"{w:.9g}" for w in pp.natural_frequencies(pp.continuum.uniform_chain(2000, 1.0, 1.0), 2)]
+    ['3.76559676', '8.64361637']
     """
     import mpmath
 

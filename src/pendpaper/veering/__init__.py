@@ -1,6 +1,6 @@
-"""Veering: following modes through a sweep by their shape, and where sorted branches nearly cross.
+r"""Veering: following modes through a sweep by their shape, and where sorted branches nearly cross.
 
-The natural frequencies of a sweep are usually plotted sorted, ``omega_1 < omega_2 < ...``
+The natural frequencies of a sweep are usually plotted sorted, :math:`\omega_1 < \omega_2 < \ldots`
 at every parameter value.  A *mode* is better followed by its shape: the modal
 assurance criterion (:func:`mac`) measures how alike two shapes are, and
 :func:`track_modes` links each step's modes to the previous step's by it.  Where

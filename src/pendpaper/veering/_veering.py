@@ -39,9 +39,9 @@ def _unit_scaled(arr: NDArray, axis: int | None = None) -> NDArray:
 
 @set_module("pendpaper.veering")
 def mac(phi_a: ArrayLike, phi_b: ArrayLike, mass: ArrayLike | None = None) -> NDArray[np.float64]:
-    """Modal assurance criterion between the columns of ``phi_a`` and ``phi_b``.
+    r"""Modal assurance criterion between the columns of ``phi_a`` and ``phi_b``.
 
-    ``MAC_ij = |a_i^H M b_j|^2 / ((a_i^H M a_i) (b_j^H M b_j))``: 1 for shapes that are
+    :math:`\mathrm{MAC}_{ij} = \frac{|a_i^H M b_j|^2}{(a_i^H M a_i)(b_j^H M b_j)}`: 1 for shapes that are
     multiples of each other, 0 for M-orthogonal ones.
 
     Parameters
@@ -172,7 +172,7 @@ class ModeSweep:
         return cls.compute(lambda v: chain_modes(chain_at(chain, parameter, v, link)), values)
 
     def gap(self, lower: int) -> NDArray[np.float64]:
-        """``omega_{lower+1} - omega_lower`` at every value (``lower`` a mode number)."""
+        r""":math:`\omega_{lower+1} - \omega_{lower}` at every value (``lower`` a mode number)."""
         last = self.first_mode + self.frequencies.shape[1] - 2
         j = integer("lower", lower, low=self.first_mode, high=last, what="a mode number") - self.first_mode
         return self.frequencies[:, j + 1] - self.frequencies[:, j]
@@ -256,7 +256,7 @@ def track_modes(sweep: ModeSweep) -> TrackedModes:
 
 
 class Veering(NamedTuple):
-    """A closest approach of sorted modes ``lower`` and ``lower + 1`` (see :func:`veering_points`).
+    r"""A closest approach of sorted modes ``lower`` and ``lower + 1`` (see :func:`veering_points`).
 
     Attributes
     ----------
@@ -265,7 +265,7 @@ class Veering(NamedTuple):
     at : float
         Parameter value of the smallest gap.
     gap : float
-        The smallest ``omega_{lower+1} - omega_lower`` (rad/s).
+        The smallest :math:`\omega_{lower+1} - \omega_{lower}` (rad/s).
     before, after : float
         The parameter values whose shapes are compared.
     mac_keep : tuple of float
