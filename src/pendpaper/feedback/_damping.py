@@ -1,11 +1,11 @@
-"""Active damping of a hanging suspension: velocity feedback at its top stage, its Q and its noise.
+r"""Active damping of a hanging suspension: velocity feedback at its top stage, its Q and its noise.
 
 Detectors damp their suspensions' resonances with sensors and actuators on the top stage.  Here an inertial
 velocity sensor on the sensed mass (the top bob of a chain hung from the ground, or the cart of a cart chain)
 drives an actuator on the same mass with ``F = -c (v + n')``, ``c`` the gain in N s/m and ``n`` the sensor's
 noise as a displacement: a damper to inertial space ("sky-hook" damping) that also pushes the sensor's noise
 into the chain.  In the paper's coordinates ``q``, with ``b`` the sensed mass's displacement per coordinate
-(``l_1`` on ``theta_1``, or 1 on the cart's ``theta_0``), ``d`` the bottom bob's and ``m_g = (l_j T_j)`` the
+(``l_1`` on :math:`\theta_1`, or 1 on the cart's :math:`\theta_0`), ``d`` the bottom bob's and ``m_g = (l_j T_j)`` the
 coupling of a ground displacement ``x_g`` (chains hung from the ground),
 
     (K - omega^2 M + i omega c b b^T) q = omega^2 m_g x_g - i omega c b (x_g + n),   x_bottom = d^T q (+ x_g),

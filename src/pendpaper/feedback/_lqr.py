@@ -156,7 +156,7 @@ class ClosedLoop:
 class Controller:
     r"""A linear-quadratic regulator ``F = -K x`` for a chain on a cart, from :func:`lqr`.
 
-    The state ``x`` is the paper's coordinates then their rates: the cart's position ``theta_0`` (m), each
+    The state ``x`` is the paper's coordinates then their rates: the cart's position :math:`\theta_0` (m), each
     link's angle from the vertical :math:`\theta_1 \ldots \theta_n` (rad; upright: from the upward vertical, positive
     on the side of ``+x``), then :math:`\dot\theta_0 \ldots \dot\theta_n`.
 

@@ -1,10 +1,10 @@
-"""The cart chain as a plant: its linear state-space model about the hanging or the upright state.
+r"""The cart chain as a plant: its linear state-space model about the hanging or the upright state.
 
 The state is the paper's coordinates then their rates, ``x = (theta_0, theta_1 ... theta_n, theta_0', ...)``:
 the cart's position in m, then each link's angle from the vertical in rad.  About the upright state the angles
 are measured from the upward vertical, ``phi_j = pi - theta_j`` (positive on the side of ``+x``, as the hanging
 chain's): the mass matrix is then the hanging one and gravity's stiffness changes sign.  The input is the
-horizontal force on the cart, N, whose generalized force acts on ``theta_0`` alone:
+horizontal force on the cart, N, whose generalized force acts on :math:`\theta_0` alone:
 
     M x'' + K x = e_0 F,   K = +-diag(0, g l_j T_j)   (+ hanging, - upright).
 """

@@ -10,10 +10,10 @@ from ._shapes import Modes, _paper_shapes, _with_rigid
 
 
 def _dense(chain: Chain, count: int, vectors: bool) -> Modes:
-    """Generalized symmetric eigenproblem ``K v = w^2 M v`` in the paper's coordinates.
+    r"""Generalized symmetric eigenproblem ``K v = w^2 M v`` in the paper's coordinates.
 
     For the cart the rigid-body mode is split off exactly: conservation of
-    horizontal momentum eliminates ``theta_0`` (a Schur complement of ``M``).
+    horizontal momentum eliminates :math:`\theta_0` (a Schur complement of ``M``).
     """
     m, kmat = chain.mass_matrix(), chain.stiffness_matrix()
     rigid = chain.pivot == "cart"

@@ -78,11 +78,11 @@ def tridiagonal_error(omega: Array) -> Array:
 
 
 def flexibility_error(lowest: Array, size: int) -> Array:
-    """The bound on the relative error of each of the lowest frequencies ``lowest`` (ascending) from the flexibility.
+    r"""The bound on the relative error of each of the lowest frequencies ``lowest`` (ascending) from the flexibility.
 
     Its eigenvalues ``1 / omega^2`` come within LAPACK's ``p(N) eps`` times the
     largest (dense; Lanczos converges to less), ``N = size``: relative to
-    ``omega_k``, ``N eps (omega_k / omega_1)^2``.
+    :math:`\omega_k`, ``N eps (omega_k / omega_1)^2``.
     """
     with np.errstate(over="ignore"):
         return error_bound(size, (lowest / lowest[0]) ** 2)

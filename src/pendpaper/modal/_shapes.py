@@ -15,14 +15,14 @@ INVERSE_ITERATION_MAX = 64
 
 
 class Modes(NamedTuple):
-    """Natural frequencies and mode shapes, as returned by :func:`modes`.
+    r"""Natural frequencies and mode shapes, as returned by :func:`modes`.
 
     Attributes
     ----------
     frequencies : ndarray, shape (k,)
         Angular frequencies in rad/s, ascending.
     shapes : ndarray, shape (ndof, k)
-        Mode shapes in the paper's coordinates (``theta_0`` first for the cart),
+        Mode shapes in the paper's coordinates (:math:`\theta_0` first for the cart),
         one per column, M-orthonormal: ``shapes.T @ M @ shapes = I``.  Each column
         is signed so that its largest-magnitude entry is positive.
 
@@ -52,9 +52,9 @@ def _mass_norms(chain: Chain, shapes: Array) -> Array:
 
 
 def _paper_shapes(chain: Chain, theta: Array, rigid: bool) -> Array:
-    """Shapes in the paper's coordinates from the link angles ``theta`` (n, k) of elastic modes.
+    r"""Shapes in the paper's coordinates from the link angles ``theta`` (n, k) of elastic modes.
 
-    For the cart, ``theta_0`` follows from conservation of momentum (an elastic mode
+    For the cart, :math:`\theta_0` follows from conservation of momentum (an elastic mode
     is M-orthogonal to the rigid translation) and the rigid mode is put first if
     ``rigid``.  Columns are M-normalized and signed (largest entry positive).
     """

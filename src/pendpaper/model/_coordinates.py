@@ -165,7 +165,7 @@ def horizontal_displacements(chain: Chain, shapes: ArrayLike) -> NDArray[np.floa
     chain : Chain
         The system.
     shapes : array_like, shape (ndof,) or (ndof, k)
-        Columns in the paper's coordinates (``theta_0`` first for the cart), e.g.
+        Columns in the paper's coordinates (:math:`\theta_0` first for the cart), e.g.
         the ``shapes`` of :class:`pendpaper.modal.Modes`.
 
     Returns
@@ -192,14 +192,14 @@ def horizontal_displacements(chain: Chain, shapes: ArrayLike) -> NDArray[np.floa
 
 @set_module("pendpaper.model")
 def bob_positions(chain: Chain, q: ArrayLike) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
-    """Horizontal and vertical positions of the pivot and the bobs at the angles ``q``, exactly (eqs. 21, 60).
+    r"""Horizontal and vertical positions of the pivot and the bobs at the angles ``q``, exactly (eqs. 21, 60).
 
     Parameters
     ----------
     chain : Chain
         The system.
     q : array_like, shape (..., ndof)
-        Configurations in the paper's coordinates: the cart position ``theta_0`` in m first (cart pivot), then
+        Configurations in the paper's coordinates: the cart position :math:`\theta_0` in m first (cart pivot), then
         the link angles in rad from the downward vertical (a mode shape, or a simulated trajectory's ``q``).
 
     Returns

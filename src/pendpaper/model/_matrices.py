@@ -1,13 +1,13 @@
 r"""The linearized mass and stiffness matrices in the paper's coordinates.
 
 Coordinates are the link angles :math:`\theta_1 \ldots \theta_n` from the downward
-vertical, preceded by the cart displacement ``theta_0`` for the cart pivot (the
+vertical, preceded by the cart displacement :math:`\theta_0` for the cart pivot (the
 paper's eq. 40 ordering).  With :math:`T_j = m_j + \ldots + m_n` the mass hanging from
 link ``j``:
 
 * mass, eqs. (40), (45), (78): :math:`M_{ij} = l_i l_j T_{\max(i,j)}`, and for the
   cart :math:`M_{00} = m_0 + \sum m`, ``M_0j = l_j T_j``;
-* gravity stiffness, eq. (44): ``K_{jj} = g l_j T_j`` (zero for ``theta_0``);
+* gravity stiffness, eq. (44): ``K_{jj} = g l_j T_j`` (zero for :math:`\theta_0`);
 * hinge springs, eq. (77): ``k_r1 theta_1^2 / 2 + sum_i k_ri (theta_i - theta_{i-1})^2 / 2``.
 
 For the tilt pivot these are the matrices at zero tilt: the tilt angle alpha is
@@ -91,12 +91,12 @@ def angle_mass_matrix(chain: Chain) -> NDArray[np.float64]:
 
 
 def mass_matrix(chain: Chain) -> NDArray[np.float64]:
-    """The paper's linearized mass matrix (eqs. 40, 45 for the cart; 78 otherwise).
+    r"""The paper's linearized mass matrix (eqs. 40, 45 for the cart; 78 otherwise).
 
     Returns
     -------
     ndarray, shape (ndof, ndof)
-        Symmetric positive definite; ``theta_0`` first for the cart pivot.
+        Symmetric positive definite; :math:`\theta_0` first for the cart pivot.
     """
     m_theta = angle_mass_matrix(chain)
     if chain.pivot != "cart":

@@ -5,9 +5,9 @@ small-oscillation frequencies.  Here the Lagrangians are kept whole.
 
 Coordinates are the paper's: the link angles :math:`\theta_1 \ldots \theta_n` from the
 downward vertical (absolute angles, top link first), preceded for the cart pivot
-by the cart position ``theta_0`` in metres.  For the tilt pivot the angle of link
+by the cart position :math:`\theta_0` in metres.  For the tilt pivot the angle of link
 1 is its absolute angle :math:`\theta'_1 = \theta_1 + \alpha` (eq. 59), which is the
-paper's ``theta_1`` at zero tilt.  With :math:`T_j = m_j + \ldots + m_n`:
+paper's :math:`\theta_1` at zero tilt.  With :math:`T_j = m_j + \ldots + m_n`:
 
 * kinetic energy :math:`T = \tfrac12 \dot q^T M(q)\, \dot q` with
   :math:`M_{ij} = l_i l_j T_{\max(i,j)} \cos(\theta_i - \theta_j)` and, for the cart,
@@ -16,13 +16,13 @@ paper's ``theta_1`` at zero tilt.  With :math:`T_j = m_j + \ldots + m_n`:
   :math:`V = g \sum_j l_j T_j (1 - \cos\theta_j)` (eqs. 24, 66), plus for the tilt
   pivot the hinge springs
   :math:`\tfrac12 k_{r1} (\theta_1 - \alpha)^2 + \tfrac12 \sum_{i \ge 2} k_{ri} (\theta_i - \theta_{i-1})^2`
-  (eq. 67), with the platform tilt ``alpha(t)`` a prescribed input (default 0:
+  (eq. 67), with the platform tilt :math:`\alpha(t)` a prescribed input (default 0:
   free vibration).
 
-The Euler-Lagrange equations are ``M(q) qddot = f(q, qdot, t)`` with
+The Euler-Lagrange equations are :math:`M(q)\, \ddot q = f(q, \dot q, t)` with
 
-* ``f_j = -sum_k l_j l_k T_max(j,k) sin(theta_j - theta_k) thetadot_k^2
-  - g l_j T_j sin(theta_j) - dV_hinge/dtheta_j`` for the angles,
+* :math:`f_j = -\sum_k l_j l_k T_{\max(j,k)} \sin(\theta_j - \theta_k)\, \dot\theta_k^2
+  - g l_j T_j \sin\theta_j - \partial V_{hinge} / \partial \theta_j` for the angles,
 * :math:`f_0 = \sum_j l_j T_j \sin\theta_j\, \dot\theta_j^2` for the cart.
 
 At ``q = 0`` the matrix ``M(q)`` and the Hessian of ``V`` are the paper's linear

@@ -31,7 +31,7 @@ INTEGRATORS = ("RK45", "RK23", "DOP853", "Radau", "BDF", "LSODA")
 
 @dataclass(frozen=True, eq=False)
 class Trajectory:
-    """A computed motion, sampled uniformly in time.
+    r"""A computed motion, sampled uniformly in time.
 
     Attributes
     ----------
@@ -39,7 +39,7 @@ class Trajectory:
     t : ndarray, shape (samples,)
         Times in s, uniformly spaced from 0.
     q, qdot : ndarray, shape (samples, ndof)
-        Coordinates and their rates (paper's coordinates, ``theta_0`` first for the cart).
+        Coordinates and their rates (paper's coordinates, :math:`\theta_0` first for the cart).
     alpha : ndarray, shape (samples,)
         Platform tilt in rad at each sample (zero except for a tilted tilt pivot).
 
@@ -113,7 +113,7 @@ def simulate(
     samples : int
         Number of uniformly spaced output times, including 0 and ``t_end`` (>= 2).
     alpha : float or callable
-        Platform tilt (tilt pivot only): a constant angle in rad, or a function of time ``alpha(t)``.
+        Platform tilt (tilt pivot only): a constant angle in rad, or a function of time :math:`\alpha(t)`.
     rtol, atol : float
         Integrator tolerances (> 0).
     method : str

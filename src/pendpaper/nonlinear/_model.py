@@ -17,7 +17,7 @@ from .._validation import chain as check_chain
 from ..model import Chain, angle_mass_matrix, gravity_stiffness, hinge_stiffness
 
 Alpha = float | Callable[[float], float]
-"""A platform tilt: a constant angle in rad, or a function of time ``alpha(t)``."""
+r"""A platform tilt: a constant angle in rad, or a function of time :math:`\alpha(t)`."""
 
 
 # ---------------------------------------------------------------------------- validation
@@ -275,20 +275,20 @@ def _check_force(chain: Chain, force: object) -> CartForce | None:
 
 def equations_of_motion(chain: Chain, alpha: Alpha = 0.0, *, lift: Lift | None = None,
                         force: CartForce | None = None) -> Callable[[float, NDArray[np.float64]], NDArray]:
-    """The first-order system ``y' = rhs(t, y)``, ``y = (q, qdot)``, for :func:`scipy.integrate.solve_ivp`.
+    r"""The first-order system ``y' = rhs(t, y)``, ``y = (q, qdot)``, for :func:`scipy.integrate.solve_ivp`.
 
     Parameters
     ----------
     chain : Chain
     alpha : float or callable
-        Platform tilt in rad, constant or a function ``alpha(t)`` (tilt pivot only;
+        Platform tilt in rad, constant or a function :math:`\alpha(t)` (tilt pivot only;
         default 0, free vibration).
     lift : callable, optional
         The pivot's vertical acceleration ``y0''(t)`` in m/s^2 (upward positive), for a pivot driven
         vertically; in the pivot's frame gravity becomes ``g + y0''(t)``.  Default: none.
     force : callable, optional
         A horizontal force on the cart in N, ``force(t, y)`` (cart pivot only): the generalized force of
-        ``theta_0``.  Default: none.
+        :math:`\theta_0`.  Default: none.
 
     Returns
     -------

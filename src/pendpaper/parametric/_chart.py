@@ -1,6 +1,6 @@
-"""The Ince-Strutt chart: stability over the drive's amplitude and frequency, and the tongues theory predicts.
+r"""The Ince-Strutt chart: stability over the drive's amplitude and frequency, and the tongues theory predicts.
 
-**The tongues.**  In the hanging chain's mass-normalized modes ``eta`` (``omega_i`` its natural frequencies
+**The tongues.**  In the hanging chain's mass-normalized modes ``eta`` (:math:`\omega_i` its natural frequencies
 without the drive), the vertical drive is the parametric forcing
 
     eta_i'' + omega_i^2 eta_i - (a Omega^2 / g) cos(Omega t) sum_j B_ij eta_j = 0,   B = U^T A_g U,
@@ -78,7 +78,7 @@ class Tongue(NamedTuple):
 
 @dataclass(frozen=True, eq=False)
 class Chart:
-    """An Ince-Strutt chart: the spectral radius of the Floquet multipliers over amplitude and drive frequency.
+    r"""An Ince-Strutt chart: the spectral radius of the Floquet multipliers over amplitude and drive frequency.
 
     Attributes
     ----------
@@ -88,7 +88,7 @@ class Chart:
     amplitudes : ndarray, 1-D
         The pivot's amplitudes ``a``, m.
     frequencies : ndarray, 1-D
-        The drive frequencies ``Omega``, rad/s.
+        The drive frequencies :math:`\Omega`, rad/s.
     radius : ndarray, shape ``(amplitudes.size, frequencies.size)``
         The largest ``|lambda|``: the growth of the fastest-growing motion per drive period.
 
@@ -205,7 +205,7 @@ class Chart:
 @set_module("pendpaper.parametric")
 def chart(chain: Chain, amplitudes: ArrayLike, frequencies: ArrayLike, *, upright: bool = False,
           unit: str = "rad/s") -> Chart:
-    """The Ince-Strutt chart of a chain on a vertically driven pivot: stability over amplitude and frequency.
+    r"""The Ince-Strutt chart of a chain on a vertically driven pivot: stability over amplitude and frequency.
 
     Every point is one Floquet computation (:func:`multipliers`), all of them vectorized; a 40 x 40 chart
     of a triple pendulum takes about a second.
@@ -216,7 +216,7 @@ def chart(chain: Chain, amplitudes: ArrayLike, frequencies: ArrayLike, *, uprigh
     amplitudes : array_like, 1-D
         The pivot's amplitudes ``a``, m (> 0).
     frequencies : array_like, 1-D
-        The drive frequencies ``Omega`` (> 0), in ``unit``.
+        The drive frequencies :math:`\Omega` (> 0), in ``unit``.
     upright : bool
         About the upright state instead of the hanging one.
     unit : {"rad/s", "Hz"}

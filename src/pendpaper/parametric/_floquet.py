@@ -1,10 +1,10 @@
-"""Floquet multipliers of the Hill equation ``x'' + (P0 - P1 cos tau) x = 0``, two independent ways.
+r"""Floquet multipliers of the Hill equation ``x'' + (P0 - P1 cos tau) x = 0``, two independent ways.
 
 **Monodromy** (the default).  ``P`` is even in ``tau``, so the system is reversible: with ``R = diag(I, -I)``,
 ``Phi(-tau) = R Phi(tau) R``, and the monodromy over one drive period is ``Phi(2 pi) = R Phi(pi)^-1 R Phi(pi)``:
 half a period is integrated.  With ``Phi(pi) = [[A, B], [C, D]]`` (the positions and rates of the solutions
 that start at ``x = e_i`` and at ``x' = e_i``), an eigenvector ``(u, v)`` of ``Phi(2 pi)`` with multiplier
-``lambda`` satisfies ``mu A u + B v = 0`` and ``C u + mu D v = 0`` with ``mu = (1 - lambda) / (1 + lambda)``,
+:math:`\lambda` satisfies ``mu A u + B v = 0`` and ``C u + mu D v = 0`` with ``mu = (1 - lambda) / (1 + lambda)``,
 so ``mu^2`` are the ``n`` eigenvalues of
 
     W = D^-1 C A^-1 B

@@ -1,4 +1,4 @@
-"""The linearized chain on a vertically driven pivot: ``M q'' + (K_h + s (1 + y0''/g) K_g) q = 0``.
+r"""The linearized chain on a vertically driven pivot: ``M q'' + (K_h + s (1 + y0''/g) K_g) q = 0``.
 
 The pivot moves as ``y0(t) = a cos(Omega t)``.  In the pivot's frame gravity is ``g + y0''(t)``, which scales
 the gravity stiffness ``K_g = diag(g l_j T_j)`` of the link angles and leaves the hinge springs ``K_h`` (tilt
@@ -6,7 +6,7 @@ pivot) alone.  ``s = +1`` about the hanging state and ``s = -1`` about the uprig
 the pivot, the angles from the upward vertical, positive on the side of ``+x`` as in the hanging chain: the
 paper's ``theta_j = pi - phi_j``), where the mass matrix is the same and gravity's stiffness changes sign.
 
-For a cart the cart's own equation has no stiffness and no drive, so ``theta_0`` is eliminated: with the
+For a cart the cart's own equation has no stiffness and no drive, so :math:`\theta_0` is eliminated: with the
 cart's momentum zero, ``theta_0'' = -(c . theta'') / M_00`` (``c_j = M_0j = l_j T_j``) and the link angles
 keep the mass matrix ``M_theta - c c^T / M_00``, the Schur complement; the cart's rigid-body pair of
 multipliers (+1, +1: a drift at constant momentum) is left out.

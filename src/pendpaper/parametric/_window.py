@@ -67,7 +67,7 @@ def multipliers(chain: Chain, amplitude: ArrayLike, frequency: ArrayLike, *, upr
     The linearized chain about the hanging (or the upright) state is a linear system with the drive's
     period :math:`2\pi / \Omega`; its monodromy matrix maps the state over one period, and its eigenvalues, the
     multipliers, say how a small motion grows per period: stable where every :math:`|\lambda| \le 1`.  They come
-    in pairs ``lambda``, ``1/lambda`` (the system is Hamiltonian), so a stable chain has every multiplier on
+    in pairs :math:`\lambda`, ``1/lambda`` (the system is Hamiltonian), so a stable chain has every multiplier on
     the unit circle.  For a cart, the cart's rigid-body pair (+1, +1) is left out: the cart's momentum is
     conserved, and the ``2n`` multipliers are those of the link angles.
 
@@ -78,7 +78,7 @@ def multipliers(chain: Chain, amplitude: ArrayLike, frequency: ArrayLike, *, upr
     amplitude : float or array_like
         The pivot's amplitude ``a``, m (> 0).
     frequency : float or array_like
-        The drive frequency ``Omega`` (> 0), in ``unit``; broadcast against ``amplitude``.
+        The drive frequency :math:`\Omega` (> 0), in ``unit``; broadcast against ``amplitude``.
     upright : bool
         About the upright state (every link above the pivot) instead of the hanging one.
     unit : {"rad/s", "Hz"}
@@ -140,7 +140,7 @@ def upright_window(chain: Chain, amplitude: float, *, unit: str = "rad/s") -> tu
     stable (every Floquet multiplier of :func:`multipliers` on the unit circle) for ``low < Omega < high``.
     For one link of length ``l``, ``low`` tends to Kapitza's :math:`\sqrt{2 g l} / a` as :math:`a / l \to 0`, with a
     relative excess :math:`\tfrac{7}{32} (a/l)^2`; for ``N`` links without hinge springs, to Acheson's
-    ``sqrt(2) g / (a omega_1)`` (``omega_1`` the lowest frequency of the hanging chain), and the window
+    ``sqrt(2) g / (a omega_1)`` (:math:`\omega_1` the lowest frequency of the hanging chain), and the window
     reaches to infinity while :math:`a < 0.454\, g / \omega_N^2`.  Each end is found to 1e-9 relative (within the
     multipliers' own accuracy, far better than 1e-6).
 

@@ -5,7 +5,7 @@ the bob positions ``u`` (the cart's ``u_0`` included): kinetic
 ``sum m_i u_i'^2 / 2``; gravity ``sum g T_j l_j theta_j^2 / 2`` and hinges
 ``sum k_rj (theta_j - theta_{j-1})^2 / 2`` (paper eqs. 44, 77), with
 :math:`\theta_j = (u_j - u_{j-1}) / l_j`.  The number of eigenvalues of the banded pencil
-``(K, M)`` below ``lambda`` is the number of negative pivots of ``K - lambda M``
+``(K, M)`` below :math:`\lambda` is the number of negative pivots of ``K - lambda M``
 (Sylvester's law of inertia), and bisection on that count pins each
 ``lambda = omega^2`` down to the working precision.  Nothing here shares code
 with the double-precision solvers; a double-precision estimate only seeds the
