@@ -50,8 +50,13 @@ parts:
           - file: book/api/claims
           - file: book/api/testing
           - file: book/api/figures
+          - file: book/api/figures-translation
+          - file: book/api/figures-lengths
+          - file: book/api/figures-tilt
           - file: book/api/symbolic
           - file: book/api/internals
+          - file: book/api/kernels
+          - file: book/api/symbolic-internals
           - file: book/api/figure-internals
       - file: book/cite
       - file: book/bibliography

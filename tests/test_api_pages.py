@@ -1,5 +1,6 @@
-"""The API reference (book/api.md and book/api/*.md): one page per public namespace, each opening with a table of
-every name of the namespace's ``__all__``, then an entry per name; no built page over 400 KB (issue 20, item 3)."""
+"""The API reference (book/api.md and book/api/*.md): one page per public namespace (a long one continued on the
+pages of :data:`MORE_PAGES`), each opening with a table of every name of the namespace's ``__all__``, then an entry
+per name; no built page over 400 KB (issue 20, item 3) nor over about 25,000 px on a phone (issue 27, item 6)."""
 
 from __future__ import annotations
 
@@ -27,7 +28,16 @@ PAGES = {  # namespace -> its page, relative to book/
     "pendpaper.symbolic": "api/symbolic",
 }
 INTERNALS = {"pendpaper._prose": "api/internals"}  # not public: the book's tooling, last
+MORE_PAGES = {  # a namespace page -> the pages that continue it (each under ~25,000 px on a phone)
+    "api/figures": ["api/figures-translation", "api/figures-lengths", "api/figures-tilt"],
+    "api/internals": ["api/kernels", "api/symbolic-internals", "api/figure-internals"],
+}
 MAX_BYTES = 400_000
+MAX_PHONE_LINES = 1_000
+"""What a page may hold, in lines of text on a phone (:func:`phone_lines`): at about 24 px a line, some
+25,000 px, the longest a reader scrolls through (issue 27, item 6)."""
+PHONE_CHARACTERS = 42
+"""Characters of the reading font in a line of a 390 px phone screen."""
 
 
 def toc_files() -> list[str]:
@@ -52,12 +62,11 @@ def test_every_public_namespace_has_a_page():
     files = toc_files()
     start = files.index("book/howto")
     pages = dict.fromkeys([*PAGES.values(), *INTERNALS.values()])
-    namespace_pages = [f"book/{page}" for page in pages if page != "api"]
-    # the recipes, the API's index, then its namespace pages in PAGES's order, internals (prose among them) and
-    # the figures' internals last
-    assert files[start:start + 3 + len(namespace_pages)] == ["book/howto", "book/api", *namespace_pages,
-                                                             "book/api/figure-internals"]
-    assert namespace_pages[-1] == "book/api/internals"
+    namespace_pages = [f"book/{more}" for page in pages if page != "api" for more in [page, *MORE_PAGES.get(page, [])]]
+    # the recipes, the API's index, then its namespace pages in PAGES's order, each followed by the pages that
+    # continue it, internals (prose among them) and the other internals pages last
+    assert files[start:start + 2 + len(namespace_pages)] == ["book/howto", "book/api", *namespace_pages]
+    assert namespace_pages[-4:] == [f"book/{p}" for p in ["api/internals", *MORE_PAGES["api/internals"]]]
 
 
 @pytest.mark.parametrize("namespace", sorted({**PAGES, **INTERNALS}))
@@ -131,7 +140,8 @@ def check_built(html: Path) -> dict[str, int]:
     pages = {}
     for namespace, page in PAGES.items():
         pages[namespace] = Page()
-        pages[namespace].feed((html / "book" / f"{page}.html").read_text(encoding="utf-8"))
+        for part in [page, *MORE_PAGES.get(page, [])]:  # a namespace's entries on its page and those continuing it
+            pages[namespace].feed((html / "book" / f"{part}.html").read_text(encoding="utf-8"))
     everywhere = set().union(*(page.ids for page in pages.values()))
     for namespace, page in pages.items():
         ids = everywhere if namespace == "pendpaper" else page.ids
@@ -141,9 +151,62 @@ def check_built(html: Path) -> dict[str, int]:
     return sizes
 
 
+BLOCKS = frozenset({"p", "li", "dt", "dd", "td", "th", "h1", "h2", "h3", "h4", "div", "pre", "tr"})
+"""The elements that start a block of text on a page (a new line)."""
+
+
+class Text(HTMLParser):
+    """The blocks of text a built page's article shows (paragraphs, list items, signatures, table cells, code
+    lines), in order; the page's frame (navigation, scripts) left out."""
+
+    def __init__(self) -> None:
+        super().__init__()
+        self.blocks: list[str] = [""]
+        self._article = 0
+        self._skip = 0
+
+    def handle_starttag(self, tag: str, attrs: list[tuple[str, str | None]]) -> None:
+        if tag == "article" or self._article:
+            self._article += tag == "article"
+        if tag in ("script", "style"):
+            self._skip += 1
+        if tag in BLOCKS:
+            self.blocks.append("")
+
+    def handle_endtag(self, tag: str) -> None:
+        self._article -= tag == "article" and self._article > 0
+        self._skip -= tag in ("script", "style") and self._skip > 0
+        if tag in BLOCKS:
+            self.blocks.append("")
+
+    def handle_data(self, data: str) -> None:
+        if self._article and not self._skip:
+            self.blocks[-1] += data
+
+
+def phone_lines(html: str) -> int:
+    """A built page's height on a phone, in lines of text: each block of its article wrapped at
+    :data:`PHONE_CHARACTERS` (a code block line by line)."""
+    text = Text()
+    text.feed(html)
+    lines = 0
+    for block in text.blocks:
+        for line in block.strip().splitlines() if "\n" in block.strip() else [" ".join(block.split())]:
+            lines += -(-len(line.strip()) // PHONE_CHARACTERS) if line.strip() else 0
+    return lines
+
+
+def test_the_height_proxy_counts_wrapped_lines():
+    page = "<nav><p>menu</p></nav><article><p>" + "word " * 42 + "</p><pre>a\nb</pre><script>x()</script></article>"
+    assert phone_lines(page) == 5 + 2
+
+
 @pytest.mark.browser  # the built book: the test command's second run, after the notebooks' one execution
 def test_built_api_pages(book: Path):
     sizes = check_built(book)
     sources = [ROOT / "book" / "api.md", *sorted((ROOT / "book" / "api").glob("*.md"))]
     assert len(sizes) == len(sources), (sizes, sources)  # a page for each source, no stray one
     assert all(size <= MAX_BYTES for size in sizes.values()), sizes
+    lines = {page: phone_lines((book / page).read_text(encoding="utf-8")) for page in sizes}
+    long = {page: n for page, n in lines.items() if n > MAX_PHONE_LINES}
+    assert not long, f"API pages longer than {MAX_PHONE_LINES} lines on a phone (split them): {long}"
