@@ -69,7 +69,7 @@ def hanging_chain_frequencies(
     length : float
         Chain length ``L`` in m.
     g : float
-        Gravitational acceleration, m/s^2.
+        Gravitational acceleration, m/s².
     cart_ratio : float, optional
         Hang the chain from a free cart of ``cart_ratio`` times the chain's mass;
         default a fixed top: :math:`\omega_k = \frac{j_{0,k}}{2} \sqrt{g / L}`.
@@ -198,7 +198,7 @@ def convergence(
     cart_mass : float, optional
         Hang the chains from a cart of this mass (kg); default a fixed pivot.
     g : float
-        m/s^2.
+        m/s².
     fit_from : int
         The order is fitted over ``N >= fit_from`` only: below, the higher modes
         are not yet in the asymptotic regime (a mode needs many links per

@@ -298,7 +298,7 @@ def lqr(chain: Chain, *, Q: ArrayLike | None = None, R: float = 1.0,
         The state weight, ``(2 ndof, 2 ndof)`` symmetric positive semidefinite, or its diagonal; default the
         identity.
     R : float
-        The weight of the force (> 0), per N^2.
+        The weight of the force (> 0), per N².
     upright : bool
         Balance the upright chain (default) or steady the hanging one.
 

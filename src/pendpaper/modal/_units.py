@@ -159,7 +159,7 @@ def reduced_chain(chain: Chain) -> tuple[Chain, Units]:
     -------
     reduced : Chain
         The same chain in reduced units: heaviest bob in [1, 4) kg, longest link in [1, 2) m, ``g`` in
-        [4, 16) m/s^2.
+        [4, 16) m/s².
     units : Units
         The exponents back to ``chain``'s units.
 

@@ -34,7 +34,7 @@ lists them."""
 PIVOTS: tuple[str, ...] = get_args(Pivot)
 """The pivots, ``("fixed", "cart", "tilt")``: the values of :data:`Pivot`."""
 STANDARD_GRAVITY = 9.81
-"""The paper's value of g, 9.81 m/s^2 (Sect. 7): every chain's default ``g``."""
+"""The paper's value of g, 9.81 m/s² (Sect. 7): every chain's default ``g``."""
 
 
 def _readonly(arr: NDArray[np.float64]) -> NDArray[np.float64]:
@@ -64,7 +64,7 @@ class Chain:
         Hinge stiffnesses :math:`k_{r1} \ldots k_{rn}` in N m/rad (>= 0; a scalar applies to
         every hinge); required for, and only for, ``pivot="tilt"``.
     g : float, default 9.81
-        Gravitational acceleration in m/s^2 (> 0).
+        Gravitational acceleration in m/s² (> 0).
 
     Examples
     --------

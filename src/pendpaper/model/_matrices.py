@@ -75,7 +75,7 @@ def angle_mass_matrix(chain: Chain) -> NDArray[np.float64]:
     Returns
     -------
     ndarray, shape (n, n)
-        Symmetric positive definite, kg m^2.
+        Symmetric positive definite, kg m².
 
     Examples
     --------

@@ -120,7 +120,7 @@ def simulate(
         A :func:`scipy.integrate.solve_ivp` method; the default DOP853 is an
         explicit Runge-Kutta method of order 8.
     lift : callable, optional
-        A vertically driven pivot: its vertical acceleration ``y0''(t)`` in m/s^2, upward positive
+        A vertically driven pivot: its vertical acceleration ``y0''(t)`` in m/s², upward positive
         (for :math:`y_0 = a \cos(\Omega t)`, ``lambda t: -a * Omega**2 * np.cos(Omega * t)``).  In the pivot's
         frame gravity is ``g + y0''(t)`` (:mod:`pendpaper.parametric`).  Default: none, the pivot does not
         move vertically.  :meth:`Trajectory.energy` is then the energy in the pivot's frame, which the

@@ -78,7 +78,7 @@ class _Model:
     ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
         """``M(q)`` and ``f(q, qdot)``, sharing the trigonometry (this is the integrator's inner loop).
 
-        ``lift`` is the pivot's vertical acceleration ``y0''`` (m/s^2, upward): in the pivot's frame gravity
+        ``lift`` is the pivot's vertical acceleration ``y0''`` (m/s², upward): in the pivot's frame gravity
         is ``g + y0''``, so it scales the gravity torques by ``1 + y0''/g``.
         """
         theta, rate2 = q[..., self.cart :], qdot[..., self.cart :] ** 2
@@ -251,7 +251,7 @@ def energy(chain: Chain, y: ArrayLike, alpha: ArrayLike = 0.0) -> NDArray[np.flo
 
 
 Lift = Callable[[float], float]
-"""The pivot's vertical acceleration ``y0''(t)``, m/s^2, upward positive: a function of time."""
+"""The pivot's vertical acceleration ``y0''(t)``, m/s², upward positive: a function of time."""
 CartForce = Callable[[float, NDArray[np.float64]], float]
 """A horizontal force on the cart, N: a function ``force(t, y)`` of time and the state ``y = (q, qdot)``."""
 
@@ -284,7 +284,7 @@ def equations_of_motion(chain: Chain, alpha: Alpha = 0.0, *, lift: Lift | None =
         Platform tilt in rad, constant or a function :math:`\alpha(t)` (tilt pivot only;
         default 0, free vibration).
     lift : callable, optional
-        The pivot's vertical acceleration ``y0''(t)`` in m/s^2 (upward positive), for a pivot driven
+        The pivot's vertical acceleration ``y0''(t)`` in m/s² (upward positive), for a pivot driven
         vertically; in the pivot's frame gravity becomes ``g + y0''(t)``.  Default: none.
     force : callable, optional
         A horizontal force on the cart in N, ``force(t, y)`` (cart pivot only): the generalized force of

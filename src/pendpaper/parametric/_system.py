@@ -45,7 +45,7 @@ class Linear:
     a_hinge, a_gravity : ndarray, shape (n, n)
         ``L^-1 K_h L^-T`` and ``L^-1 K_g L^-T`` (``M = L L^T``), s^-2.
     g : float
-        Gravity, m/s^2.
+        Gravity, m/s².
     """
 
     mass: NDArray[np.float64]

@@ -36,7 +36,7 @@ def chain_for(system: dict[str, Any]) -> Chain:
 
     ``system`` has ``pivot`` and ``n``; ``masses``, ``lengths`` and ``stiffness``
     may be scalars (every link) or lists (top first); anything unlisted is the
-    paper's baseline (1 kg, 1 m, cart 1 kg, k_r = 1 N m/rad, g = 9.81 m/s^2).
+    paper's baseline (1 kg, 1 m, cart 1 kg, k_r = 1 N m/rad, g = 9.81 m/s²).
     """
     if not isinstance(system, dict):
         raise ArgumentTypeError(f"system must be a dict with at least 'pivot' and 'n', got {system!r}")

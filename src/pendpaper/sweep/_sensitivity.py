@@ -134,7 +134,7 @@ def derivative(chain: Chain, parameter: str, *, link: int | None = None, unit: s
     parameter : {"mass", "length", "stiffness", "cart_mass", "mass_scale", "g"}
         As for :func:`pendpaper.sweep.vary`: a link's mass (kg), length (m) or hinge
         stiffness (N m/rad, tilt only), the cart mass (kg, cart only), a factor ``s``
-        multiplying every mass (bobs and cart; the derivative at ``s = 1``), or g (m/s^2).
+        multiplying every mass (bobs and cart; the derivative at ``s = 1``), or g (m/s²).
     link : int, optional
         For ``"mass"``, ``"length"`` and ``"stiffness"`` (and only for them, where it is
         required): the link, 1-based from the top.

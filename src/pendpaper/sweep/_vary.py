@@ -115,7 +115,7 @@ def vary(
           top link to the platform), N m/rad, >= 0; tilting pivot only;
         * ``"cart_mass"``: the cart mass ``m_0``, kg, > 0; translating pivot (cart) only;
         * ``"mass_scale"``: a factor, > 0, multiplying every mass (bobs and cart) of ``chain``;
-        * ``"g"``: the gravitational acceleration, m/s^2, > 0.
+        * ``"g"``: the gravitational acceleration, m/s², > 0.
     values : array_like
         The values of ``parameter``, one-dimensional (one sweep point each), in the units above.
     link : int, optional
