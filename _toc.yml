@@ -58,5 +58,6 @@ parts:
           - file: book/api/kernels
           - file: book/api/symbolic-internals
           - file: book/api/figure-internals
+          - file: book/api/figure-drawing
       - file: book/cite
       - file: book/bibliography

@@ -30,7 +30,7 @@ PAGES = {  # namespace -> its page, relative to book/
 INTERNALS = {"pendpaper._prose": "api/internals"}  # not public: the book's tooling, last
 MORE_PAGES = {  # a namespace page -> the pages that continue it (each under ~25,000 px on a phone)
     "api/figures": ["api/figures-translation", "api/figures-lengths", "api/figures-tilt"],
-    "api/internals": ["api/kernels", "api/symbolic-internals", "api/figure-internals"],
+    "api/internals": ["api/kernels", "api/symbolic-internals", "api/figure-internals", "api/figure-drawing"],
 }
 MAX_BYTES = 400_000
 MAX_PHONE_LINES = 1_000
@@ -66,7 +66,7 @@ def test_every_public_namespace_has_a_page():
     # the recipes, the API's index, then its namespace pages in PAGES's order, each followed by the pages that
     # continue it, internals (prose among them) and the other internals pages last
     assert files[start:start + 2 + len(namespace_pages)] == ["book/howto", "book/api", *namespace_pages]
-    assert namespace_pages[-4:] == [f"book/{p}" for p in ["api/internals", *MORE_PAGES["api/internals"]]]
+    assert namespace_pages[-5:] == [f"book/{p}" for p in ["api/internals", *MORE_PAGES["api/internals"]]]
 
 
 @pytest.mark.parametrize("namespace", sorted({**PAGES, **INTERNALS}))

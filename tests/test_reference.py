@@ -329,7 +329,8 @@ def test_prose_and_docstrings_name_only_what_exists():
 PRIVATE = re.compile(r"(?<![\w/.\-])(?:pp|pendpaper)(?:\.[A-Za-z]\w*)*\._[a-z]\w*(?:\.\w+)*")
 """A private name under the package: ``pendpaper.sweep._vary``, ``pendpaper._linalg.dqds``, ``pp.modal._forms.x``."""
 ABOUT_INTERNALS = {"book/api/internals.md", "book/api/kernels.md", "book/api/symbolic-internals.md",
-                   "book/api/figure-internals.md", "CONTRIBUTING.md", "book/performance.ipynb"}
+                   "book/api/figure-internals.md", "book/api/figure-drawing.md", "CONTRIBUTING.md",
+                   "book/performance.ipynb"}
 """Pages about the internals, which name them: the internals pages of the API, the contributors' guide, and
 the performance chapter, which times the numerical kernels and links each to its internals entry (its code
 cells still use only public names)."""
