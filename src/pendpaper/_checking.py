@@ -22,6 +22,16 @@ class CheckFailed(Exception):
     ----------
     report : Report
         The whole report; ``report.failures`` says which rows differ and how.
+
+    Examples
+    --------
+    >>> import pendpaper as pp
+    >>> report = pp.Report("a check", (), (), (), failures=("row 1: 2.40, expected 2.50",))
+    >>> try:
+    ...     report.enforce()
+    ... except pp.CheckFailed as error:
+    ...     print(error)
+    a check: 1 result(s) differ from the expected: row 1: 2.40, expected 2.50
     """
 
     def __init__(self, report: Report) -> None:
@@ -63,6 +73,19 @@ class Report(Sequence[Any]):
         One line for each result that differs from the one expected (empty: all as expected).
     separator : str
         Between the text table's columns.
+
+    Examples
+    --------
+    >>> import pendpaper as pp
+    >>> report = pp.published.check(section="3.1")
+    >>> report.ok, len(report)
+    (True, 3)
+    >>> print(report)
+    id                    printed          computed  status
+    3.1-eq41-omega0             0                 0  reproduced
+    3.1-eq41-omega1         3.527             3.527  reproduced
+    3.1-eq41-omega2         6.813             6.813  reproduced
+    3 numbers: 3 reproduced, 0 discrepancies
     """
 
     title: str
