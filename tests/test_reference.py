@@ -103,8 +103,13 @@ def has_examples(obj: object) -> bool:
 
 # --- private names in code ---------------------------------------------------------------------------------------
 
+NAMEDTUPLE_API = {"_replace", "_fields", "_asdict", "_make", "_field_defaults"}
+"""The public methods of a ``typing.NamedTuple`` (``pp.sweep.Extremum``), underscored to keep out of the fields'
+way; and a protocol name like IPython's ``_repr_html_`` ends in an underscore too."""
+
+
 def is_private_part(part: str) -> bool:
-    return part.startswith("_") and not (part.startswith("__") and part.endswith("__"))
+    return part.startswith("_") and not part.endswith("_") and part not in NAMEDTUPLE_API
 
 
 class PrivateUse(ast.NodeVisitor):
@@ -169,7 +174,7 @@ def test_the_private_name_reader():
         "from pendpaper.symbolic import _ledger", "import pendpaper._prose"]
     assert reader.check("prose.glue('x', 1)\n_ledger.rows") == ["prose (= pendpaper._prose)", "_ledger (= "
                                                                  "pendpaper.symbolic._ledger)"]
-    assert reader.check("c = pp.Chain.uniform(2)\nc.__class__\nnp._x") == []
+    assert reader.check("c = pp.Chain.uniform(2)\nc.__class__\nnp._x\npp.sweep.Extremum._fields") == []
 
 
 def notebooks() -> list[Path]:
