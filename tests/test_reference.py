@@ -355,12 +355,13 @@ def test_reading_text_names_no_private_module():
 
 # --- examples ----------------------------------------------------------------------------------------------------
 
-def needs_an_example(name: str, obj: object) -> bool:
+def needs_an_example(name: str) -> bool:
+    """Every public function and class but the fifty ``figNN`` (the module's docstring says why)."""
     return not FIGURE.fullmatch(name.rpartition(".")[2])
 
 
 def test_every_public_function_and_class_has_an_example():
-    lacking = [name for name, obj in public_objects().items() if needs_an_example(name, obj) and not has_examples(obj)]
+    lacking = [name for name, obj in public_objects().items() if needs_an_example(name) and not has_examples(obj)]
     assert not lacking, f"{len(lacking)} public functions and classes without an Examples section:\n" + "\n".join(
         lacking)
 
