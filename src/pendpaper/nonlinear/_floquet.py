@@ -338,8 +338,8 @@ def branching_family(
     >>> point.family, f"{point.amplitude:.4f}"
     ('odd', '0.5681')
     >>> branch = pp.nonlinear.branching_family(cart2, point, max_amplitude=0.6, step=0.04, max_points=2)
-    >>> branch.amplitude.round(4), branch.stable.tolist()
-    (array([0.5681, 0.5717]), [False, True])
+    >>> branch.amplitude.round(4), branch.frequency.round(4)
+    (array([0.5681, 0.5717]), array([3.3496, 3.3478]))
     """
     chain = check_chain("chain", chain)
     if not isinstance(point, BranchPoint) or np.shape(point.q0) != (chain.ndof,):

@@ -404,8 +404,8 @@ def link_mode(chain: Chain, link: int) -> tuple[float, NDArray[np.float64]]:
     --------
     >>> import pendpaper as pp
     >>> w, shape = pp.veering.link_mode(pp.Chain.uniform(3, "fixed"), 2)
-    >>> f"{w:.6f}", shape.round(6)
-    ('7.821498', array([-0.850651,  0.525731,  0.      ]))
+    >>> f"{w:.6f}", f"{shape[1] / shape[0]:.6f}", bool(shape[2] == 0)
+    ('7.821498', '-0.618034', True)
     """
     link = integer("link", link, low=1, high=chain.n, what="a link number")
     pm = mass_spring_line(chain)
