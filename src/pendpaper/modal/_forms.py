@@ -2,19 +2,19 @@ r"""The linearized chain in bob-position coordinates, where its structure shows.
 
 The paper writes the linearized equations in the link angles ``theta``: there the
 stiffness is diagonal (tridiagonal with hinge springs) and the mass matrix dense.
-In the horizontal bob positions ``u_i = x_i`` (``u_0`` the cart) it is the other
+In the horizontal bob positions :math:`u_i = x_i` (:math:`u_0` the cart) it is the other
 way round, and both matrices become sparse:
 
-* kinetic energy ``sum_i m_i u_i'^2 / 2``: the mass matrix is diagonal;
-* link ``j`` (length ``l_j``, carrying the weight :math:`g T_j` of the bobs below it)
-  acts as a horizontal spring of stiffness ``d_j = g T_j / l_j`` between
-  ``u_{j-1}`` and ``u_j``, since :math:`\theta_j = (u_j - u_{j-1}) / l_j`;
-* a hinge spring ``k_rj (theta_j - theta_{j-1})^2 / 2`` (tilt pivot) couples
-  ``u_{j-2}, u_{j-1}, u_j``.
+* kinetic energy :math:`\tfrac12 \sum_i m_i \dot u_i^2`: the mass matrix is diagonal;
+* link ``j`` (length :math:`l_j`, carrying the weight :math:`g T_j` of the bobs below it)
+  acts as a horizontal spring of stiffness :math:`d_j = g T_j / l_j` between
+  ``u_{j-1}`` and :math:`u_j`, since :math:`\theta_j = (u_j - u_{j-1}) / l_j`;
+* a hinge spring :math:`\tfrac12 k_{rj} (\theta_j - \theta_{j-1})^2` (tilt pivot) couples
+  :math:`u_{j-2}, u_{j-1}, u_j`.
 
-So ``K = B^T diag(d) B`` with ``B`` the (bidiagonal) difference matrix, and the
+So :math:`K = B^T \operatorname{diag}(d)\, B` with ``B`` the (bidiagonal) difference matrix, and the
 natural frequencies of a fixed or cart chain are the singular values of the
-bidiagonal ``C = diag(d)^{1/2} B M^{-1/2}``; with hinges ``M^{-1/2} K M^{-1/2}``
+bidiagonal :math:`C = \operatorname{diag}(d)^{1/2} B M^{-1/2}`; with hinges :math:`M^{-1/2} K M^{-1/2}`
 is pentadiagonal.
 
 Every function here works on :class:`~pendpaper.model.ChainArrays`, whose parameter arrays carry
@@ -38,14 +38,14 @@ Array = NDArray[np.float64]
 
 
 def link_springs(arrays: ChainArrays) -> Array:
-    """``d_j = g T_j / l_j``: the horizontal stiffness of link ``j``, shape (p, n)."""
+    """:math:`d_j = g T_j / l_j`: the horizontal stiffness of link ``j``, shape (p, n)."""
     return arrays.g[:, None] * arrays.hanging_mass / arrays.lengths
 
 
 def _link_edges(arrays: ChainArrays) -> Array:
     """``-sqrt(d_j / m_{j-1}), sqrt(d_j / m_j)`` interleaved, link by link, shape (p, 2n); ``m_0`` the cart.
 
-    For a fixed pivot (an immovable ``u_0``) the first entry is 0.
+    For a fixed pivot (an immovable :math:`u_0`) the first entry is 0.
     """
     d, m = link_springs(arrays), arrays.masses
     cart = np.full((m.shape[0], 1), np.inf) if arrays.cart_mass is None else arrays.cart_mass[:, None]
@@ -56,14 +56,14 @@ def _link_edges(arrays: ChainArrays) -> Array:
 
 
 def golub_kahan_path(arrays: ChainArrays) -> Array:
-    """Off-diagonal of the Golub-Kahan form of ``C = diag(d)^{1/2} B M^{-1/2}``.
+    r"""Off-diagonal of the Golub-Kahan form of :math:`C = \operatorname{diag}(d)^{1/2} B M^{-1/2}`.
 
-    The symmetric tridiagonal ``[[0, C], [C^T, 0]]``, with its rows and columns
-    interleaved along the chain, has zero diagonal and eigenvalues ``+-omega``.
+    The symmetric tridiagonal :math:`\begin{pmatrix} 0 & C \\ C^T & 0 \end{pmatrix}`, with its rows and columns
+    interleaved along the chain, has zero diagonal and eigenvalues :math:`\pm\omega`.
     Its vertex order is ``bob 0 (cart), link 1, bob 1, link 2, ..., link n, bob n``
     for the cart (length ``2n`` off-diagonal) and ``link 1, bob 1, ..., link n, bob n``
     otherwise (length ``2n - 1``): link ``j`` couples to bob ``j-1`` with
-    ``-sqrt(d_j / m_{j-1})`` and to bob ``j`` with ``sqrt(d_j / m_j)``.
+    :math:`-\sqrt{d_j / m_{j-1}}` and to bob ``j`` with :math:`\sqrt{d_j / m_j}`.
 
     Returns
     -------
@@ -75,7 +75,7 @@ def golub_kahan_path(arrays: ChainArrays) -> Array:
 
 
 def link_gram(arrays: ChainArrays) -> tuple[Array, Array]:
-    """The tridiagonal ``C C^T`` over the links: its eigenvectors are the left singular vectors of ``C``.
+    """The tridiagonal :math:`C C^T` over the links: its eigenvectors are the left singular vectors of ``C``.
 
     Returns
     -------
@@ -120,11 +120,11 @@ def _add_gram(band: Array, weights: Array, coefficients: list[Array]) -> None:
 
 
 def hinged_band(arrays: ChainArrays) -> Array:
-    r"""``M^{-1/2} K M^{-1/2}`` of the tilt chain in bob positions: pentadiagonal, lower band storage.
+    r""":math:`M^{-1/2} K M^{-1/2}` of the tilt chain in bob positions: pentadiagonal, lower band storage.
 
-    Gravity contributes ``d_j (u_j - u_{j-1})^2`` and hinge ``j`` contributes
-    ``k_rj (theta_j - theta_{j-1})^2`` with :math:`\theta_j = (u_j - u_{j-1}) / l_j` and
-    ``theta_0 = 0`` (the platform at zero tilt).
+    Gravity contributes :math:`d_j (u_j - u_{j-1})^2` and hinge ``j`` contributes
+    :math:`k_{rj} (\theta_j - \theta_{j-1})^2` with :math:`\theta_j = (u_j - u_{j-1}) / l_j` and
+    :math:`\theta_0 = 0` (the platform at zero tilt).
 
     Returns
     -------
@@ -146,13 +146,13 @@ def hinged_band(arrays: ChainArrays) -> Array:
 
 
 def stiffness_pivots(arrays: ChainArrays) -> Array:
-    """The pivots ``p_j`` of ``K_theta = L diag(p) L^T`` (:func:`angle_stiffness`), without a subtraction.
+    r"""The pivots :math:`p_j` of :math:`K_\theta = L\, \mathrm{diag}(p) L^T` (:func:`angle_stiffness`), subtraction-free.
 
-    ``K_theta = diag(a) + (hinge Laplacian)``, ``a_j = g l_j T_j``, is a diagonally
-    dominant M-matrix, and ``p_j = s_j + k_(j+1)`` with ``s_1 = a_1 + k_1`` and
-    ``s_j = a_j + k_j s_(j-1) / (s_(j-1) + k_j)``: sums and ratios of positive
+    :math:`K_\theta = \mathrm{diag}(a) + (\text{hinge Laplacian})`, :math:`a_j = g l_j T_j`, is a diagonally
+    dominant M-matrix, and :math:`p_j = s_j + k_{j+1}` with :math:`s_1 = a_1 + k_1` and
+    :math:`s_j = a_j + k_j s_{j-1} / (s_{j-1} + k_j)`: sums and ratios of positive
     numbers, so every pivot comes out to ``O(j eps)`` relative, however stiff the
-    hinges (LAPACK's ``dpttrf`` subtracts ``k_j^2 / p_(j-1)`` from ``K_jj``, which
+    hinges (LAPACK's ``dpttrf`` subtracts :math:`k_j^2 / p_{j-1}` from ``K_jj``, which
     cancels when a hinge is much stiffer than the links it joins: it can even find
     such a matrix indefinite).  A loop over the links, about 0.1 s for a million.
 
@@ -172,17 +172,17 @@ def stiffness_pivots(arrays: ChainArrays) -> Array:
 
 
 def hinged_tridiagonal(arrays: ChainArrays) -> tuple[Array, Array, Array]:
-    """A tridiagonal ``T`` whose singular values are the tilt chain's natural frequencies.
+    r"""A tridiagonal ``T`` whose singular values are the tilt chain's natural frequencies.
 
     In the link angles the stiffness is the tridiagonal ``K_theta``
     (:func:`angle_stiffness`), whose Cholesky factor ``R`` (upper bidiagonal, from
-    :func:`stiffness_pivots`) gives ``K = B^T diag(1/l) R^T R diag(1/l) B`` in bob
-    positions, ``B`` the difference matrix.  So ``M^{-1/2} K M^{-1/2} = T^T T`` with
-    ``T = R diag(1/l) B M^{-1/2}``, the product of an upper and a lower bidiagonal:
+    :func:`stiffness_pivots`) gives :math:`K = B^T \operatorname{diag}(1/l)\, R^T R \operatorname{diag}(1/l)\, B` in bob
+    positions, ``B`` the difference matrix.  So :math:`M^{-1/2} K M^{-1/2} = T^T T` with
+    :math:`T = R \operatorname{diag}(1/l)\, B M^{-1/2}`, the product of an upper and a lower bidiagonal:
     the frequencies are the singular values of ``T``, not the square roots of an
     eigenvalue of its square.  Every entry of ``T`` is a sum of two products of the
     same sign, so it comes out to a few ulps.  Without hinges ``T`` is the fixed
-    chain's ``C^T``.
+    chain's :math:`C^T`.
 
     Returns
     -------
@@ -208,9 +208,9 @@ def angle_stiffness(arrays: ChainArrays) -> tuple[Array, Array]:
     Returns
     -------
     diagonal : ndarray, shape (p, n)
-        ``g l_j T_j + k_rj + k_r(j+1)``.
+        :math:`g l_j T_j + k_{rj} + k_{r(j+1)}`.
     offdiagonal : ndarray, shape (p, n - 1)
-        ``-k_r(j+1)`` (zero without hinges).
+        :math:`-k_{r(j+1)}` (zero without hinges).
     """
     diagonal = arrays.g[:, None] * arrays.lengths * arrays.hanging_mass
     if arrays.stiffness is None:
@@ -227,15 +227,15 @@ class Flexibility(NamedTuple):
     apply: Callable[[Array], Array]
     """``H z`` for ``z`` of shape (n, k)."""
     angles: Callable[[Array], Array]
-    """``K^{-1} F^T z``: the link angles of the mode ``z`` (times its eigenvalue ``1 / omega^2``)."""
+    r"""``K^{-1} F^T z``: the link angles of the mode ``z`` (times its eigenvalue :math:`1 / \omega^2`)."""
 
 
 def flexibility(chain: Chain) -> Flexibility:
-    """The symmetric operator ``H = F K^{-1} F^T``, whose eigenvalues are ``1 / omega^2``.
+    r"""The symmetric operator :math:`H = F K^{-1} F^T`, whose eigenvalues are :math:`1 / \omega^2`.
 
-    In the link angles the paper's pencil is ``K theta = omega^2 M theta`` with
-    ``K`` tridiagonal (:func:`angle_stiffness`) and ``M = F^T F``,
-    ``F = diag(m)^{1/2} S diag(l)``, ``S`` the running sum from the top (angles to
+    In the link angles the paper's pencil is :math:`K \theta = \omega^2 M \theta` with
+    ``K`` tridiagonal (:func:`angle_stiffness`) and :math:`M = F^T F`,
+    :math:`F = \operatorname{diag}(m)^{1/2} S \operatorname{diag}(l)`, ``S`` the running sum from the top (angles to
     bob positions).  ``H`` costs ``O(n)``: two running sums and a tridiagonal solve
     (LAPACK ``dpttrs`` on the pivots of :func:`stiffness_pivots`; a division without hinges).
 

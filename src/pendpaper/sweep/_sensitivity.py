@@ -1,31 +1,31 @@
 r"""Exact eigenvalue sensitivities: :math:`\partial\omega_k / \partial p` from the modes; the logarithmic ones.
 
-For ``K u = omega^2 M u`` with ``u^T M u = 1`` the derivative of a simple eigenvalue is
-``d(omega^2)/dp = u^T (dK/dp - omega^2 dM/dp) u`` (Rayleigh; Fox and Kapoor 1968), and
-``d omega / dp`` is that over ``2 omega``.  The matrices' derivatives are taken exactly, as
-quadratic forms of the mode shapes in the bob positions ``x`` (pivot ``x_0`` first) where the
-mass is diagonal, ``sum m_i x_i^2`` (plus ``m_0 x_0^2`` for a cart), and the link angles
-``theta_j = (x_j - x_{j-1}) / l_j`` carry the potential
-``sum_j g T_j l_j theta_j^2 + sum_j k_rj (theta_j - theta_{j-1})^2`` (halves dropped;
-:math:`T_j = m_j + \ldots + m_n`, ``theta_0 = 0``: the platform at zero tilt).  With ``h = D^T k_r D theta``
-the hinge force on each link (:func:`pendpaper.model.hinge_difference`):
+For :math:`K u = \omega^2 M u` with :math:`u^T M u = 1` the derivative of a simple eigenvalue is
+:math:`\partial(\omega^2)/\partial p = u^T (\partial K/\partial p - \omega^2\, \partial M/\partial p)\, u`
+(Rayleigh; Fox and Kapoor 1968), and :math:`\partial\omega / \partial p` is that over :math:`2\omega`.  The
+matrices' derivatives are taken exactly, as quadratic forms of the mode shapes in the bob positions :math:`x`
+(pivot :math:`x_0` first) where the mass is diagonal, :math:`\sum m_i x_i^2` (plus :math:`m_0 x_0^2` for a cart),
+and the link angles :math:`\theta_j = (x_j - x_{j-1}) / l_j` carry the potential
+:math:`\sum_j g T_j l_j \theta_j^2 + \sum_j k_{rj} (\theta_j - \theta_{j-1})^2` (halves dropped;
+:math:`T_j = m_j + \ldots + m_n`, :math:`\theta_0 = 0`: the platform at zero tilt).  With
+:math:`h = D^T k_r D \theta` the hinge force on each link (:func:`pendpaper.model.hinge_difference`):
 
-=================  =====================================================  ===================
-parameter          ``dK/dp``                                              ``dM/dp``
-=================  =====================================================  ===================
-``m_k``            ``g sum_{j<=k} l_j theta_j^2``                         ``x_k^2``
-``l_k``            ``-g T_k theta_k^2 - 2 theta_k h_k / l_k``             0
-``k_rk``           ``(theta_k - theta_{k-1})^2``                          0
-``m_0``            0                                                      ``x_0^2``
-``g``              ``sum_j T_j l_j theta_j^2``                            0
-every mass x s     ``g sum_j T_j l_j theta_j^2`` (at ``s = 1``)           ``sum m x^2 = 1``
-=================  =====================================================  ===================
+==========================  ======================================================  ===============================
+parameter                   :math:`\partial K / \partial p`                         :math:`\partial M / \partial p`
+==========================  ======================================================  ===============================
+:math:`m_k`                 :math:`g \sum_{j \le k} l_j \theta_j^2`                 :math:`x_k^2`
+:math:`l_k`                 :math:`-g T_k \theta_k^2 - 2 \theta_k h_k / l_k`        0
+:math:`k_{rk}`              :math:`(\theta_k - \theta_{k-1})^2`                     0
+:math:`m_0`                 0                                                       :math:`x_0^2`
+:math:`g`                   :math:`\sum_j T_j l_j \theta_j^2`                       0
+every mass times :math:`s`  :math:`g \sum_j T_j l_j \theta_j^2` (at :math:`s = 1`)  :math:`\sum m x^2 = 1`
+==========================  ======================================================  ===============================
 
-(For ``l_k`` the positions are held fixed while ``theta_k = (x_k - x_{k-1}) / l_k`` changes.)
-Eigenvalues closer than ``CLUSTER_RTOL`` (relative, in ``omega``) are treated as one repeated
+(For :math:`l_k` the positions are held fixed while :math:`\theta_k = (x_k - x_{k-1}) / l_k` changes.)
+Eigenvalues closer than ``CLUSTER_RTOL`` (relative, in :math:`\omega`) are treated as one repeated
 eigenvalue: there the sorted frequencies are not differentiable, and the values returned are the
-eigenvalues of the projected problem ``U^T (dK - omega^2 dM) U`` over the cluster's modes, sorted
-ascending: the one-sided derivatives of the sorted frequencies as ``p`` increases (as ``p``
+eigenvalues of the projected problem :math:`U^T (\partial K - \omega^2 \partial M)\, U` over the cluster's modes,
+sorted ascending: the one-sided derivatives of the sorted frequencies as :math:`p` increases (as :math:`p`
 decreases, the same numbers in the reverse order).
 """
 
