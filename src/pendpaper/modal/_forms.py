@@ -146,7 +146,7 @@ def hinged_band(arrays: ChainArrays) -> Array:
 
 
 def stiffness_pivots(arrays: ChainArrays) -> Array:
-    r"""The pivots :math:`p_j` of :math:`K_\theta = L D L^T`, subtraction-free (:func:`angle_stiffness`).
+    r"""Pivots :math:`p_j` of :math:`K_\theta = L\,\mathrm{diag}(p)\,L^T`, subtraction-free (:func:`angle_stiffness`).
 
     :math:`K_\theta = \mathrm{diag}(a) + (\text{hinge Laplacian})`, :math:`a_j = g l_j T_j`, is a diagonally
     dominant M-matrix, and :math:`p_j = s_j + k_{j+1}` with :math:`s_1 = a_1 + k_1` and
