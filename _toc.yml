@@ -42,6 +42,7 @@ parts:
           - file: book/api/veering
           - file: book/api/continuum
           - file: book/api/response
+          - file: book/api/response-tilt
           - file: book/api/nonlinear
           - file: book/api/parametric
           - file: book/api/feedback
@@ -51,8 +52,10 @@ parts:
           - file: book/api/testing
           - file: book/api/figures
           - file: book/api/figures-translation
+          - file: book/api/figures-masses
           - file: book/api/figures-lengths
           - file: book/api/figures-tilt
+          - file: book/api/figures-stiffness
           - file: book/api/symbolic
           - file: book/api/internals
           - file: book/api/kernels

@@ -29,13 +29,15 @@ PAGES = {  # namespace -> its page, relative to book/
 }
 INTERNALS = {"pendpaper._prose": "api/internals"}  # not public: the book's tooling, last
 MORE_PAGES = {  # a namespace page -> the pages that continue it (each under ~25,000 px on a phone)
-    "api/figures": ["api/figures-translation", "api/figures-lengths", "api/figures-tilt"],
+    "api/response": ["api/response-tilt"],
+    "api/figures": ["api/figures-translation", "api/figures-masses", "api/figures-lengths", "api/figures-tilt",
+                    "api/figures-stiffness"],
     "api/internals": ["api/kernels", "api/symbolic-internals", "api/figure-internals", "api/figure-drawing"],
 }
 MAX_BYTES = 400_000
-MAX_PHONE_LINES = 1_000
-"""What a page may hold, in lines of text on a phone (:func:`phone_lines`): at about 24 px a line, some
-25,000 px, the longest a reader scrolls through (issue 27, item 6)."""
+MAX_PHONE_LINES = 680
+"""What a page may hold, in lines of text on a phone (:func:`phone_lines`): at the 33-37 px a line measured on the
+API pages at 390 px (Chromium, this build), some 25,000 px, the longest a reader scrolls through (issue 27, item 6)."""
 PHONE_CHARACTERS = 42
 """Characters of the reading font in a line of a 390 px phone screen."""
 
