@@ -15,16 +15,27 @@ INVERSE_ITERATION_MAX = 64
 
 
 class Modes(NamedTuple):
-    """Natural frequencies and mode shapes, as returned by :func:`modes`.
+    r"""Natural frequencies and mode shapes, as returned by :func:`modes`.
 
     Attributes
     ----------
     frequencies : ndarray, shape (k,)
         Angular frequencies in rad/s, ascending.
     shapes : ndarray, shape (ndof, k)
-        Mode shapes in the paper's coordinates (``theta_0`` first for the cart),
+        Mode shapes in the paper's coordinates (:math:`\theta_0` first for the cart),
         one per column, M-orthonormal: ``shapes.T @ M @ shapes = I``.  Each column
         is signed so that its largest-magnitude entry is positive.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import pendpaper as pp
+    >>> chain = pp.Chain.uniform(2, "fixed")
+    >>> m = pp.modes(chain)
+    >>> m.frequencies.round(6)
+    array([2.397199, 5.787351])
+    >>> bool(np.allclose(m.shapes.T @ chain.mass_matrix() @ m.shapes, np.eye(2)))
+    True
     """
 
     frequencies: Array
@@ -41,9 +52,9 @@ def _mass_norms(chain: Chain, shapes: Array) -> Array:
 
 
 def _paper_shapes(chain: Chain, theta: Array, rigid: bool) -> Array:
-    """Shapes in the paper's coordinates from the link angles ``theta`` (n, k) of elastic modes.
+    r"""Shapes in the paper's coordinates from the link angles ``theta`` (n, k) of elastic modes.
 
-    For the cart, ``theta_0`` follows from conservation of momentum (an elastic mode
+    For the cart, :math:`\theta_0` follows from conservation of momentum (an elastic mode
     is M-orthogonal to the rigid translation) and the rigid mode is put first if
     ``rigid``.  Columns are M-normalized and signed (largest entry positive).
     """

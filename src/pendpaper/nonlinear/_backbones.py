@@ -37,17 +37,35 @@ from ._krein import KREIN_TOL, _half_period_spectrum
 
 @set_module("pendpaper.nonlinear")
 def simple_pendulum_ratio(amplitude: ArrayLike) -> NDArray[np.float64]:
-    """Exact ``omega(A) / omega_0 = pi / (2 K(sin^2(A/2)))`` of a single pendulum on a fixed pivot.
+    r"""Exact ``omega(A) / omega_0 = pi / (2 K(sin^2(A/2)))`` of a single pendulum on a fixed pivot.
 
     ``K`` is the complete elliptic integral of the first kind (parameter ``m``);
-    for small ``A`` the ratio is ``1 - A^2/16 + ...``.  ``amplitude`` in rad, in [0, pi).
+    for small ``A`` the ratio is :math:`1 - A^2/16 + \ldots`.  ``amplitude`` in rad, in [0, pi).
+
+    Examples
+    --------
+    >>> import pendpaper as pp
+    >>> pp.nonlinear.simple_pendulum_ratio([0.0, 0.5, 3.0]).round(6)
+    array([1.      , 0.984395, 0.388918])
     """
     a = angles("amplitude", amplitude)
     return np.pi / (2.0 * scipy.special.ellipk(np.sin(a / 2.0) ** 2))
 
 
 class Backbone(NamedTuple):
-    """Frequency and stability of a nonlinear normal mode against amplitude, from :func:`backbone`."""
+    """Frequency and stability of a nonlinear normal mode against amplitude, from :func:`backbone`.
+
+    Examples
+    --------
+    >>> import pendpaper as pp
+    >>> b = pp.nonlinear.backbone(pp.Chain.uniform(1, "fixed"), 1, [0.1, 1.0])
+    >>> (b.frequency / pp.natural_frequencies(pp.Chain.uniform(1, "fixed"))[0]).round(6)
+    array([0.999375, 0.937792])
+    >>> pp.nonlinear.simple_pendulum_ratio([0.1, 1.0]).round(6)
+    array([0.999375, 0.937792])
+    >>> b.stable.tolist()
+    [True, True]
+    """
 
     amplitude: NDArray[np.float64]
     """Amplitude in rad: the largest link angle, or the chosen link's angle."""
@@ -71,12 +89,13 @@ def backbone(
     chain: Chain, mode: int, amplitudes: ArrayLike, *, link: int | None = None, rtol: float = 1e-11,
     atol: float = 1e-13, unit: str = "rad/s",
 ) -> Backbone:
-    """Backbone curve of mode ``mode``: frequency, Floquet multipliers and stability against amplitude.
+    r"""Backbone curve of mode ``mode``: frequency, Floquet multipliers and stability against amplitude.
 
-    The family is followed from ``A = 0`` at zero tilt (module text) in steps of at most :data:`MAX_STEP` rad, at most
+    The family is followed from ``A = 0`` at zero tilt (module text) in steps of at most 0.1 rad, at most
     a quarter of the way to where a multiplier would reach +1 or -1, or two multipliers of opposite Krein
     signature would meet; each crossing and each Krein collision is located to about 1e-10 rad, and the
-    family branching at each crossing of +1 classified by the half-period map (:data:`FAMILIES`).
+    family branching at each crossing of +1 classified by the half-period map
+    (``"brake"``, ``"odd"``, ``"non-reversible"``, ``"period-doubling"`` or ``"Krein"``: ``BranchPoint.family``).
 
     Parameters
     ----------
@@ -90,12 +109,19 @@ def backbone(
     rtol, atol : float
         Integrator tolerances (> 0).
     unit : {"rad/s", "Hz"}
-        The unit of ``Backbone.frequency``: angular (the default) or ordinary, ``omega / (2 pi)``.
+        The unit of ``Backbone.frequency``: angular (the default) or ordinary, :math:`\omega / 2\pi`.
 
     Returns
     -------
     Backbone
         In the order of ``amplitudes``; a ``RuntimeError`` if the family ends or folds back in amplitude.
+
+    Examples
+    --------
+    >>> import pendpaper as pp
+    >>> b = pp.nonlinear.backbone(pp.Chain.uniform(2, "cart"), 1, [0.05, 0.3])
+    >>> b.frequency.round(6), b.stable.tolist()
+    (array([3.525315, 3.473653]), [True, True])
     """
     chain, unit = check_chain("chain", chain), check_unit(unit)
     column, link = _mode_index(chain, mode), None if link is None else integer("link", link, low=1, high=chain.n)

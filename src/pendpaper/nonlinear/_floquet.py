@@ -257,7 +257,7 @@ def _place_cart(chain: Chain, angles: NDArray[np.float64]) -> NDArray[np.float64
 def floquet_multipliers(
     chain: Chain, q0: ArrayLike, frequency: float, *, rtol: float = 1e-11, atol: float = 1e-13
 ) -> NDArray[np.complex128]:
-    """Nontrivial Floquet multipliers of the periodic motion released from rest at ``q0`` (no symmetry used).
+    r"""Nontrivial Floquet multipliers of the periodic motion released from rest at ``q0`` (no symmetry used).
 
     Parameters
     ----------
@@ -272,7 +272,17 @@ def floquet_multipliers(
     Returns
     -------
     ndarray, shape (2 (n - 1),)
-        Largest modulus first; a ``ValueError`` if the motion misses ``q0`` at ``2 pi / frequency`` by 1e-6.
+        Largest modulus first; a ``ValueError`` if the motion misses ``q0`` at :math:`2\pi / \mathrm{frequency}`
+        by :math:`10^{-6}`.
+
+    Examples
+    --------
+    >>> import pendpaper as pp
+    >>> chain = pp.Chain.uniform(2, "fixed")
+    >>> b = pp.nonlinear.backbone(chain, 1, [0.2])
+    >>> m = pp.nonlinear.floquet_multipliers(chain, b.q0[0], b.frequency[0])
+    >>> abs(m).round(6)
+    array([1., 1.])
     """
     chain = check_chain("chain", chain)
     q, frequency = vector("q0", q0, chain.ndof), positive("frequency", frequency)
@@ -293,7 +303,7 @@ def branching_family(
     """The family of periodic motions that branches off a backbone where a multiplier pair passes +1.
 
     A "brake" or "odd" family is reversible but lacks the symmetry ``q(t + T/2) = -q(t)``; a
-    "non-reversible" one keeps that symmetry and breaks both time reversals (:data:`FAMILIES`).  It is
+    "non-reversible" one keeps that symmetry and breaks both time reversals.  It is
     followed by pseudo-arclength continuation of the half-period shooting problem (for the
     non-reversible family ``y(T/2) = -y(0)``, with the largest link at its turning point at ``t = 0``),
     from the null direction of its Jacobian orthogonal to the backbone, until it meets a symmetric
@@ -318,6 +328,18 @@ def branching_family(
     -------
     Branch
         Starting at the branch point; a ``RuntimeError`` if it cannot be followed.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import pendpaper as pp
+    >>> cart2 = pp.Chain.uniform(2, "cart")
+    >>> point = pp.nonlinear.backbone(cart2, 1, np.radians([34.0])).branch_points[0]
+    >>> point.family, f"{point.amplitude:.4f}"
+    ('odd', '0.5681')
+    >>> branch = pp.nonlinear.branching_family(cart2, point, max_amplitude=0.6, step=0.04, max_points=2)
+    >>> branch.amplitude.round(4), branch.frequency.round(4)
+    (array([0.5681, 0.5717]), array([3.3496, 3.3478]))
     """
     chain = check_chain("chain", chain)
     if not isinstance(point, BranchPoint) or np.shape(point.q0) != (chain.ndof,):

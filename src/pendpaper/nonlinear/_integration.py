@@ -31,7 +31,7 @@ INTEGRATORS = ("RK45", "RK23", "DOP853", "Radau", "BDF", "LSODA")
 
 @dataclass(frozen=True, eq=False)
 class Trajectory:
-    """A computed motion, sampled uniformly in time.
+    r"""A computed motion, sampled uniformly in time.
 
     Attributes
     ----------
@@ -39,9 +39,19 @@ class Trajectory:
     t : ndarray, shape (samples,)
         Times in s, uniformly spaced from 0.
     q, qdot : ndarray, shape (samples, ndof)
-        Coordinates and their rates (paper's coordinates, ``theta_0`` first for the cart).
+        Coordinates and their rates (paper's coordinates, :math:`\theta_0` first for the cart).
     alpha : ndarray, shape (samples,)
         Platform tilt in rad at each sample (zero except for a tilted tilt pivot).
+
+    Examples
+    --------
+    >>> import pendpaper as pp
+    >>> chain = pp.Chain.uniform(1, "fixed")
+    >>> trajectory = pp.nonlinear.simulate(chain, [0.1], t_end=10.0, samples=101)
+    >>> trajectory.t.shape, trajectory.q.shape
+    ((101,), (101, 1))
+    >>> f"{trajectory.q[0, 0]:.6g}"
+    '0.1'
     """
 
     chain: Chain
@@ -62,7 +72,7 @@ class Trajectory:
 
     @property
     def resolution(self) -> float:
-        """Frequency resolution ``2 pi / duration`` of the record's spectrum, rad/s."""
+        r"""Frequency resolution :math:`2\pi / \mathrm{duration}` of the record's spectrum, rad/s."""
         return 2.0 * np.pi / self.duration
 
     def energy(self) -> NDArray[np.float64]:
@@ -89,7 +99,7 @@ def simulate(
     lift: Lift | None = None,
     force: CartForce | None = None,
 ) -> Trajectory:
-    """Integrate the nonlinear equations of motion from ``(q0, qdot0)`` over ``[0, t_end]``.
+    r"""Integrate the nonlinear equations of motion from ``(q0, qdot0)`` over ``[0, t_end]``.
 
     Parameters
     ----------
@@ -103,15 +113,15 @@ def simulate(
     samples : int
         Number of uniformly spaced output times, including 0 and ``t_end`` (>= 2).
     alpha : float or callable
-        Platform tilt (tilt pivot only); see :func:`equations_of_motion`.
+        Platform tilt (tilt pivot only): a constant angle in rad, or a function of time :math:`\alpha(t)`.
     rtol, atol : float
         Integrator tolerances (> 0).
     method : str
         A :func:`scipy.integrate.solve_ivp` method; the default DOP853 is an
         explicit Runge-Kutta method of order 8.
     lift : callable, optional
-        A vertically driven pivot: its vertical acceleration ``y0''(t)`` in m/s^2, upward positive
-        (for ``y0 = a cos(Omega t)``, ``lambda t: -a * Omega**2 * np.cos(Omega * t)``).  In the pivot's
+        A vertically driven pivot: its vertical acceleration ``y0''(t)`` in m/s², upward positive
+        (for :math:`y_0 = a \cos(\Omega t)`, ``lambda t: -a * Omega**2 * np.cos(Omega * t)``).  In the pivot's
         frame gravity is ``g + y0''(t)`` (:mod:`pendpaper.parametric`).  Default: none, the pivot does not
         move vertically.  :meth:`Trajectory.energy` is then the energy in the pivot's frame, which the
         drive does not conserve.
@@ -185,6 +195,12 @@ def excite_modes(chain: Chain, amplitude: float, modes: ArrayLike | None = None)
     ndarray, shape (ndof,)
         Initial angles (and cart position) for :func:`simulate`: released from
         rest there, a small-amplitude response shows every selected mode.
+
+    Examples
+    --------
+    >>> import pendpaper as pp
+    >>> pp.nonlinear.excite_modes(pp.Chain.uniform(2, "fixed"), 0.1, modes=[1]).round(6)
+    array([0.070711, 0.1     ])
     """
     chain = check_chain("chain", chain)
     amplitude = positive("amplitude", amplitude)

@@ -17,7 +17,7 @@ from .._validation import chain as check_chain
 from ..model import Chain, angle_mass_matrix, gravity_stiffness, hinge_stiffness
 
 Alpha = float | Callable[[float], float]
-"""A platform tilt: a constant angle in rad, or a function of time ``alpha(t)``."""
+r"""A platform tilt: a constant angle in rad, or a function of time :math:`\alpha(t)`."""
 
 
 # ---------------------------------------------------------------------------- validation
@@ -78,7 +78,7 @@ class _Model:
     ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
         """``M(q)`` and ``f(q, qdot)``, sharing the trigonometry (this is the integrator's inner loop).
 
-        ``lift`` is the pivot's vertical acceleration ``y0''`` (m/s^2, upward): in the pivot's frame gravity
+        ``lift`` is the pivot's vertical acceleration ``y0''`` (m/s², upward): in the pivot's frame gravity
         is ``g + y0''``, so it scales the gravity torques by ``1 + y0''/g``.
         """
         theta, rate2 = q[..., self.cart :], qdot[..., self.cart :] ** 2
@@ -142,6 +142,17 @@ def mass_matrix_at(chain: Chain, q: ArrayLike) -> NDArray[np.float64]:
     -------
     ndarray, shape (..., ndof, ndof)
         Symmetric positive definite; equal to ``chain.mass_matrix()`` at ``q = 0``.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import pendpaper as pp
+    >>> chain = pp.Chain.uniform(2, "fixed")
+    >>> bool(np.array_equal(pp.nonlinear.mass_matrix_at(chain, [0.0, 0.0]), chain.mass_matrix()))
+    True
+    >>> pp.nonlinear.mass_matrix_at(chain, [0.0, 1.0]).round(6)
+    array([[2.      , 0.540302],
+           [0.540302, 1.      ]])
     """
     chain = check_chain("chain", chain)
     q = _configurations(chain, q)
@@ -150,11 +161,11 @@ def mass_matrix_at(chain: Chain, q: ArrayLike) -> NDArray[np.float64]:
 
 @set_module("pendpaper.nonlinear")
 def stiffness_matrix_at(chain: Chain, q: ArrayLike) -> NDArray[np.float64]:
-    """The tangent stiffness, the Hessian of :func:`potential_energy`: ``K(q) = d^2 V / dq^2``.
+    r"""The tangent stiffness, the Hessian of the potential energy: :math:`K(q) = \partial^2 V / \partial q^2`.
 
-    Gravity contributes ``g l_j T_j cos(theta_j)`` on the diagonal (it weakens as a
+    Gravity contributes :math:`g l_j T_j \cos\theta_j` on the diagonal (it weakens as a
     link swings out and changes sign past the horizontal); the hinge springs
-    contribute the constant ``D^T diag(k_r) D`` of eq. (77).
+    contribute the constant :math:`D^T \operatorname{diag}(k_r)\, D` of eq. (77).
 
     Parameters
     ----------
@@ -165,6 +176,17 @@ def stiffness_matrix_at(chain: Chain, q: ArrayLike) -> NDArray[np.float64]:
     -------
     ndarray, shape (..., ndof, ndof)
         Equal to ``chain.stiffness_matrix()`` at ``q = 0``.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import pendpaper as pp
+    >>> chain = pp.Chain.uniform(2, "fixed")
+    >>> bool(np.array_equal(pp.nonlinear.stiffness_matrix_at(chain, [0.0, 0.0]), chain.stiffness_matrix()))
+    True
+    >>> pp.nonlinear.stiffness_matrix_at(chain, [0.5, 0.0]).round(6)
+    array([[17.21817,  0.     ],
+           [ 0.     ,  9.81   ]])
     """
     chain = check_chain("chain", chain)
     q = _configurations(chain, q)
@@ -200,7 +222,7 @@ def energy(chain: Chain, y: ArrayLike, alpha: ArrayLike = 0.0) -> NDArray[np.flo
     ----------
     chain : Chain
     y : array_like, shape (..., 2 * ndof)
-        States ``(q, qdot)`` along the last axis (the layout of :func:`equations_of_motion`).
+        States ``(q, qdot)`` along the last axis (the layout of :func:`simulate`'s ``q`` and ``qdot``).
     alpha : float or array_like
         Platform tilt in rad at each state (tilt pivot only).
 
@@ -210,6 +232,16 @@ def energy(chain: Chain, y: ArrayLike, alpha: ArrayLike = 0.0) -> NDArray[np.flo
         One value per state (shape ``y.shape[:-1]``); conserved when the tilt is
         constant.  The kinetic part is computed from the bob velocities,
         independently of :func:`mass_matrix_at`.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import pendpaper as pp
+    >>> chain = pp.Chain.uniform(1, "fixed")
+    >>> trajectory = pp.nonlinear.simulate(chain, [1.0], t_end=5.0, samples=11)
+    >>> e = pp.nonlinear.energy(chain, np.concatenate([trajectory.q, trajectory.qdot], axis=-1))
+    >>> f"{e[0]:.6f}", bool(np.ptp(e) < 1e-9)
+    ('4.509634', True)
     """
     chain = check_chain("chain", chain)
     y = _states(chain, y)
@@ -219,7 +251,7 @@ def energy(chain: Chain, y: ArrayLike, alpha: ArrayLike = 0.0) -> NDArray[np.flo
 
 
 Lift = Callable[[float], float]
-"""The pivot's vertical acceleration ``y0''(t)``, m/s^2, upward positive: a function of time."""
+"""The pivot's vertical acceleration ``y0''(t)``, m/s², upward positive: a function of time."""
 CartForce = Callable[[float, NDArray[np.float64]], float]
 """A horizontal force on the cart, N: a function ``force(t, y)`` of time and the state ``y = (q, qdot)``."""
 
@@ -243,20 +275,20 @@ def _check_force(chain: Chain, force: object) -> CartForce | None:
 
 def equations_of_motion(chain: Chain, alpha: Alpha = 0.0, *, lift: Lift | None = None,
                         force: CartForce | None = None) -> Callable[[float, NDArray[np.float64]], NDArray]:
-    """The first-order system ``y' = rhs(t, y)``, ``y = (q, qdot)``, for :func:`scipy.integrate.solve_ivp`.
+    r"""The first-order system ``y' = rhs(t, y)``, ``y = (q, qdot)``, for :func:`scipy.integrate.solve_ivp`.
 
     Parameters
     ----------
     chain : Chain
     alpha : float or callable
-        Platform tilt in rad, constant or a function ``alpha(t)`` (tilt pivot only;
+        Platform tilt in rad, constant or a function :math:`\alpha(t)` (tilt pivot only;
         default 0, free vibration).
     lift : callable, optional
-        The pivot's vertical acceleration ``y0''(t)`` in m/s^2 (upward positive), for a pivot driven
+        The pivot's vertical acceleration ``y0''(t)`` in m/s² (upward positive), for a pivot driven
         vertically; in the pivot's frame gravity becomes ``g + y0''(t)``.  Default: none.
     force : callable, optional
         A horizontal force on the cart in N, ``force(t, y)`` (cart pivot only): the generalized force of
-        ``theta_0``.  Default: none.
+        :math:`\theta_0`.  Default: none.
 
     Returns
     -------

@@ -1,6 +1,6 @@
-"""The Ince-Strutt chart: stability over the drive's amplitude and frequency, and the tongues theory predicts.
+r"""The Ince-Strutt chart: stability over the drive's amplitude and frequency, and the tongues theory predicts.
 
-**The tongues.**  In the hanging chain's mass-normalized modes ``eta`` (``omega_i`` its natural frequencies
+**The tongues.**  In the hanging chain's mass-normalized modes ``eta`` (:math:`\omega_i` its natural frequencies
 without the drive), the vertical drive is the parametric forcing
 
     eta_i'' + omega_i^2 eta_i - (a Omega^2 / g) cos(Omega t) sum_j B_ij eta_j = 0,   B = U^T A_g U,
@@ -78,7 +78,7 @@ class Tongue(NamedTuple):
 
 @dataclass(frozen=True, eq=False)
 class Chart:
-    """An Ince-Strutt chart: the spectral radius of the Floquet multipliers over amplitude and drive frequency.
+    r"""An Ince-Strutt chart: the spectral radius of the Floquet multipliers over amplitude and drive frequency.
 
     Attributes
     ----------
@@ -88,7 +88,7 @@ class Chart:
     amplitudes : ndarray, 1-D
         The pivot's amplitudes ``a``, m.
     frequencies : ndarray, 1-D
-        The drive frequencies ``Omega``, rad/s.
+        The drive frequencies :math:`\Omega`, rad/s.
     radius : ndarray, shape ``(amplitudes.size, frequencies.size)``
         The largest ``|lambda|``: the growth of the fastest-growing motion per drive period.
 
@@ -108,7 +108,7 @@ class Chart:
 
     @property
     def stable(self) -> NDArray[np.bool_]:
-        """Where every multiplier is on the unit circle (to :data:`~pendpaper.parametric._window.STABILITY_TOL`)."""
+        r"""Where every multiplier is on the unit circle: :math:`|\lambda| \le 1 + 10^{-7}`."""
         return self.radius <= 1.0 + STABILITY_TOL
 
     @property
@@ -117,10 +117,11 @@ class Chart:
         return linear(self.chain).hanging_frequencies()
 
     def tongues(self, order: int = 1) -> tuple[Tongue, ...]:
-        """The resonance tongues of orders ``1 ... order`` (hanging chain), by centre; none for the upright one.
+        r"""The resonance tongues of orders ``1 ... order`` (hanging chain), by centre; none for the upright one.
 
-        A combination tongue is listed where its coupling ``B_ij`` is not zero (to 1e-12 of the largest); the
-        difference tongues ``omega_j - omega_i`` are absent (see :mod:`pendpaper.parametric._chart`).
+        A combination tongue is listed where its coupling :math:`B_{ij}` is not zero (to :math:`10^{-12}` of the
+        largest); the difference tongues, at :math:`\omega_j - \omega_i`, are absent: there the two modes have
+        the same Krein signature, and the multiple-scales growth rate is imaginary (no growth, no tongue).
         """
         order = integer("order", order, low=1)
         if self.upright:
@@ -163,8 +164,8 @@ class Chart:
         return out.getvalue()
 
     def plot(self, ax: Axes | None = None, *, tongues: bool = True) -> Axes:
-        """The chart on ``ax`` (or a new figure): unstable points shaded by ``ln |lambda|`` per period, stable ones
-        white; labelled tongue centres (hanging) or the averaged threshold and Acheson's bound (upright).
+        r"""The chart on ``ax`` (or a new figure): unstable points shaded by :math:`\ln|\lambda|` a period, stable
+        ones white; labelled tongue centres (hanging) or the averaged threshold and Acheson's bound (upright).
 
         Returns
         -------
@@ -204,7 +205,7 @@ class Chart:
 @set_module("pendpaper.parametric")
 def chart(chain: Chain, amplitudes: ArrayLike, frequencies: ArrayLike, *, upright: bool = False,
           unit: str = "rad/s") -> Chart:
-    """The Ince-Strutt chart of a chain on a vertically driven pivot: stability over amplitude and frequency.
+    r"""The Ince-Strutt chart of a chain on a vertically driven pivot: stability over amplitude and frequency.
 
     Every point is one Floquet computation (:func:`multipliers`), all of them vectorized; a 40 x 40 chart
     of a triple pendulum takes about a second.
@@ -215,7 +216,7 @@ def chart(chain: Chain, amplitudes: ArrayLike, frequencies: ArrayLike, *, uprigh
     amplitudes : array_like, 1-D
         The pivot's amplitudes ``a``, m (> 0).
     frequencies : array_like, 1-D
-        The drive frequencies ``Omega`` (> 0), in ``unit``.
+        The drive frequencies :math:`\Omega` (> 0), in ``unit``.
     upright : bool
         About the upright state instead of the hanging one.
     unit : {"rad/s", "Hz"}

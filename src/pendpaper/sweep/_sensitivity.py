@@ -1,31 +1,31 @@
-"""Exact eigenvalue sensitivities: ``d omega_k / d p`` from the modes, and the logarithmic sensitivity matrix.
+r"""Exact eigenvalue sensitivities: :math:`\partial\omega_k / \partial p` from the modes; the logarithmic ones.
 
-For ``K u = omega^2 M u`` with ``u^T M u = 1`` the derivative of a simple eigenvalue is
-``d(omega^2)/dp = u^T (dK/dp - omega^2 dM/dp) u`` (Rayleigh; Fox and Kapoor 1968), and
-``d omega / dp`` is that over ``2 omega``.  The matrices' derivatives are taken exactly, as
-quadratic forms of the mode shapes in the bob positions ``x`` (pivot ``x_0`` first) where the
-mass is diagonal, ``sum m_i x_i^2`` (plus ``m_0 x_0^2`` for a cart), and the link angles
-``theta_j = (x_j - x_{j-1}) / l_j`` carry the potential
-``sum_j g T_j l_j theta_j^2 + sum_j k_rj (theta_j - theta_{j-1})^2`` (halves dropped;
-``T_j = m_j + ... + m_n``, ``theta_0 = 0``: the platform at zero tilt).  With ``h = D^T k_r D theta``
-the hinge force on each link (:func:`pendpaper.model.hinge_difference`):
+For :math:`K u = \omega^2 M u` with :math:`u^T M u = 1` the derivative of a simple eigenvalue is
+:math:`\partial(\omega^2)/\partial p = u^T (\partial K/\partial p - \omega^2\, \partial M/\partial p)\, u`
+(Rayleigh; Fox and Kapoor 1968), and :math:`\partial\omega / \partial p` is that over :math:`2\omega`.  The
+matrices' derivatives are taken exactly, as quadratic forms of the mode shapes in the bob positions :math:`x`
+(pivot :math:`x_0` first) where the mass is diagonal, :math:`\sum m_i x_i^2` (plus :math:`m_0 x_0^2` for a cart),
+and the link angles :math:`\theta_j = (x_j - x_{j-1}) / l_j` carry the potential
+:math:`\sum_j g T_j l_j \theta_j^2 + \sum_j k_{rj} (\theta_j - \theta_{j-1})^2` (halves dropped;
+:math:`T_j = m_j + \ldots + m_n`, :math:`\theta_0 = 0`: the platform at zero tilt).  With
+:math:`h = D^T k_r D \theta` the hinge force on each link (:func:`pendpaper.model.hinge_difference`):
 
-=================  =====================================================  ===================
-parameter          ``dK/dp``                                              ``dM/dp``
-=================  =====================================================  ===================
-``m_k``            ``g sum_{j<=k} l_j theta_j^2``                         ``x_k^2``
-``l_k``            ``-g T_k theta_k^2 - 2 theta_k h_k / l_k``             0
-``k_rk``           ``(theta_k - theta_{k-1})^2``                          0
-``m_0``            0                                                      ``x_0^2``
-``g``              ``sum_j T_j l_j theta_j^2``                            0
-every mass x s     ``g sum_j T_j l_j theta_j^2`` (at ``s = 1``)           ``sum m x^2 = 1``
-=================  =====================================================  ===================
+==========================  ======================================================  ===============================
+parameter                   :math:`\partial K / \partial p`                         :math:`\partial M / \partial p`
+==========================  ======================================================  ===============================
+:math:`m_k`                 :math:`g \sum_{j \le k} l_j \theta_j^2`                 :math:`x_k^2`
+:math:`l_k`                 :math:`-g T_k \theta_k^2 - 2 \theta_k h_k / l_k`        0
+:math:`k_{rk}`              :math:`(\theta_k - \theta_{k-1})^2`                     0
+:math:`m_0`                 0                                                       :math:`x_0^2`
+:math:`g`                   :math:`\sum_j T_j l_j \theta_j^2`                       0
+every mass times :math:`s`  :math:`g \sum_j T_j l_j \theta_j^2` (at :math:`s = 1`)  :math:`\sum m x^2 = 1`
+==========================  ======================================================  ===============================
 
-(For ``l_k`` the positions are held fixed while ``theta_k = (x_k - x_{k-1}) / l_k`` changes.)
-Eigenvalues closer than ``CLUSTER_RTOL`` (relative, in ``omega``) are treated as one repeated
+(For :math:`l_k` the positions are held fixed while :math:`\theta_k = (x_k - x_{k-1}) / l_k` changes.)
+Eigenvalues closer than ``CLUSTER_RTOL`` (relative, in :math:`\omega`) are treated as one repeated
 eigenvalue: there the sorted frequencies are not differentiable, and the values returned are the
-eigenvalues of the projected problem ``U^T (dK - omega^2 dM) U`` over the cluster's modes, sorted
-ascending: the one-sided derivatives of the sorted frequencies as ``p`` increases (as ``p``
+eigenvalues of the projected problem :math:`U^T (\partial K - \omega^2 \partial M)\, U` over the cluster's modes,
+sorted ascending: the one-sided derivatives of the sorted frequencies as :math:`p` increases (as :math:`p`
 decreases, the same numbers in the reverse order).
 """
 
@@ -103,7 +103,7 @@ def _clusters(omega: Array) -> list[tuple[int, int]]:
 
 
 def _derivatives(chain: Chain, parameter: str, found: Modes) -> Array:
-    """``d omega_k / d p`` for every mode (columns) and every instance of ``parameter`` (rows), from ``found``."""
+    r""":math:`\partial\omega_k / \partial p` of every mode (columns), each instance of ``parameter`` (rows)."""
     omega, shapes = found
     lam = omega**2
     dk, dm = _forms(chain, shapes, shapes, parameter)
@@ -125,7 +125,7 @@ def _derivatives(chain: Chain, parameter: str, found: Modes) -> Array:
 
 @set_module("pendpaper.sweep")
 def derivative(chain: Chain, parameter: str, *, link: int | None = None, unit: str = "rad/s") -> Array:
-    """The exact derivative ``d omega_k / d p`` of every natural frequency, from the modes.
+    r"""The exact derivative :math:`\partial \omega_k / \partial p` of every natural frequency, from the modes.
 
     Parameters
     ----------
@@ -134,18 +134,18 @@ def derivative(chain: Chain, parameter: str, *, link: int | None = None, unit: s
     parameter : {"mass", "length", "stiffness", "cart_mass", "mass_scale", "g"}
         As for :func:`pendpaper.sweep.vary`: a link's mass (kg), length (m) or hinge
         stiffness (N m/rad, tilt only), the cart mass (kg, cart only), a factor ``s``
-        multiplying every mass (bobs and cart; the derivative at ``s = 1``), or g (m/s^2).
+        multiplying every mass (bobs and cart; the derivative at ``s = 1``), or g (m/s²).
     link : int, optional
         For ``"mass"``, ``"length"`` and ``"stiffness"`` (and only for them, where it is
         required): the link, 1-based from the top.
     unit : {"rad/s", "Hz"}
-        The unit of the frequency in the derivative: rad/s (``d omega / d p``, the
-        default) or Hz (``d f / d p = (d omega / d p) / (2 pi)``).
+        The unit of the frequency in the derivative: rad/s (:math:`\partial \omega / \partial p`, the
+        default) or Hz (:math:`\partial f / \partial p = (\partial \omega / \partial p) / 2\pi`).
 
     Returns
     -------
     ndarray, shape (chain.ndof,)
-        ``d omega_k / d p`` in rad/s (or Hz) per unit of the parameter, in the order of
+        :math:`\partial \omega_k / \partial p` in rad/s (or Hz) per unit of the parameter, in the order of
         :func:`~pendpaper.modal.natural_frequencies`; the cart's rigid mode has derivative 0.
         Within a cluster of frequencies closer than ``CLUSTER_RTOL`` (relative) the values are
         the eigenvalues of the projected problem, sorted ascending: the one-sided derivatives
@@ -187,7 +187,7 @@ def derivative(chain: Chain, parameter: str, *, link: int | None = None, unit: s
 
 @dataclass(frozen=True, eq=False)
 class Sensitivity:
-    """Logarithmic sensitivities ``d ln omega_k / d ln p_j`` of a chain, as :func:`sensitivity` returns them.
+    r"""Logarithmic sensitivities :math:`\partial \ln \omega_k / \partial \ln p_j` of a chain (:func:`sensitivity`).
 
     Attributes
     ----------
@@ -200,6 +200,16 @@ class Sensitivity:
         Mode numbers (integers), 1 = the lowest non-zero frequency.
     frequencies : ndarray, shape (k,)
         Those modes' frequencies, rad/s.
+
+    Examples
+    --------
+    >>> import pendpaper as pp
+    >>> s = pp.sweep.sensitivity(pp.Chain.uniform(2, "cart"))
+    >>> s.parameters, s.modes.tolist()
+    (('m_1', 'm_2', 'l_1', 'l_2', 'm_0', 'g'), [1, 2])
+    >>> s.values.round(4)
+    array([[ 0.0305,  0.1362, -0.1057, -0.3943, -0.1667,  0.5   ],
+           [-0.1138,  0.2805, -0.3943, -0.1057, -0.1667,  0.5   ]])
     """
 
     values: Array
@@ -254,7 +264,7 @@ def _tex(label: str) -> str:
 
 @set_module("pendpaper.sweep")
 def sensitivity(chain: Chain) -> Sensitivity:
-    """The matrix of logarithmic sensitivities ``d ln omega_k / d ln p_j`` over every parameter of the chain.
+    r"""The logarithmic sensitivities :math:`\partial \ln \omega_k / \partial \ln p_j` to every parameter of a chain.
 
     Each link's mass and length, each hinge stiffness (tilt), the cart mass (cart) and g; the
     cart's rigid mode (``ln 0``) is left out.  A zero hinge stiffness has sensitivity 0.

@@ -95,7 +95,7 @@ def vary(
     chain: Chain, parameter: str, values: ArrayLike, *, link: int | None = None, method: str = "auto",
     unit: str = "rad/s",
 ) -> NDArray[np.float64]:
-    """Natural frequencies along a one-parameter sweep.
+    r"""Natural frequencies along a one-parameter sweep.
 
     The structured solver (``method="auto"`` or ``"structured"``) builds the
     factors of every point at once (:class:`pendpaper.model.ChainArrays`) and
@@ -115,7 +115,7 @@ def vary(
           top link to the platform), N m/rad, >= 0; tilting pivot only;
         * ``"cart_mass"``: the cart mass ``m_0``, kg, > 0; translating pivot (cart) only;
         * ``"mass_scale"``: a factor, > 0, multiplying every mass (bobs and cart) of ``chain``;
-        * ``"g"``: the gravitational acceleration, m/s^2, > 0.
+        * ``"g"``: the gravitational acceleration, m/s², > 0.
     values : array_like
         The values of ``parameter``, one-dimensional (one sweep point each), in the units above.
     link : int, optional
@@ -124,7 +124,7 @@ def vary(
     method : {"auto", "structured", "dense"}
         The solver (see above); all three give the same frequencies to rounding.
     unit : {"rad/s", "Hz"}
-        The unit of the frequencies returned: angular (the default) or ordinary, ``omega / (2 pi)``.
+        The unit of the frequencies returned: angular (the default) or ordinary, :math:`\omega / 2\pi`.
 
     Returns
     -------
@@ -200,6 +200,15 @@ class Extremum(NamedTuple):
     interior : bool
         True for a stationary point inside the range; False when the extremum
         is at an end of it (then ``at`` is that end).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import pendpaper as pp
+    >>> chain = pp.Chain.uniform(8, "cart")
+    >>> e = pp.sweep.extremum(chain, "length", np.linspace(0.1, 1.0, 91), (5, 4), link=7)
+    >>> f"{e.at:.6f}", f"{e.value:.6f}", e.interior
+    ('0.751831', '1.702289', True)
     """
 
     at: float

@@ -40,9 +40,9 @@ def _unit_scaled(arr: NDArray, axis: int | None = None) -> NDArray:
 
 @set_module("pendpaper.veering")
 def mac(phi_a: ArrayLike, phi_b: ArrayLike, mass: ArrayLike | None = None) -> NDArray[np.float64]:
-    """Modal assurance criterion between the columns of ``phi_a`` and ``phi_b``.
+    r"""Modal assurance criterion between the columns of ``phi_a`` and ``phi_b``.
 
-    ``MAC_ij = |a_i^H M b_j|^2 / ((a_i^H M a_i) (b_j^H M b_j))``: 1 for shapes that are
+    :math:`\mathrm{MAC}_{ij} = \frac{|a_i^H M b_j|^2}{(a_i^H M a_i)(b_j^H M b_j)}`: 1 for shapes that are
     multiples of each other, 0 for M-orthogonal ones.
 
     Parameters
@@ -60,7 +60,8 @@ def mac(phi_a: ArrayLike, phi_b: ArrayLike, mass: ArrayLike | None = None) -> ND
 
     Examples
     --------
-    >>> mac([1.0, 0.0], [[1.0, 1.0], [0.0, 1.0]]).round(3)
+    >>> import pendpaper as pp
+    >>> pp.veering.mac([1.0, 0.0], [[1.0, 1.0], [0.0, 1.0]]).round(3)
     array([[1. , 0.5]])
     """
     a, b = _columns("phi_a", phi_a), _columns("phi_b", phi_b)
@@ -110,6 +111,15 @@ class ModeSweep:
     solve : callable, optional
         ``solve(value) -> (frequencies, shapes, mass)``; lets :func:`veering_points`
         locate a closest approach between grid points.
+
+    Examples
+    --------
+    >>> import pendpaper as pp
+    >>> s = pp.veering.ModeSweep.of(pp.Chain.uniform(3, "cart"), "mass", [1.0, 2.0, 3.0], link=1)
+    >>> s.frequencies.shape, s.shapes.shape
+    ((3, 3), (3, 4, 3))
+    >>> s.frequencies[0].round(6)
+    array([3.02992 , 5.694387, 8.724307])
     """
 
     values: NDArray[np.float64]
@@ -163,7 +173,7 @@ class ModeSweep:
         return cls.compute(lambda v: chain_modes(chain_at(chain, parameter, v, link)), values)
 
     def gap(self, lower: int) -> NDArray[np.float64]:
-        """``omega_{lower+1} - omega_lower`` at every value (``lower`` a mode number)."""
+        r""":math:`\omega_{lower+1} - \omega_{lower}` at every value (``lower`` a mode number)."""
         last = self.first_mode + self.frequencies.shape[1] - 2
         j = integer("lower", lower, low=self.first_mode, high=last, what="a mode number") - self.first_mode
         return self.frequencies[:, j + 1] - self.frequencies[:, j]
@@ -197,6 +207,14 @@ class TrackedModes(NamedTuple):
         MAC of branch ``j``'s shape between steps ``i`` and ``i + 1``.
     first_mode : int
         Mode number of sorted column 0.
+
+    Examples
+    --------
+    >>> import pendpaper as pp
+    >>> s = pp.veering.ModeSweep.of(pp.Chain.uniform(3, "cart"), "mass", [1.0, 2.0, 3.0], link=1)
+    >>> tracked = pp.veering.track_modes(s)
+    >>> tracked.order.tolist(), f"{tracked.mac.min():.3f}"
+    ([[0, 1, 2], [0, 1, 2], [0, 1, 2]], '0.849')
     """
 
     values: NDArray[np.float64]
@@ -220,8 +238,8 @@ def track_modes(sweep: ModeSweep) -> TrackedModes:
     Examples
     --------
     >>> import pendpaper as pp
-    >>> s = ModeSweep.of(pp.Chain.uniform(3, "cart"), "mass", [1.0, 2.0, 3.0], link=1)
-    >>> track_modes(s).order.tolist()
+    >>> s = pp.veering.ModeSweep.of(pp.Chain.uniform(3, "cart"), "mass", [1.0, 2.0, 3.0], link=1)
+    >>> pp.veering.track_modes(s).order.tolist()
     [[0, 1, 2], [0, 1, 2], [0, 1, 2]]
     """
     p, m = instance("sweep", sweep, ModeSweep, "a ModeSweep").frequencies.shape
@@ -239,7 +257,7 @@ def track_modes(sweep: ModeSweep) -> TrackedModes:
 
 
 class Veering(NamedTuple):
-    """A closest approach of sorted modes ``lower`` and ``lower + 1`` (see :func:`veering_points`).
+    r"""A closest approach of sorted modes ``lower`` and ``lower + 1`` (see :func:`veering_points`).
 
     Attributes
     ----------
@@ -248,13 +266,22 @@ class Veering(NamedTuple):
     at : float
         Parameter value of the smallest gap.
     gap : float
-        The smallest ``omega_{lower+1} - omega_lower`` (rad/s).
+        The smallest :math:`\omega_{lower+1} - \omega_{lower}` (rad/s).
     before, after : float
         The parameter values whose shapes are compared.
     mac_keep : tuple of float
         MAC of mode ``lower`` before with ``lower`` after, and of ``lower + 1`` with ``lower + 1``.
     mac_exchange : tuple of float
         MAC of mode ``lower`` before with ``lower + 1`` after, and of ``lower + 1`` before with ``lower`` after.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import pendpaper as pp
+    >>> sweep = pp.veering.ModeSweep.of(pp.Chain.uniform(8, "cart"), "length", np.linspace(0.1, 1.0, 91), link=7)
+    >>> v = pp.veering.veering_points(sweep)[0]
+    >>> v.lower, f"{v.at:.4f}", f"{v.gap:.4f}", v.exchanged
+    (4, '0.7518', '1.7023', False)
     """
 
     lower: int
@@ -321,6 +348,14 @@ def veering_points(sweep: ModeSweep, pairs: Sequence[int] | None = None, *, spre
         Ordered by pair, then by parameter.  :attr:`Veering.exchanged` tells a
         veering (the modes swap shapes) from a mere shallow approach.  With a
         ``solve`` the location is refined between grid points.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import pendpaper as pp
+    >>> sweep = pp.veering.ModeSweep.of(pp.Chain.uniform(8, "cart"), "length", np.linspace(0.1, 1.0, 91), link=7)
+    >>> [(v.lower, round(v.at, 3)) for v in pp.veering.veering_points(sweep)]
+    [(4, 0.752), (5, 0.438), (6, 0.274), (7, 0.18)]
     """
     instance("sweep", sweep, ModeSweep, "a ModeSweep")
     if not finite("spread", spread) > 1:
@@ -365,6 +400,13 @@ def link_mode(chain: Chain, link: int) -> tuple[float, NDArray[np.float64]]:
         The higher natural frequency of the clamped two-mass system (rad/s).
     shape : ndarray, shape (ndof,)
         Its shape in horizontal positions (cart first), zero off the link's masses.
+
+    Examples
+    --------
+    >>> import pendpaper as pp
+    >>> w, shape = pp.veering.link_mode(pp.Chain.uniform(3, "fixed"), 2)
+    >>> f"{w:.6f}", f"{shape[1] / shape[0]:.6f}", bool(shape[2] == 0)
+    ('7.821498', '-0.618034', True)
     """
     chain = check_chain("chain", chain)
     link = integer("link", link, low=1, high=chain.n, what="a link number")
