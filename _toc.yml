@@ -59,7 +59,6 @@ parts:
           - file: book/api/symbolic
           - file: book/api/internals
           - file: book/api/kernels
-          - file: book/api/symbolic-internals
           - file: book/api/figure-internals
           - file: book/api/figure-drawing
       - file: book/cite

@@ -32,7 +32,7 @@ MORE_PAGES = {  # a namespace page -> the pages that continue it (each under ~25
     "api/response": ["api/response-tilt"],
     "api/figures": ["api/figures-translation", "api/figures-masses", "api/figures-lengths", "api/figures-tilt",
                     "api/figures-stiffness"],
-    "api/internals": ["api/kernels", "api/symbolic-internals", "api/figure-internals", "api/figure-drawing"],
+    "api/internals": ["api/kernels", "api/figure-internals", "api/figure-drawing"],
 }
 MAX_BYTES = 400_000
 MAX_PHONE_LINES = 680

@@ -333,7 +333,7 @@ def test_prose_and_docstrings_name_only_what_exists():
 
 PRIVATE = re.compile(r"(?<![\w/.\-])(?:pp|pendpaper)(?:\.[A-Za-z]\w*)*\._[a-z]\w*(?:\.\w+)*")
 """A private name under the package: ``pendpaper.sweep._vary``, ``pendpaper._linalg.dqds``, ``pp.modal._forms.x``."""
-ABOUT_INTERNALS = {"book/api/internals.md", "book/api/kernels.md", "book/api/symbolic-internals.md",
+ABOUT_INTERNALS = {"book/api/internals.md", "book/api/kernels.md",
                    "book/api/figure-internals.md", "book/api/figure-drawing.md", "CONTRIBUTING.md",
                    "book/performance.ipynb"}
 """Pages about the internals, which name them: the internals pages of the API, the contributors' guide, and
