@@ -68,7 +68,8 @@ def test_every_public_namespace_has_a_page():
     # the recipes, the API's index, then its namespace pages in PAGES's order, each followed by the pages that
     # continue it, internals (prose among them) and the other internals pages last
     assert files[start:start + 2 + len(namespace_pages)] == ["book/howto", "book/api", *namespace_pages]
-    assert namespace_pages[-5:] == [f"book/{p}" for p in ["api/internals", *MORE_PAGES["api/internals"]]]
+    internals = [f"book/{p}" for p in ["api/internals", *MORE_PAGES["api/internals"]]]
+    assert namespace_pages[-len(internals):] == internals
 
 
 @pytest.mark.parametrize("namespace", sorted({**PAGES, **INTERNALS}))

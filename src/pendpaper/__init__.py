@@ -10,7 +10,7 @@ The package is layered; each layer uses only the ones above it in this list:
 * :mod:`pendpaper.model` -- :class:`~pendpaper.model.Chain` and its matrices, in the paper's link
   angles and in horizontal bob positions;
 * :mod:`pendpaper.modal` -- :func:`~pendpaper.modal.natural_frequencies` and :func:`~pendpaper.modal.modes`, by
-  structured solvers built on private numerical kernels (``pendpaper._linalg``);
+  structured solvers (LAPACK and dqds kernels: the book's performance chapter);
 * the studies -- :mod:`pendpaper.sweep`, :mod:`pendpaper.veering`,
   :mod:`pendpaper.continuum`, :mod:`pendpaper.response`, :mod:`pendpaper.design` -- and the nonlinear
   chain, :mod:`pendpaper.nonlinear`;
