@@ -11,11 +11,10 @@ The data figures, 8-50, take the chain and the swept values as arguments
 (defaults: the paper's; see :mod:`.studies`), and :func:`figure_data` gives the
 numbers each plots, :func:`write_figure_data` writes them as CSV::
 
-    from pendpaper import Chain
-    from pendpaper.figures import fig28, figure_data
-    fig28()                                           # the paper's Fig. 28: l_3 of the cart 8-pendulum
-    fig28(Chain.uniform(6, "cart"), [0.5, 1.0, 2.0], link=5)  # l_5 of a 6-pendulum, three lengths
-    figure_data(28).curves                            # the paper's curves, rad/s, one column per mode
+    import pendpaper as pp
+    pp.figures.fig28()                                # the paper's Fig. 28: l_3 of the cart 8-pendulum
+    pp.figures.fig28(pp.Chain.uniform(6, "cart"), [0.5, 1.0, 2.0], link=5)  # l_5 of a 6-pendulum, three lengths
+    pp.figures.figure_data(28).curves                 # the paper's curves, rad/s, one column per mode
 
 How a figure shows itself
 -------------------------
@@ -122,7 +121,33 @@ globals().update({key: spec.function for key, spec in FIGURES.items()})
 
 @set_module(__name__)
 def figure(ref: int | str, *args: object, **kwargs: object) -> Figure:
-    """Draw a paper figure by number (``12``) or id (``"fig12"``); further arguments go to its ``figNN``."""
+    """Draw a paper figure by number (``12``) or id (``"fig12"``); further arguments go to its ``figNN``.
+
+    Parameters
+    ----------
+    ref : int or str
+        The figure's number, 1-50, or its id, ``"fig01"`` ... ``"fig50"``.
+    *args, **kwargs
+        Passed to the figure's function (for the data figures 8-50: ``chain``, ``values``, ...).
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        The figure; it shows itself as the value of a notebook cell.
+
+    Raises
+    ------
+    ValueError
+        If ``ref`` names no paper figure.
+
+    Examples
+    --------
+    >>> import pendpaper as pp
+    >>> fig = pp.figures.figure(12, values=[1.0, 20.0])  # Fig. 12 at two cart masses
+    >>> import matplotlib.figure
+    >>> isinstance(fig, matplotlib.figure.Figure)
+    True
+    """
     key = ref if isinstance(ref, str) else f"fig{integer('ref', ref):02d}"
     if key not in FIGURES:
         raise ValueError(f"ref must be a paper figure number 1-50 or id 'fig01'..'fig50', got {ref!r}")

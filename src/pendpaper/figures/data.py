@@ -298,8 +298,8 @@ def figure_data(ref: int | str, chain: Chain | None = None, values: npt.ArrayLik
 
     Examples
     --------
-    >>> from pendpaper.figures import figure_data
-    >>> d = figure_data(12, values=[1.0, 20.0])
+    >>> import pendpaper as pp
+    >>> d = pp.figures.figure_data(12, values=[1.0, 20.0])
     >>> d.columns, d.curves.round(3).tolist()
     (('m_0', 'omega_1', 'omega_2'), [[3.527, 6.813], [2.496, 5.83]])
     """

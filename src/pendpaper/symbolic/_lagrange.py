@@ -48,10 +48,15 @@ def _derivation(func: Callable[[str, int], R]) -> Callable[[str, int], R]:
 
 @set_module("pendpaper.symbolic")
 def time_derivative(expr: sp.Expr, chains: Iterable[Triple]) -> sp.Expr:
-    """``d expr / dt`` by the chain rule along ``(x, xdot, xddot)`` triples.
+    r"""The time derivative of ``expr`` by the chain rule along ``(x, xdot, xddot)`` triples.
 
-    A rate is a symbol of its own (``thetadot_1``), so the total time derivative of an expression in the
-    coordinates and their rates is ``sum_x (d expr / dx) xdot + (d expr / dxdot) xddot``.
+    A rate is a symbol of its own (``thetadot_1``), so the total time derivative of an expression :math:`f` in the
+    coordinates and their rates is
+
+    .. math::
+
+        \dot f = \sum_x \left(\frac{\partial f}{\partial x}\, \dot x
+                 + \frac{\partial f}{\partial \dot x}\, \ddot x\right).
 
     Parameters
     ----------
@@ -91,12 +96,16 @@ def time_derivative(expr: sp.Expr, chains: Iterable[Triple]) -> sp.Expr:
 def euler_lagrange(
     lagrangian: sp.Expr, coordinates: Sequence[Triple], prescribed: Sequence[Triple] = ()
 ) -> sp.ImmutableMatrix:
-    """The Euler-Lagrange expressions ``d/dt(dL/dqdot_k) - dL/dq_k`` (eq. 8), one per coordinate.
+    r"""The Euler-Lagrange expressions (eq. 8), one per coordinate.
+
+    .. math::
+
+        \frac{d}{dt} \frac{\partial L}{\partial \dot q_k} - \frac{\partial L}{\partial q_k}
 
     Parameters
     ----------
     lagrangian : sympy expression
-        ``L(q, qdot; prescribed)``.
+        :math:`L(q, \dot q)`, with the prescribed quantities as parameters.
     coordinates : sequence of tuple
         The generalized coordinates, as triples ``(q, qdot, qddot)``.
     prescribed : sequence of tuple, optional
@@ -107,6 +116,16 @@ def euler_lagrange(
     -------
     sympy.ImmutableMatrix, shape (len(coordinates), 1)
         The equations of motion read ``expression = 0``.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> import pendpaper.symbolic
+    >>> s = pendpaper.symbolic.chain_symbols("fixed", 1)
+    >>> (theta, thetadot, _), = s.coordinates
+    >>> L = s.masses[0] * s.lengths[0] ** 2 * thetadot**2 / 2 + s.g * s.masses[0] * s.lengths[0] * sp.cos(theta)
+    >>> pendpaper.symbolic.euler_lagrange(L, s.coordinates)
+    Matrix([[g*l_1*m_1*sin(theta_1) + l_1**2*m_1*thetaddot_1]])
     """
     instance("lagrangian", lagrangian, sp.Basic, "a sympy expression")
     for name, triples in (("coordinates", coordinates), ("prescribed", prescribed)):
@@ -123,7 +142,7 @@ def euler_lagrange(
 @set_module("pendpaper.symbolic")
 @_derivation
 def pivot_position(pivot: Pivot, n: int) -> Point:
-    """Where the top link hangs, ``(x_0, y_0)``: ``(theta_0, 0)`` on the cart, the origin otherwise.
+    r"""Where the top link hangs, :math:`(x_0, y_0)`: :math:`(\theta_0, 0)` on the cart, the origin otherwise.
 
     Parameters
     ----------
@@ -135,7 +154,7 @@ def pivot_position(pivot: Pivot, n: int) -> Point:
     Returns
     -------
     tuple of sympy expression
-        The pivot's horizontal and vertical position; the cart runs along ``y = 0``.
+        The pivot's horizontal and vertical position; the cart runs along :math:`y = 0`.
 
     Raises
     ------
@@ -155,7 +174,35 @@ def pivot_position(pivot: Pivot, n: int) -> Point:
 @set_module("pendpaper.symbolic")
 @_derivation
 def positions(pivot: Pivot, n: int) -> tuple[Point, ...]:
-    """Bob positions ``(x_i, y_i)``, ``i = 1 ... n``, y upward (eqs. 21, 60)."""
+    r"""Bob positions :math:`(x_i, y_i)`, :math:`i = 1, \dots, n`, :math:`y` upward (eqs. 21, 60).
+
+    Each bob hangs a link length below the previous one (the first below the pivot,
+    :func:`~pendpaper.symbolic.pivot_position`): :math:`x_i = x_{i-1} + l_i \sin\theta_i`,
+    :math:`y_i = y_{i-1} - l_i \cos\theta_i`.
+
+    Parameters
+    ----------
+    pivot : {"fixed", "cart", "tilt"}
+        The pivot.
+    n : int
+        Number of links, >= 1.
+
+    Returns
+    -------
+    tuple of tuple of sympy expression
+        ``(x_i, y_i)`` for each bob, top first.
+
+    Raises
+    ------
+    ValueError
+        If ``pivot`` is unknown or ``n`` is not an integer >= 1.
+
+    Examples
+    --------
+    >>> import pendpaper.symbolic
+    >>> pendpaper.symbolic.positions("fixed", 1)
+    ((l_1*sin(theta_1), -l_1*cos(theta_1)),)
+    """
     s = chain_symbols(pivot, n)
     x, y = pivot_position(pivot, n)
     out = []
@@ -172,7 +219,31 @@ def _chains(s: ChainSymbols) -> tuple[Triple, ...]:
 @set_module("pendpaper.symbolic")
 @_derivation
 def velocities(pivot: Pivot, n: int) -> tuple[Point, ...]:
-    """Bob velocities ``(xdot_i, ydot_i)`` (eqs. 22, 61)."""
+    r"""Bob velocities :math:`(\dot x_i, \dot y_i)` (eqs. 22, 61), the time derivatives of :func:`positions`.
+
+    Parameters
+    ----------
+    pivot : {"fixed", "cart", "tilt"}
+        The pivot.
+    n : int
+        Number of links, >= 1.
+
+    Returns
+    -------
+    tuple of tuple of sympy expression
+        ``(xdot_i, ydot_i)`` for each bob, top first, in the coordinates and their rates.
+
+    Raises
+    ------
+    ValueError
+        If ``pivot`` is unknown or ``n`` is not an integer >= 1.
+
+    Examples
+    --------
+    >>> import pendpaper.symbolic
+    >>> pendpaper.symbolic.velocities("cart", 1)
+    ((l_1*thetadot_1*cos(theta_1) + thetadot_0, l_1*thetadot_1*sin(theta_1)),)
+    """
     s = chain_symbols(pivot, n)
     return tuple((time_derivative(x, _chains(s)), time_derivative(y, _chains(s))) for x, y in positions(pivot, n))
 
@@ -180,7 +251,34 @@ def velocities(pivot: Pivot, n: int) -> tuple[Point, ...]:
 @set_module("pendpaper.symbolic")
 @_derivation
 def kinetic_energy(pivot: Pivot, n: int) -> sp.Expr:
-    """``1/2 sum m_i v_i^2``, plus ``1/2 m_0 thetadot_0^2`` for the cart (eqs. 23, 62)."""
+    r"""The kinetic energy :math:`T = \tfrac12 \sum_i m_i v_i^2` (eqs. 23, 62).
+
+    Plus :math:`\tfrac12 m_0 \dot\theta_0^2` for the cart.
+
+    Parameters
+    ----------
+    pivot : {"fixed", "cart", "tilt"}
+        The pivot.
+    n : int
+        Number of links, >= 1.
+
+    Returns
+    -------
+    sympy expression
+        :math:`T` in the coordinates' rates and the angles, unsimplified.
+
+    Raises
+    ------
+    ValueError
+        If ``pivot`` is unknown or ``n`` is not an integer >= 1.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> import pendpaper.symbolic
+    >>> sp.simplify(pendpaper.symbolic.kinetic_energy("fixed", 1))
+    l_1**2*m_1*thetadot_1**2/2
+    """
     s = chain_symbols(pivot, n)
     bobs = sum(m * (xd**2 + yd**2) for m, (xd, yd) in zip(s.masses, velocities(pivot, n), strict=True)) / 2
     return bobs + (s.cart_mass * s.qd[0] ** 2 / 2 if s.cart_mass is not None else 0)
@@ -189,7 +287,7 @@ def kinetic_energy(pivot: Pivot, n: int) -> sp.Expr:
 @set_module("pendpaper.symbolic")
 @_derivation
 def gravitational_energy(pivot: Pivot, n: int) -> sp.Expr:
-    """The bobs' potential energy in gravity, ``g sum_i m_i y_i`` (eqs. 24, 66); the pivot (and cart) at height 0.
+    r"""The bobs' potential energy in gravity, :math:`g \sum_i m_i y_i` (eqs. 24, 66); the pivot (and cart) at height 0.
 
     Parameters
     ----------
@@ -219,7 +317,8 @@ def gravitational_energy(pivot: Pivot, n: int) -> sp.Expr:
 
 @set_module("pendpaper.symbolic")
 def hinge_bending(n: int) -> tuple[sp.Expr, ...]:
-    """Bending angles of the tilt pivot's hinges: ``theta'_1 - alpha`` (eq. 59), then ``theta'_i - theta'_{i-1}``.
+    r"""Bending angles of the tilt pivot's hinges: :math:`\theta'_1 - \alpha` (eq. 59), then
+    :math:`\theta'_i - \theta'_{i-1}`.
 
     Parameters
     ----------
@@ -250,9 +349,9 @@ def hinge_bending(n: int) -> tuple[sp.Expr, ...]:
 @set_module("pendpaper.symbolic")
 @_derivation
 def hinge_energy(pivot: Pivot, n: int) -> sp.Expr:
-    """The hinge springs' potential energy, ``1/2 sum_i k_ri b_i^2`` for the tilt pivot (eq. 65); 0 for the others.
+    r"""The hinge springs' potential energy, :math:`\tfrac12 \sum_i k_{ri} b_i^2` (tilt pivot, eq. 65); 0 otherwise.
 
-    ``b_i`` are the bending angles of :func:`~pendpaper.symbolic.hinge_bending`.
+    :math:`b_i` are the bending angles of :func:`~pendpaper.symbolic.hinge_bending`.
 
     Parameters
     ----------
@@ -284,20 +383,101 @@ def hinge_energy(pivot: Pivot, n: int) -> sp.Expr:
 
 @set_module("pendpaper.symbolic")
 def potential_energy(pivot: Pivot, n: int) -> sp.Expr:
-    """Gravity plus hinge springs (eqs. 6, 24, 55, 67)."""
+    r"""The potential energy :math:`V`: gravity plus hinge springs (eqs. 6, 24, 55, 67).
+
+    The sum of :func:`gravitational_energy` and :func:`hinge_energy`.
+
+    Parameters
+    ----------
+    pivot : {"fixed", "cart", "tilt"}
+        The pivot.
+    n : int
+        Number of links, >= 1.
+
+    Returns
+    -------
+    sympy expression
+        :math:`V` in the coordinates (and, for the tilt pivot, :math:`\alpha`).
+
+    Raises
+    ------
+    ValueError
+        If ``pivot`` is unknown or ``n`` is not an integer >= 1.
+
+    Examples
+    --------
+    >>> import pendpaper.symbolic
+    >>> pendpaper.symbolic.potential_energy("tilt", 1)
+    -g*l_1*m_1*cos(thetaprime_1) + k_r1*(thetaprime_1 - alpha)**2/2
+    """
     return gravitational_energy(pivot, n) + hinge_energy(pivot, n)
 
 
 @set_module("pendpaper.symbolic")
 def lagrangian(pivot: Pivot, n: int) -> sp.Expr:
-    """``L = T - V`` (eqs. 7, 13, 25, 56, 68)."""
+    r"""The Lagrangian :math:`L = T - V` (eqs. 7, 13, 25, 56, 68).
+
+    :func:`kinetic_energy` minus :func:`potential_energy`.
+
+    Parameters
+    ----------
+    pivot : {"fixed", "cart", "tilt"}
+        The pivot.
+    n : int
+        Number of links, >= 1.
+
+    Returns
+    -------
+    sympy expression
+        :math:`L` in the coordinates and their rates (and the tilt for the tilt pivot).
+
+    Raises
+    ------
+    ValueError
+        If ``pivot`` is unknown or ``n`` is not an integer >= 1.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> import pendpaper.symbolic
+    >>> sp.simplify(pendpaper.symbolic.lagrangian("fixed", 1))
+    l_1*m_1*(2*g*cos(theta_1) + l_1*thetadot_1**2)/2
+    """
     return kinetic_energy(pivot, n) - potential_energy(pivot, n)
 
 
 @set_module("pendpaper.symbolic")
 @_derivation
 def equations_of_motion(pivot: Pivot, n: int) -> sp.ImmutableMatrix:
-    """The nonlinear Euler-Lagrange equations, ``expression_k = 0`` for each coordinate (eqs. 9-10, 15-17, 35)."""
+    """The nonlinear Euler-Lagrange equations, one expression per coordinate, each ``= 0`` (eqs. 9-10, 15-17, 35).
+
+    :func:`euler_lagrange` of :func:`lagrangian` in the coordinates of
+    :func:`~pendpaper.symbolic.chain_symbols` (the tilt prescribed).
+
+    Parameters
+    ----------
+    pivot : {"fixed", "cart", "tilt"}
+        The pivot.
+    n : int
+        Number of links, >= 1.
+
+    Returns
+    -------
+    sympy.ImmutableMatrix, shape (ndof, 1)
+        The equations of motion read ``expression = 0``.
+
+    Raises
+    ------
+    ValueError
+        If ``pivot`` is unknown or ``n`` is not an integer >= 1.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> import pendpaper.symbolic
+    >>> pendpaper.symbolic.equations_of_motion("fixed", 1).applyfunc(sp.simplify)
+    Matrix([[l_1*m_1*(g*sin(theta_1) + l_1*thetaddot_1)]])
+    """
     s = chain_symbols(pivot, n)
     return euler_lagrange(lagrangian(pivot, n), s.coordinates, s.prescribed)
 
@@ -305,9 +485,33 @@ def equations_of_motion(pivot: Pivot, n: int) -> sp.ImmutableMatrix:
 @set_module("pendpaper.symbolic")
 @_derivation
 def quadratic_lagrangian(pivot: Pivot, n: int) -> sp.Expr:
-    """Second-order Taylor polynomial of :func:`lagrangian` about rest (eqs. 28, 70).
+    r"""Second-order Taylor polynomial of :func:`lagrangian` about rest (eqs. 28, 70).
 
-    Coordinates, rates and (tilt) ``alpha`` and its rate all count as small of first order.
+    Coordinates, rates and (tilt) :math:`\alpha` and its rate all count as small of first order
+    (:func:`~pendpaper.symbolic.taylor_polynomial` with ``degree=2``).
+
+    Parameters
+    ----------
+    pivot : {"fixed", "cart", "tilt"}
+        The pivot.
+    n : int
+        Number of links, >= 1.
+
+    Returns
+    -------
+    sympy expression
+        A polynomial of total degree <= 2 in the coordinates, rates and tilt.
+
+    Raises
+    ------
+    ValueError
+        If ``pivot`` is unknown or ``n`` is not an integer >= 1.
+
+    Examples
+    --------
+    >>> import pendpaper.symbolic
+    >>> pendpaper.symbolic.quadratic_lagrangian("fixed", 1)
+    -g*l_1*m_1*theta_1**2/2 + g*l_1*m_1 + l_1**2*m_1*thetadot_1**2/2
     """
     s = chain_symbols(pivot, n)
     return taylor_polynomial(lagrangian(pivot, n), [x for x, xd, _ in _chains(s) for x in (x, xd)], 2)
@@ -316,11 +520,34 @@ def quadratic_lagrangian(pivot: Pivot, n: int) -> sp.Expr:
 @set_module("pendpaper.symbolic")
 @_derivation
 def linearized_equations(pivot: Pivot, n: int) -> sp.ImmutableMatrix:
-    """The equations of motion to first order about rest (eqs. 11-12, 18-20, 36, 74), ``expression_k = 0``.
+    r"""The equations of motion to first order about rest (eqs. 11-12, 18-20, 36, 74), each expression ``= 0``.
 
     The first-order Taylor polynomial of :func:`equations_of_motion` is the Euler-Lagrange
-    expression of :func:`quadratic_lagrangian` (a term of degree ``d`` in ``L`` gives terms of
-    degree ``d - 1``), which is how it is computed.
+    expression of :func:`quadratic_lagrangian` (a term of degree :math:`d` in :math:`L` gives terms of
+    degree :math:`d - 1`), which is how it is computed.
+
+    Parameters
+    ----------
+    pivot : {"fixed", "cart", "tilt"}
+        The pivot.
+    n : int
+        Number of links, >= 1.
+
+    Returns
+    -------
+    sympy.ImmutableMatrix, shape (ndof, 1)
+        Expanded expressions, linear in the coordinates, their accelerations and the tilt.
+
+    Raises
+    ------
+    ValueError
+        If ``pivot`` is unknown or ``n`` is not an integer >= 1.
+
+    Examples
+    --------
+    >>> import pendpaper.symbolic
+    >>> pendpaper.symbolic.linearized_equations("fixed", 1)
+    Matrix([[g*l_1*m_1*theta_1 + l_1**2*m_1*thetaddot_1]])
     """
     s = chain_symbols(pivot, n)
     return sp.ImmutableMatrix(euler_lagrange(quadratic_lagrangian(pivot, n), s.coordinates, s.prescribed)
@@ -330,7 +557,7 @@ def linearized_equations(pivot: Pivot, n: int) -> sp.ImmutableMatrix:
 @set_module("pendpaper.symbolic")
 @_derivation
 def linearized_matrices(pivot: Pivot, n: int) -> tuple[sp.ImmutableMatrix, sp.ImmutableMatrix, dict[str, object]]:
-    """The paper's ``M`` and ``K`` as Hessians of the energies at rest (eqs. 42-43, 75-76).
+    r"""The paper's :math:`M` and :math:`K` as Hessians of the energies at rest (eqs. 42-43, 75-76).
 
     Parameters
     ----------
@@ -342,9 +569,10 @@ def linearized_matrices(pivot: Pivot, n: int) -> tuple[sp.ImmutableMatrix, sp.Im
     Returns
     -------
     M, K : sympy.ImmutableMatrix, shape (ndof, ndof)
-        ``M = d^2 T / dqdot dqdot`` and ``K = d^2 V / dq dq`` at ``q = 0``, in the
-        paper's coordinates (``theta_0`` first for the cart).  For the tilt pivot
-        neither depends on ``alpha``.
+        :math:`M = \partial^2 T / \partial \dot q\, \partial \dot q` and
+        :math:`K = \partial^2 V / \partial q\, \partial q` at :math:`q = 0`, in the
+        paper's coordinates (:math:`\theta_0` first for the cart).  For the tilt pivot
+        neither depends on :math:`\alpha`.
     symbols : dict
         ``"masses"``, ``"lengths"``, ``"g"``, ``"coordinates"``, and ``"cart_mass"`` or
         ``"stiffness"`` and ``"tilt"``: the sympy symbols, for substituting numbers.
@@ -356,8 +584,8 @@ def linearized_matrices(pivot: Pivot, n: int) -> tuple[sp.ImmutableMatrix, sp.Im
 
     Examples
     --------
-    >>> from pendpaper.symbolic import linearized_matrices
-    >>> M, K, sym = linearized_matrices("cart", 1)
+    >>> import pendpaper.symbolic
+    >>> M, K, sym = pendpaper.symbolic.linearized_matrices("cart", 1)
     >>> M
     Matrix([
     [m_0 + m_1,    l_1*m_1],
@@ -373,9 +601,9 @@ def linearized_matrices(pivot: Pivot, n: int) -> tuple[sp.ImmutableMatrix, sp.Im
 @set_module("pendpaper.symbolic")
 @_derivation
 def linearized_forcing(pivot: Pivot, n: int) -> sp.ImmutableMatrix:
-    """``f`` in the linearized equations ``M qddot + K q = f``: what the prescribed tilt drives.
+    r"""The forcing :math:`f` in the linearized equations :math:`M \ddot q + K q = f`: what the prescribed tilt drives.
 
-    Zero for the fixed and cart pivots; ``k_r1 alpha`` on ``theta'_1`` for the tilt pivot.
+    Zero for the fixed and cart pivots; :math:`k_{r1} \alpha` on :math:`\theta'_1` for the tilt pivot.
 
     Parameters
     ----------
@@ -387,7 +615,7 @@ def linearized_forcing(pivot: Pivot, n: int) -> sp.ImmutableMatrix:
     Returns
     -------
     sympy.ImmutableMatrix, shape (ndof, 1)
-        With ``M``, ``K`` of :func:`~pendpaper.symbolic.linearized_matrices`.
+        With :math:`M`, :math:`K` of :func:`~pendpaper.symbolic.linearized_matrices`.
 
     Raises
     ------

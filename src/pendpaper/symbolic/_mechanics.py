@@ -27,11 +27,11 @@ from ._symbols import chain_symbols, check_arguments
 
 @set_module("pendpaper.symbolic")
 def mechanics_matrices(pivot: str, n: int) -> tuple[sp.ImmutableMatrix, sp.ImmutableMatrix, sp.ImmutableMatrix]:
-    """``M``, ``K`` and the tilt forcing column ``B`` by :mod:`sympy.physics.mechanics` (``LagrangesMethod``).
+    r""":math:`M`, :math:`K` and the tilt forcing column :math:`B` by :mod:`sympy.physics.mechanics`.
 
     The chain is built from reference frames, points and particles, and
     ``LagrangesMethod.linearize`` forms the linearized equations, which read
-    ``M qddot + K q = B alpha`` in the coordinates of :func:`~pendpaper.symbolic.chain_symbols`
+    :math:`M \ddot q + K q = B \alpha` in the coordinates of :func:`~pendpaper.symbolic.chain_symbols`
     and in the same parameter symbols.  It is an independent route to the matrices of
     :func:`~pendpaper.symbolic.linearized_matrices`.
 
@@ -47,7 +47,7 @@ def mechanics_matrices(pivot: str, n: int) -> tuple[sp.ImmutableMatrix, sp.Immut
     M, K : sympy.ImmutableMatrix, shape (ndof, ndof)
         The mass and stiffness matrices.
     B : sympy.ImmutableMatrix
-        The input column of the tilt ``alpha``, shape ``(ndof, 1)`` for the tilt pivot and ``(ndof, 0)``
+        The input column of the tilt :math:`\alpha`, shape ``(ndof, 1)`` for the tilt pivot and ``(ndof, 0)``
         otherwise.
 
     Raises

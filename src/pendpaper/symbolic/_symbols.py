@@ -50,6 +50,15 @@ class ChainSymbols:
         Hinge stiffnesses ``k_r1 ... k_rn`` for the tilt pivot, else None.
     tilt : tuple of sympy.Symbol or None
         ``(alpha, alphadot, alphaddot)``, the prescribed platform tilt, for the tilt pivot, else None.
+
+    Examples
+    --------
+    >>> import pendpaper.symbolic
+    >>> s = pendpaper.symbolic.chain_symbols("cart", 2)
+    >>> isinstance(s, pendpaper.symbolic.ChainSymbols)
+    True
+    >>> s.q, s.angles, s.cart_mass
+    ((theta_0, theta_1, theta_2), (theta_1, theta_2), m_0)
     """
 
     pivot: Pivot
@@ -141,10 +150,31 @@ def _triple(base: str, index: int | None = None) -> Triple:
 def chain_symbols(pivot: Pivot, n: int) -> ChainSymbols:
     """The symbols for a chain of ``n`` links on ``pivot`` (cached; equal calls return the same object).
 
+    Parameters
+    ----------
+    pivot : {"fixed", "cart", "tilt"}
+        The pivot.
+    n : int
+        Number of links, >= 1.
+
+    Returns
+    -------
+    ChainSymbols
+        The coordinates, their rates and accelerations, and the parameter symbols.
+
     Raises
     ------
     ValueError
         If ``pivot`` is not ``"fixed"``, ``"cart"`` or ``"tilt"``, or ``n`` is not an integer >= 1.
+
+    Examples
+    --------
+    >>> import pendpaper.symbolic
+    >>> s = pendpaper.symbolic.chain_symbols("tilt", 2)
+    >>> s.q, s.stiffness, s.tilt
+    ((thetaprime_1, thetaprime_2), (k_r1, k_r2), (alpha, alphadot, alphaddot))
+    >>> s is pendpaper.symbolic.chain_symbols("tilt", 2)
+    True
     """
     return _chain_symbols(*check_arguments(pivot, n))
 
