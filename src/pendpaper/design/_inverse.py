@@ -250,7 +250,7 @@ def chain_for(
     cart_mass: float | None = None,
     g: float = STANDARD_GRAVITY,
 ) -> Chain:
-    """A chain with the given bob masses whose natural frequencies are ``frequencies``.
+    r"""A chain with the given bob masses whose natural frequencies are ``frequencies``.
 
     Parameters
     ----------
@@ -258,28 +258,28 @@ def chain_for(
         The targets, rad/s, strictly increasing; for a cart pivot the ``n`` non-zero ones
         (the rigid mode, 0, aside).
     masses : array_like, shape (n,)
-        Bob masses ``m_1 ... m_n``, kg, top first.
+        Bob masses :math:`m_1, \dots, m_n`, kg, top first.
     pivot : {"fixed", "cart"}
         A tilting pivot is not supported: its hinge springs couple next-but-one bobs, so the
         chain is no longer a line of masses and springs whose stiffnesses the lengths set.
     cart_mass : float, optional
         Required for, and only for, ``pivot="cart"``.
     g : float, default 9.81
-        Gravitational acceleration, m/s^2 (the default of :class:`~pendpaper.model.Chain`).
+        Gravitational acceleration, m/s² (the default of :class:`~pendpaper.model.Chain`).
 
     Returns
     -------
     Chain
-        Of the solutions, the most nearly uniform (least ``max l / min l``; then the longer top
+        Of the solutions, the most nearly uniform (least :math:`\max l / \min l`; then the longer top
         link); see :mod:`pendpaper.design` and :func:`solutions`.
 
     Raises
     ------
     ValueError
         For bad input, or targets no positive lengths realize; the message states the condition that
-        fails: frequencies not distinct, ``omega_n / omega_1`` below :func:`realizability_bound`
-        (the least ratio over all lengths; for ``n = 2`` also sufficient), or no real positive solution among all ``n!``
-        (``n <= PERMUTED_MAX_LINKS``) or on the continuation paths (beyond).
+        fails: frequencies not distinct, :math:`\omega_n / \omega_1` below :func:`realizability_bound`
+        (the least ratio over all lengths; for :math:`n = 2` also sufficient), or no real positive solution among
+        all :math:`n!` (``n <= PERMUTED_MAX_LINKS``) or on the continuation paths (beyond).
 
     Examples
     --------

@@ -75,23 +75,23 @@ def squared_frequencies(ratios: Array, y: Array) -> Array:
 
 @set_module("pendpaper.design")
 def realizability_bound(masses: ArrayLike, *, cart_mass: float | None = None) -> float:
-    """The least ``omega_n / omega_1`` of any chain with these bob masses: the exact minimum over all lengths.
+    r"""The least :math:`\omega_n / \omega_1` of any chain with these bob masses: the exact minimum over all lengths.
 
-    The lengths set the stage constants ``d_j = g T_j / (m_j l_j)`` (any positive ``d``), and the squared
-    frequencies are the eigenvalues of ``D^{1/2} H D^{1/2}`` (:mod:`pendpaper.design`).  ``H`` is tridiagonal,
-    so it has Young's property A, and by Forsythe and Straus (1955) the diagonal scaling that gives it a unit
-    diagonal minimizes its condition number: the least ``omega_n^2 / omega_1^2`` is
-    ``(1 + rho) / (1 - rho)``, ``rho`` the largest eigenvalue of the zero-diagonal Jacobi matrix with
-    off-diagonal ``sqrt(kappa_j)``, ``kappa_j = H_{j,j+1}^2 / (H_jj H_{j+1,j+1})``.  It is attained at
-    ``d_j = 1 / H_jj``: the chain whose stages ``c_j = d_j H_jj`` all have one frequency (for ``n = 2`` and equal
-    masses, equal links).  The design chapter derives it (:ref:`sens-design`).
+    The lengths set the stage constants :math:`d_j = g T_j / (m_j l_j)` (any positive :math:`d`), and the squared
+    frequencies are the eigenvalues of :math:`D^{1/2} H D^{1/2}` (:mod:`pendpaper.design`).  :math:`H` is
+    tridiagonal, so it has Young's property A, and by Forsythe and Straus (1955) the diagonal scaling that gives it
+    a unit diagonal minimizes its condition number: the least :math:`\omega_n^2 / \omega_1^2` is
+    :math:`(1 + \rho) / (1 - \rho)`, :math:`\rho` the largest eigenvalue of the zero-diagonal Jacobi matrix with
+    off-diagonal :math:`\sqrt{\kappa_j}`, :math:`\kappa_j = H_{j,j+1}^2 / (H_{jj} H_{j+1,j+1})`.  It is attained
+    at :math:`d_j = 1 / H_{jj}`: the chain whose stages :math:`c_j = d_j H_{jj}` all have one frequency (for
+    :math:`n = 2` and equal masses, equal links).  The design chapter derives it (:ref:`sens-design`).
 
-    For equal masses on a fixed pivot ``kappa = (1/2, 1/4, ..., 1/4)``, the Jacobi matrix of the Chebyshev
-    polynomials ``T_n``, so ``rho = cos(pi / (2 n))`` and the bound is ``cot(pi / (4 n))`` (``1 + sqrt 2``,
-    ``2 + sqrt 3``, 5.0273, 6.3138 for ``n = 2 ... 5``), returned in that closed form.  Otherwise it is
-    computed as the frequency ratio of that chain of equal stage frequencies, by dqds
-    (:func:`squared_frequencies`): each frequency to ``4 N eps`` relative, so the bound to ``8 N eps``
-    (``N = n``, or ``n + 1`` on a cart), whatever the masses' spread.
+    For equal masses on a fixed pivot :math:`\kappa = (1/2, 1/4, \dots, 1/4)`, the Jacobi matrix of the Chebyshev
+    polynomials :math:`T_n`, so :math:`\rho = \cos(\pi / 2n)` and the bound is :math:`\cot(\pi / 4n)`
+    (:math:`1 + \sqrt 2`, :math:`2 + \sqrt 3`, 5.0273, 6.3138 for :math:`n = 2, \dots, 5`), returned in that closed
+    form.  Otherwise it is computed as the frequency ratio of that chain of equal stage frequencies, by LAPACK's
+    dqds: each frequency to :math:`4 N \varepsilon` relative, so the bound to :math:`8 N \varepsilon`
+    (:math:`N = n`, or :math:`n + 1` on a cart), whatever the masses' spread.
 
     Parameters
     ----------
@@ -103,7 +103,7 @@ def realizability_bound(masses: ArrayLike, *, cart_mass: float | None = None) ->
     Returns
     -------
     float
-        The least ``omega_n / omega_1`` over all positive lengths (1 for one link).
+        The least :math:`\omega_n / \omega_1` over all positive lengths (1 for one link).
 
     Examples
     --------
