@@ -112,9 +112,9 @@ class FigureData:
                 f"{x.min():.12g} to {x.max():.12g}{unit}")
 
     def comments(self, unit: str = "rad/s") -> list[str]:
-        """The CSV's comment lines (without ``#``): the figure, its chain, its fixed parameters and units.
+        r"""The CSV's comment lines (without ``#``): the figure, its chain, its fixed parameters and units.
 
-        ``unit`` is the curves' (:meth:`to_csv`): ``omega`` in rad/s, or ``f = omega / (2 pi)`` in Hz.
+        ``unit`` is the curves' (:meth:`to_csv`): :math:`\omega` in rad/s, or :math:`f = \omega / 2\pi` in Hz.
 
         For the paper's figure (:attr:`is_papers`) they open with the paper's caption; for a figure redrawn
         for other values, with what is drawn, the paper's figure named only for comparison.
@@ -187,7 +187,7 @@ class FigureData:
     def to_csv(self, path: str | Path, *, unit: str = "rad/s", overwrite: bool = False) -> Path: ...
 
     def to_csv(self, path: str | Path | None = None, *, unit: str = "rad/s", overwrite: bool = False) -> str | Path:
-        """The CSV: ``#`` comment lines, a header row, then one row per point; the text, or written to ``path``.
+        r"""The CSV: ``#`` comment lines, a header row, then one row per point; the text, or written to ``path``.
 
         The first column is the swept parameter (the number of pendulums for a growth
         figure), then one column per curve in ``unit``; numbers are written with
@@ -200,7 +200,8 @@ class FigureData:
         path : str or pathlib.Path, optional
             The file to write, or a directory: then the file is ``path/figNN.csv``.  None: return the text.
         unit : {"rad/s", "Hz"}
-            The curves' unit (any case): angular frequency ``omega_k`` or ordinary frequency ``f_k = omega_k / (2 pi)``.
+            The curves' unit (any case): angular frequency :math:`\omega_k` (columns ``omega_k``) or ordinary
+            frequency :math:`f_k = \omega_k / 2\pi` (columns ``f_k``).
         overwrite : bool
             Data redrawn for other values than the paper's never replaces an existing file unless this is true
             (so the paper's ``figNN.csv`` is not overwritten by accident); the paper's own data may always be

@@ -1,7 +1,7 @@
-"""Drawing a :class:`~pendpaper.model.Chain` as a textbook schematic: pivot, links, bobs, angles and labels.
+r"""Drawing a :class:`~pendpaper.model.Chain` as a textbook schematic: pivot, links, bobs, angles and labels.
 
-Geometry follows the paper (eq. 21): with the pivot at ``(x_0, 0)``, bob ``i`` sits at
-``x_i = x_0 + sum_{j<=i} l_j sin(theta_j)``, ``y_i = -sum_{j<=i} l_j cos(theta_j)``; angles are
+Geometry follows the paper (eq. 21): with the pivot at :math:`(x_0, 0)`, bob :math:`i` sits at
+:math:`x_i = x_0 + \sum_{j \le i} l_j \sin\theta_j`, :math:`y_i = -\sum_{j \le i} l_j \cos\theta_j`; angles are
 measured from the downward vertical, positive towards ``+x``.  The pivot is drawn as
 
 * ``"fixed"`` -- a hatched ceiling;

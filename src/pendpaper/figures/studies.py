@@ -69,7 +69,7 @@ def ordinal(k: int) -> str:
 
 @dataclass(frozen=True)
 class Study:
-    """One data figure of the paper, as declared in ``studies.toml``.
+    r"""One data figure of the paper, as declared in ``studies.toml``.
 
     Attributes
     ----------
@@ -98,7 +98,7 @@ class Study:
     wide : bool
         Drawn at ``style.WIDTH_IN["wide"]`` (today the column's width, as every figure).
     fixed_limit : bool
-        Dashed lines at the fixed-pivot frequencies (the cart chain's limit as ``m_0 -> infinity``).
+        Dashed lines at the fixed-pivot frequencies (the cart chain's limit as :math:`m_0 \to \infty`).
     """
 
     number: int

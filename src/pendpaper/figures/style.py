@@ -1,8 +1,8 @@
-"""One figure style for every figure of the book: fonts, sizes, colours, labels.
+r"""One figure style for every figure of the book: fonts, sizes, colours, labels.
 
 Frequencies are angular frequencies in rad/s and curves are the normal modes
-``omega_1 < omega_2 < ...`` -- what the paper calls "the frequency of the k-th
-pendulum"; every frequency axis has a twin in Hz, ``f = omega / (2 pi)``
+:math:`\omega_1 < \omega_2 < \dots` -- what the paper calls "the frequency of the k-th
+pendulum"; every frequency axis has a twin in Hz, :math:`f = \omega / 2\pi`
 (:func:`hz_axis`).
 
 Every figure is drawn for the book's text column: :data:`COLUMN_IN` wide, its
