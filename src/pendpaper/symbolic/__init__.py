@@ -1,4 +1,4 @@
-"""Symbolic derivations (sympy) of the paper's Sects. 2-5: from positions to ``M`` and ``K``.
+"""Symbolic derivations (sympy) of the paper's Sects. 2-5: from positions to :math:`M` and :math:`K`.
 
 ``import pendpaper.symbolic`` loads sympy; ``import pendpaper`` does not.
 

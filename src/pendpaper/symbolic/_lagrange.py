@@ -1,4 +1,4 @@
-"""The chain's mechanics derived step by step: positions, energies, Lagrangian, equations of motion.
+r"""The chain's mechanics derived step by step: positions, energies, Lagrangian, equations of motion.
 
 Every function takes ``pivot`` (``"fixed"``, ``"cart"``, ``"tilt"``) and ``n`` (links,
 >= 1) and returns sympy expressions in the symbols of
@@ -9,12 +9,12 @@ Every function takes ``pivot`` (``"fixed"``, ``"cart"``, ``"tilt"``) and ``n`` (
   hinge springs' part, with the hinges' bending angles (eq. 59);
 * the Lagrangian, eqs. (25), (68), and the Euler-Lagrange equations, eq. (8);
 * the equations linearized about the hanging rest state, eqs. (36), (74);
-* ``M`` and ``K`` as Hessians of the energies at rest, eqs. (42)-(43), (75)-(76), and the forcing the
+* :math:`M` and :math:`K` as Hessians of the energies at rest, eqs. (42)-(43), (75)-(76), and the forcing the
   prescribed tilt exerts in the linearized equations.
 
-The tilt pivot (Sects. 4-5) uses the absolute angles ``theta'_j`` after the tilt;
-the platform angle ``alpha(t)`` is prescribed.  The first hinge bends by
-``theta_1 = theta'_1 - alpha`` (eq. 59), hinge ``i`` by ``theta'_i - theta'_{i-1}``.
+The tilt pivot (Sects. 4-5) uses the absolute angles :math:`\theta'_j` after the tilt;
+the platform angle :math:`\alpha(t)` is prescribed.  The first hinge bends by
+:math:`\theta_1 = \theta'_1 - \alpha` (eq. 59), hinge :math:`i` by :math:`\theta'_i - \theta'_{i-1}`.
 """
 
 from __future__ import annotations

@@ -1,14 +1,13 @@
-"""The sympy symbols of a chain: coordinates, their rates, and the parameters.
+r"""The sympy symbols of a chain: coordinates, their rates, and the parameters.
 
-Coordinates follow the paper.  The cart displacement is ``theta_0`` (a length,
-the paper's name for it), the link angles from the downward vertical are
-``theta_1 ... theta_n``.  For the tilting platform (Sect. 4.2) the angles are the
-absolute angles *after* the tilt, ``theta'_1 ... theta'_n``, and the platform
-angle ``alpha`` with its rates is a prescribed input, not a coordinate.  A rate
+Coordinates follow the paper.  The cart displacement is :math:`\theta_0` (a length,
+the paper's name for it; the symbol ``theta_0``), the link angles from the downward vertical are
+:math:`\theta_1, \dots, \theta_n`.  For the tilting platform (Sect. 4.2) the angles are the
+absolute angles *after* the tilt, :math:`\theta'_1, \dots, \theta'_n` (the symbols ``thetaprime_j``), and the
+platform angle :math:`\alpha` with its rates is a prescribed input, not a coordinate.  A rate
 is a separate symbol (``thetadot_1`` prints as a dotted theta); the time
 derivative is taken by the chain rule in :func:`pendpaper.symbolic.time_derivative`.
 """
-
 from __future__ import annotations
 
 from dataclasses import dataclass
