@@ -1,36 +1,39 @@
-"""Forced response with light damping: ground motion, a force on a bob or on the cart, platform and ground tilt,
+r"""Forced response with light damping: ground motion, a force on a bob or on the cart, platform and ground tilt,
 quality factors and thermal noise.
 
 Everything is written in horizontal positions (:mod:`pendpaper.model`): the
-mass matrix is diagonal, link ``j`` is a spring ``k_j = g T_j / l_j`` between its two
+mass matrix is diagonal, link :math:`j` is a spring :math:`k_j = g T_j / l_j` between its two
 ends, and the hinges of a tilting pivot add a second band.  At an angular frequency
-``omega`` (rad/s; every function takes ``unit="Hz"`` for ordinary frequencies) the
+:math:`\omega` (rad/s; every function takes ``unit="Hz"`` for ordinary frequencies) the
 dynamic stiffness is assembled element by element,
 
-    Z(omega) = sum_j a_j(omega) k_j e_j e_j^T + sum_j b_j(omega) k_rj h_j h_j^T - omega^2 M,
+.. math::
 
-with the damping model's complex factors (``_damping``), one value per link or one
+    Z(\omega) = \sum_j a_j(\omega)\, k_j\, e_j e_j^{\mathsf T}
+               + \sum_j b_j(\omega)\, k_{rj}\, h_j h_j^{\mathsf T} - \omega^2 M,
+
+with the damping model's complex factors :math:`a_j, b_j`, one value per link or one
 for all:
 
-* :class:`ViscousLinks` -- a dashpot ``beta_j k`` across every link and hinge; a
-  single ``beta`` gives ``C = beta K`` and the damping ratio ``beta omega_r / 2``;
-* :class:`Structural` -- hysteretic loss ``k_j (1 + i eta_j)``; a single ``eta`` gives
-  ``Q = 1 / eta`` for every mode; the wires' dissipation dilution
+* :class:`ViscousLinks` -- a dashpot :math:`\beta_j k` across every link and hinge; a
+  single ``beta`` gives :math:`C = \beta K` and the damping ratio :math:`\beta \omega_r / 2`;
+* :class:`Structural` -- hysteretic loss :math:`k_j (1 + i \eta_j)`; a single ``eta`` gives
+  :math:`Q = 1 / \eta` for every mode; the wires' dissipation dilution
   (:func:`dilution_factors`, :func:`diluted_loss`, :func:`from_gwinc`) is this model with
-  ``eta_j = phi_j / D_j``;
-* :class:`Dashpots` -- physical dashpots ``c_j`` (N s/m) on the relative horizontal
+  :math:`\eta_j = \phi_j / D_j`;
+* :class:`Dashpots` -- physical dashpots :math:`c_j` (N s/m) on the relative horizontal
   motion of each link's two ends (link 1: the top bob against the pivot's frame);
 * :class:`Anelastic` -- structural loss with a thermoelastic (Debye) peak,
-  ``eta_j(omega) = eta_j + delta_j omega tau_j / (1 + (omega tau_j)^2)``.
+  :math:`\eta_j(\omega) = \eta_j + \delta_j \omega \tau_j / (1 + (\omega \tau_j)^2)`.
 
-None couples a bob to inertial space, so above the resonances a chain of ``n`` links
-on a fixed pivot isolates as ``omega^(-2n)`` (structural damping), and viscous damping
-ends that roll-off above ``omega = 1 / beta``.  The hinge springs of a tilting
+None couples a bob to inertial space, so above the resonances a chain of :math:`n` links
+on a fixed pivot isolates as :math:`\omega^{-2n}` (structural damping), and viscous damping
+ends that roll-off above :math:`\omega = 1 / \beta`.  The hinge springs of a tilting
 platform couple each bob to the one two links up as well, so its chain rolls off more
 slowly, and by input: driven by a ground translation (:func:`ground_transmissibility`)
-the bottom bob falls as ``omega^(-2 ceil(n/2))``, driven by the platform's tilt
+the bottom bob falls as :math:`\omega^{-2 \lceil n/2 \rceil}`, driven by the platform's tilt
 (:func:`tilt_transmissibility`, which acts on bob 1 only) as
-``omega^(-2 (floor(n/2) + 1))``.  :func:`quality_factors` gives every mode's ``Q``
+:math:`\omega^{-2 (\lfloor n/2 \rfloor + 1)}`.  :func:`quality_factors` gives every mode's ``Q``
 from the complex eigenvalues of the damped chain (a cart chain's: its oscillating modes,
 the free translation left out).
 
@@ -45,13 +48,13 @@ chain (:func:`ground_tilt_response`, :func:`ground_tilt_sensor_reading`,
 :func:`ground_tilt_apparent_acceleration`).
 
 Every transfer function keeps its relative accuracy however small it gets: the
-hinge-less chain is solved as a ladder (a continued fraction, ``_ladder``), the others
-by banded LU on the element-wise ``Z``, refined against the residual formed element by
-element in double-double arithmetic (``_compensated``: a hinge far stiffer than gravity
+hinge-less chain is solved as a ladder (a continued fraction), the others
+by banded LU on the element-wise :math:`Z`, refined against the residual formed element by
+element in double-double arithmetic (a hinge far stiffer than gravity
 bends by a tiny fraction of the angles it joins); sensor readings are solved for directly,
 relative to the frame, never as a difference of two responses.  The tests hold them
-to ``1e-12`` of a 40-digit solve from a thousandth of the lowest mode to 100 times
-the highest, with hinges from 0 to ``10^12`` times their links' gravity stiffness.
+to :math:`10^{-12}` of a 40-digit solve from a thousandth of the lowest mode to 100 times
+the highest, with hinges from 0 to :math:`10^{12}` times their links' gravity stiffness.
 Everything is assembled in the reduced units of
 :func:`pendpaper.modal.reduced_chain` (powers of two: exact), so extreme masses,
 lengths or ``g`` do not overflow; a chain beyond the double range, or an ``omega`` at

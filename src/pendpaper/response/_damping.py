@@ -71,18 +71,19 @@ def _repr(name: str, value: float | NDArray[np.float64]) -> str:
 
 @dataclass(frozen=True, repr=False)
 class ViscousLinks:
-    """Viscous dashpots in parallel with every link (and hinge) spring: ``c_j = beta_j k_j``.
+    r"""Viscous dashpots in parallel with every link (and hinge) spring: :math:`c_j = \beta_j k_j`.
 
     Parameters
     ----------
     beta : float or array_like
         Seconds, >= 0: one value for every link, or one per link (top first).  With a
-        single ``beta`` the damping is ``C = beta K`` and mode ``r`` has the damping
-        ratio ``zeta_r = beta omega_r / 2``.
+        single ``beta`` the damping is :math:`C = \beta K` and mode :math:`r` has the damping
+        ratio :math:`\zeta_r = \beta \omega_r / 2`.
 
     Examples
     --------
-    >>> ViscousLinks([0.1, 0, 0, 0])  # the top stage damped only
+    >>> import pendpaper as pp
+    >>> pp.response.ViscousLinks([0.1, 0, 0, 0])  # the top stage damped only
     ViscousLinks(beta=[0.1, 0.0, 0.0, 0.0])
     """
 
@@ -96,12 +97,12 @@ class ViscousLinks:
 
     def factors(self, omega: NDArray[np.float64], springs: NDArray[np.float64],
                 lengths: NDArray[np.float64] | None = None) -> tuple[NDArray[np.complex128], NDArray[np.complex128]]:
-        """``(a, b)``, shape ``(len(omega), n)``: ``1 + i omega beta_j`` for the links and the hinges alike."""
+        r"""``(a, b)``, shape ``(len(omega), n)``: :math:`1 + i \omega \beta_j` for the links and the hinges alike."""
         a = 1 + 1j * omega[:, None] * _per_link("beta", self.beta, springs.size)[None, :]
         return a, a
 
     def factor(self, omega: NDArray[np.float64]) -> NDArray[np.complex128]:
-        """``s(omega) = 1 + i omega beta`` of a single ``beta`` (``Z = s K - omega^2 M``)."""
+        r""":math:`s(\omega) = 1 + i \omega \beta` of a single ``beta`` (:math:`Z = s K - \omega^2 M`)."""
         return 1 + 1j * np.asarray(omega) * _single("beta", self.beta)
 
     def uniform(self) -> bool:
@@ -111,20 +112,21 @@ class ViscousLinks:
 
 @dataclass(frozen=True, repr=False)
 class Structural:
-    """Structural (hysteretic) damping: link ``j``'s spring (and hinge) becomes ``k_j (1 + i eta_j)``.
+    r"""Structural (hysteretic) damping: link :math:`j`'s spring (and hinge) becomes :math:`k_j (1 + i \eta_j)`.
 
     Parameters
     ----------
     eta : float or array_like
         Loss factor, >= 0: one for every link, or one per link (top first).  With a
-        single ``eta`` every mode's quality factor is exactly ``Q = 1 / eta``
+        single ``eta`` every mode's quality factor is exactly :math:`Q = 1 / \eta`
         (:func:`pendpaper.response.quality_factors`); the wires' diluted loss
         (:func:`pendpaper.response.diluted_loss`) is a ``Structural`` model with one
-        ``eta_j = phi_j / D_j`` per stage.
+        :math:`\eta_j = \phi_j / D_j` per stage.
 
     Examples
     --------
-    >>> Structural(1e-3), Structural([1e-3, 0.0])
+    >>> import pendpaper as pp
+    >>> pp.response.Structural(1e-3), pp.response.Structural([1e-3, 0.0])
     (Structural(eta=0.001), Structural(eta=[0.001, 0.0]))
     """
 
@@ -138,13 +140,13 @@ class Structural:
 
     def factors(self, omega: NDArray[np.float64], springs: NDArray[np.float64],
                 lengths: NDArray[np.float64] | None = None) -> tuple[NDArray[np.complex128], NDArray[np.complex128]]:
-        """``(a, b)``, shape ``(len(omega), n)``: ``1 + i eta_j`` at every frequency."""
+        r"""``(a, b)``, shape ``(len(omega), n)``: :math:`1 + i \eta_j` at every frequency."""
         eta = _per_link("eta", self.eta, springs.size)
         a = np.broadcast_to(1 + 1j * eta, (omega.size, springs.size)).copy()
         return a, a
 
     def factor(self, omega: NDArray[np.float64]) -> NDArray[np.complex128]:
-        """``s(omega) = 1 + i eta`` of a single ``eta``, at every frequency (``Z = s K - omega^2 M``)."""
+        r""":math:`s(\omega) = 1 + i \eta` of a single ``eta``, at every frequency (:math:`Z = s K - \omega^2 M`)."""
         return np.full(np.shape(omega), 1 + 1j * _single("eta", self.eta))
 
     def uniform(self) -> bool:
@@ -154,9 +156,9 @@ class Structural:
 
 @dataclass(frozen=True, repr=False)
 class Dashpots:
-    """Physical dashpots, one per link, on the relative horizontal motion of the link's two ends.
+    r"""Physical dashpots, one per link, on the relative horizontal motion of the link's two ends.
 
-    Dashpot ``j`` (N s/m) pushes on bob ``j`` with ``-c_j (u_j' - u_{j-1}')`` and on the
+    Dashpot :math:`j` (N s/m) pushes on bob :math:`j` with :math:`-c_j (\dot u_j - \dot u_{j-1})` and on the
     mass above with the opposite force; dashpot 1 acts between the top bob and the
     pivot's frame (the ground, the tilting platform or the cart).  The hinges of a
     tilting pivot stay undamped.
@@ -168,7 +170,8 @@ class Dashpots:
 
     Examples
     --------
-    >>> Dashpots([5.0, 0.0, 0.0, 0.0])  # an eddy-current damper on the top stage only
+    >>> import pendpaper as pp
+    >>> pp.response.Dashpots([5.0, 0.0, 0.0, 0.0])  # an eddy-current damper on the top stage only
     Dashpots(c=[5.0, 0.0, 0.0, 0.0])
     """
 
@@ -182,7 +185,7 @@ class Dashpots:
 
     def factors(self, omega: NDArray[np.float64], springs: NDArray[np.float64],
                 lengths: NDArray[np.float64] | None = None) -> tuple[NDArray[np.complex128], NDArray[np.complex128]]:
-        """``(a, b)``: ``a_j = 1 + i omega c_j / k_j`` (``springs`` the ``k_j`` in N/m), ``b_j = 1``."""
+        r"""``(a, b)``: :math:`a_j = 1 + i \omega c_j / k_j` (``springs`` the :math:`k_j` in N/m), :math:`b_j = 1`."""
         c = _per_link("c", self.c, springs.size)
         with np.errstate(over="ignore", under="ignore"):
             a = 1 + 1j * omega[:, None] * (c / springs)[None, :]
@@ -195,19 +198,19 @@ class Dashpots:
 
 @dataclass(frozen=True, repr=False)
 class Anelastic:
-    """Structural loss with a thermoelastic relaxation: ``eta_j + delta_j omega tau_j / (1 + (omega tau_j)^2)``.
+    r"""Structural loss with thermoelastic relaxation: :math:`\eta_j + \delta_j \omega\tau_j / (1 + \omega^2\tau_j^2)`.
 
     The loss of a wire bending at its clamps, or of a blade spring, as pygwinc computes it
     (``gwinc.suspension.wireTELoss``, ``bladeTELoss``): a frequency-independent part (bulk and
-    surface loss) and Zener's thermoelastic peak of height ``delta_j / 2`` at ``omega = 1 / tau_j``.
-    Link ``j``'s spring (and hinge) becomes ``k_j (1 + i eta_j(omega))``.
+    surface loss) and Zener's thermoelastic peak of height :math:`\delta_j / 2` at :math:`\omega = 1 / \tau_j`.
+    Link :math:`j`'s spring (and hinge) becomes :math:`k_j (1 + i \eta_j(\omega))`.
 
     Parameters
     ----------
     eta : float or array_like
         The frequency-independent loss, >= 0: one value, or one per link (top first).
     delta : float or array_like
-        The relaxation strength, >= 0 (for a diluted wire, its thermoelastic ``Delta`` over the dilution).
+        The relaxation strength, >= 0 (for a diluted wire, its thermoelastic :math:`\Delta` over the dilution).
     tau : float or array_like
         The relaxation time in s, >= 0.
 
@@ -231,7 +234,7 @@ class Anelastic:
         return f"Anelastic({_repr('eta', self.eta)}, {_repr('delta', self.delta)}, {_repr('tau', self.tau)})"
 
     def loss(self, omega: object, n: int) -> NDArray[np.float64]:
-        """``eta_j(omega)``, shape ``(len(omega), n)``, for angular frequencies ``omega`` (rad/s) and ``n`` links."""
+        r""":math:`\eta_j(\omega)`, shape ``(len(omega), n)``, at angular frequencies ``omega`` (rad/s), ``n`` links."""
         w = np.atleast_1d(np.asarray(omega, dtype=float))[:, None]
         eta, delta, tau = (_per_link(name, getattr(self, name), n)[None, :] for name in ("eta", "delta", "tau"))
         with np.errstate(over="ignore"):
@@ -240,7 +243,7 @@ class Anelastic:
 
     def factors(self, omega: NDArray[np.float64], springs: NDArray[np.float64],
                 lengths: NDArray[np.float64] | None = None) -> tuple[NDArray[np.complex128], NDArray[np.complex128]]:
-        """``(a, b)``, shape ``(len(omega), n)``: ``1 + i eta_j(omega)``."""
+        r"""``(a, b)``, shape ``(len(omega), n)``: :math:`1 + i \eta_j(\omega)`."""
         a = 1 + 1j * self.loss(omega, springs.size)
         return a, a
 

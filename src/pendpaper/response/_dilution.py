@@ -49,18 +49,18 @@ def _per_link(name: str, value: object, n: int, *, allow_zero: bool = False) -> 
 @set_module("pendpaper.response")
 def dilution_factors(chain: Chain, youngs_modulus: ArrayLike, radius: ArrayLike, wires: ArrayLike
                      ) -> NDArray[np.float64]:
-    """Each stage's dilution factor ``D_j = l_j / sqrt(E_j I_j / T_j)`` (pygwinc's ``length / d_bend``).
+    r"""Each stage's dilution factor :math:`D_j = l_j / \sqrt{E_j I_j / T_j}` (pygwinc's ``length / d_bend``).
 
     Parameters
     ----------
     chain : Chain
-        The suspension (its masses set the tensions: stage ``j`` carries ``g (m_j + ... + m_n)``).
+        The suspension (its masses set the tensions: stage :math:`j` carries :math:`g (m_j + \ldots + m_n)`).
     youngs_modulus : float or array_like
-        The wires' Young's modulus ``E`` in Pa, > 0: one for every stage or one per stage (top first).
+        The wires' Young's modulus :math:`E` in Pa, > 0: one for every stage or one per stage (top first).
     radius : float or array_like
-        The wires' radius in m, > 0 (``I = pi r^4 / 4``).
+        The wires' radius in m, > 0 (:math:`I = \pi r^4 / 4`).
     wires : float or array_like
-        How many wires share stage ``j``'s load, > 0 (the tension per wire is ``g T_j / N_j``).
+        How many wires share stage :math:`j`'s load, > 0 (the tension per wire is :math:`g T_j / N_j`).
 
     Returns
     -------
@@ -71,7 +71,8 @@ def dilution_factors(chain: Chain, youngs_modulus: ArrayLike, radius: ArrayLike,
     --------
     >>> import pendpaper as pp
     >>> quad = pp.Chain.fixed([22.1, 21.8, 39.6, 39.6], [0.416, 0.277, 0.341, 0.59], g=9.80665)
-    >>> d = dilution_factors(quad, [212e9, 212e9, 212e9, 72e9], [520e-6, 350e-6, 310e-6, 400e-6], [2, 4, 4, 4])
+    >>> d = pp.response.dilution_factors(quad, [212e9, 212e9, 212e9, 72e9], [520e-6, 350e-6, 310e-6, 400e-6],
+    ...                                  [2, 4, 4, 4])
     >>> d.round(1)
     array([ 92.6,  87.2, 121.2, 152.8])
     """
@@ -90,16 +91,16 @@ def diluted_loss(
     chain: Chain, loss_angle: ArrayLike, youngs_modulus: ArrayLike | None = None, radius: ArrayLike | None = None,
     wires: ArrayLike | None = None, *, dilution: ArrayLike | None = None,
 ) -> Structural:
-    """The suspension's loss from its wires: ``Structural(eta)`` with ``eta_j = phi_j / D_j`` per stage.
+    r"""The suspension's loss from its wires: ``Structural(eta)`` with :math:`\eta_j = \phi_j / D_j` per stage.
 
     Parameters
     ----------
     chain : Chain
         The suspension.
     loss_angle : float or array_like
-        The wires' loss angle ``phi`` (``1 / Q`` of the wire material in bending), >= 0; one
+        The wires' loss angle :math:`\phi` (:math:`1 / Q` of the wire material in bending), >= 0; one
         or one per stage.  Surface and thermoelastic loss may be folded in (pygwinc's horizontal
-        ``phi (1 + mu_h d_s) + phi_TE``).
+        :math:`\phi (1 + \mu_h d_s) + \phi_{TE}`).
     youngs_modulus, radius, wires : float or array_like, optional
         The wires, as for :func:`dilution_factors`; needed unless ``dilution`` is given.
     dilution : float or array_like, optional
@@ -108,15 +109,14 @@ def diluted_loss(
     Returns
     -------
     Structural
-        The loss model; its modes have ``Q ~ D / phi`` (:func:`pendpaper.response.quality_factors`).
+        The loss model; its modes have :math:`Q \approx D / \phi` (:func:`pendpaper.response.quality_factors`).
 
     Examples
     --------
     >>> import pendpaper as pp
-    >>> from pendpaper.response import quality_factors
     >>> quad = pp.Chain.fixed([22.1, 21.8, 39.6, 39.6], [0.416, 0.277, 0.341, 0.59], g=9.80665)
-    >>> loss = diluted_loss(quad, 2e-4, dilution=100.0)  # steel wires, every stage diluted 100 times
-    >>> loss, quality_factors(quad, loss)
+    >>> loss = pp.response.diluted_loss(quad, 2e-4, dilution=100.0)  # steel wires, every stage diluted 100 times
+    >>> loss, pp.response.quality_factors(quad, loss).round()
     (Structural(eta=[2e-06, 2e-06, 2e-06, 2e-06]), array([500000., 500000., 500000., 500000.]))
     """
     check_chain("chain", chain)

@@ -36,14 +36,14 @@ def force_response(
     chain: Chain, omega: ArrayLike, damping: Damping, *, at: int | None = None, bob: int | None = None,
     unit: str = "rad/s",
 ) -> NDArray[np.complex128]:
-    """Horizontal displacement of bob ``bob`` per unit horizontal force on bob ``at``, ``x_bob / F_at`` in m/N.
+    r"""Horizontal displacement of bob ``bob`` per unit horizontal force on bob ``at``, :math:`x_b / F_a` in m/N.
 
-    The pivot (fixed, or the tilting platform) stays put; the force ``F e^{i omega t}``
+    The pivot (fixed, or the tilting platform) stays put; the force :math:`F e^{i \omega t}`
     acts on one bob (a coil-magnet actuator between that stage and its cage, say).
-    The matrix of these receptances is ``Z(omega)^-1``: symmetric (reciprocity,
-    ``x_i / F_j = x_j / F_i``), equal to the static compliance ``K^-1`` at ``omega = 0``
-    (for a fixed pivot ``[K^-1]_ij = sum_{l <= min(i, j)} 1 / k_l``, the link springs in
-    series), and ``-1 / (m_bob omega^2)`` on the diagonal far above the resonances.
+    The matrix of these receptances is :math:`Z(\omega)^{-1}`: symmetric (reciprocity,
+    :math:`x_i / F_j = x_j / F_i`), equal to the static compliance :math:`K^{-1}` at :math:`\omega = 0`
+    (for a fixed pivot :math:`[K^{-1}]_{ij} = \sum_{l \le \min(i, j)} 1 / k_l`, the link springs in
+    series), and :math:`-1 / (m_b \omega^2)` on the diagonal far above the resonances.
 
     Parameters
     ----------
@@ -67,9 +67,8 @@ def force_response(
     --------
     >>> import numpy as np
     >>> import pendpaper as pp
-    >>> from pendpaper.response import Structural
     >>> one = pp.Chain.fixed([1.0], [1.0])  # k = m g / l = 9.81 N/m
-    >>> h = force_response(one, [0.0, 100.0], Structural(0.0))
+    >>> h = pp.response.force_response(one, [0.0, 100.0], pp.response.Structural(0.0))
     >>> [f"{x.real:.6g}" for x in h], f"{1 / 9.81:.6g}", f"{1 / (9.81 - 100.0**2):.6g}"
     (['0.101937', '-0.000100098'], '0.101937', '-0.000100098')
     """
@@ -94,15 +93,15 @@ def thermal_noise(
     chain: Chain, omega: ArrayLike, damping: Damping | Suspension, *, temperature: float = 293.15,
     bob: int | None = None, unit: str = "rad/s", direction: str = "horizontal",
 ) -> NDArray[np.float64]:
-    """The thermal motion of a bob: its displacement amplitude spectral density in m/sqrt(Hz).
+    r"""The thermal motion of a bob: its displacement amplitude spectral density in m/sqrt(Hz).
 
     By the fluctuation-dissipation theorem the one-sided power spectral density of
-    ``x_b`` is ``S_x = 4 k_B T |Im(x_b / F_b)| / omega`` (``omega`` in rad/s; per Hz),
-    and this returns ``sqrt(S_x)``.  ``Im(x_b / F_b)`` is formed from the dissipation
-    itself: with ``x = Z^-1 e_b``, ``-Im x_b = x^H Im(Z) x``, the sum of every element's
-    loss times its deformation squared (``>= 0``), rather than as the small imaginary
-    part of the complex receptance -- so a loss angle of ``1e-10`` is resolved to its
-    own digits, not to ``1e-16 / 1e-10``.
+    :math:`x_b` is :math:`S_x = 4 k_B T\, |\operatorname{Im}(x_b / F_b)| / \omega` (:math:`\omega` in rad/s; per Hz),
+    and this returns :math:`\sqrt{S_x}`.  :math:`\operatorname{Im}(x_b / F_b)` is formed from the dissipation
+    itself: with :math:`x = Z^{-1} e_b`, :math:`-\operatorname{Im} x_b = x^{\mathsf H} \operatorname{Im}(Z)\, x`,
+    the sum of every element's loss times its deformation squared (:math:`\ge 0`), rather than as the small
+    imaginary part of the complex receptance -- so a loss angle of :math:`10^{-10}` is resolved to its
+    own digits, not to :math:`10^{-16} / 10^{-10}`.
 
     Parameters
     ----------
@@ -113,7 +112,7 @@ def thermal_noise(
     damping : ViscousLinks, Structural, Dashpots, Anelastic or Suspension
         The loss model: :class:`~pendpaper.response.Structural` (e.g. the wires' diluted loss,
         :func:`~pendpaper.response.diluted_loss`) for internal friction, whose thermal noise
-        falls as ``omega^-5/2`` above the resonances; the viscous models for velocity damping;
+        falls as :math:`\omega^{-5/2}` above the resonances; the viscous models for velocity damping;
         a :class:`~pendpaper.response.Suspension` (:func:`~pendpaper.response.from_gwinc`) for the
         whole suspension, massive fibre and vertical springs.
     temperature : float
@@ -123,10 +122,10 @@ def thermal_noise(
     unit : {"rad/s", "Hz"}
         The unit of ``omega``; the result is per sqrt(Hz) either way.
     direction : {"horizontal", "vertical", "total"}
-        ``"horizontal"``: the bob's horizontal motion ``x``; ``"vertical"``: its vertical motion ``z``
+        ``"horizontal"``: the bob's horizontal motion :math:`x`; ``"vertical"``: its vertical motion :math:`z`
         (the chain of :meth:`Suspension.vertical_chain <pendpaper.response.Suspension.vertical_chain>`);
-        ``"total"``: its motion along a beam tilted by the suspension's ``coupling`` angle ``theta``,
-        ``sqrt(S_x + theta^2 S_z)``.  The last two need a ``Suspension`` with vertical springs.
+        ``"total"``: its motion along a beam tilted by the suspension's ``coupling`` angle :math:`\theta`,
+        :math:`\sqrt{S_x + \theta^2 S_z}`.  The last two need a ``Suspension`` with vertical springs.
 
     Returns
     -------

@@ -29,10 +29,10 @@ def _reduced_w(w: NDArray[np.float64], d: Dynamics) -> NDArray[np.float64]:
 def ground_transmissibility(
     chain: Chain, omega: ArrayLike, damping: Damping, *, bob: int | None = None, unit: str = "rad/s"
 ) -> NDArray[np.complex128]:
-    """Horizontal motion of a bob per unit horizontal motion of the pivot, ``x_bob / x_pivot``.
+    r"""Horizontal motion of a bob per unit horizontal motion of the pivot, :math:`x_b / x_0`.
 
     The pivot (fixed, or the tilting platform held level) is driven horizontally
-    with ``x_0 = X e^{i omega t}``; every link spring and dashpot then acts on the
+    with :math:`x_0 = X e^{i \omega t}`; every link spring and dashpot then acts on the
     relative motion of its two ends.
 
     Parameters
@@ -47,18 +47,19 @@ def ground_transmissibility(
     bob : int, optional
         Which bob, 1-based (top = 1); default the bottom one, ``n``.
     unit : {"rad/s", "Hz"}
-        The unit of ``omega``: angular frequency (the default) or ordinary frequency, ``omega / (2 pi)``.
+        The unit of ``omega``: angular frequency (the default) or ordinary frequency, :math:`\omega / 2\pi`.
 
     Returns
     -------
     ndarray of complex, shape (len(omega),)
-        The transfer function; 1 at ``omega = 0`` (the chain follows the pivot).
+        The transfer function; 1 at :math:`\omega = 0` (the chain follows the pivot).
 
     Examples
     --------
     >>> import numpy as np
     >>> import pendpaper as pp
-    >>> h = ground_transmissibility(pp.Chain.uniform(1, "fixed"), [0.0, 100.0], Structural(0.0))
+    >>> h = pp.response.ground_transmissibility(pp.Chain.uniform(1, "fixed"), [0.0, 100.0],
+    ...                                         pp.response.Structural(0.0))
     >>> [f"{x:.4g}" for x in np.abs(h)]  # one pendulum: g / |g - omega^2 l|
     ['1', '0.000982']
     """
@@ -76,7 +77,7 @@ def ground_transmissibility(
 def cart_force_response(
     chain: Chain, omega: ArrayLike, damping: Damping, *, unit: str = "rad/s"
 ) -> NDArray[np.complex128]:
-    """Horizontal displacement of the cart and of every bob per unit horizontal force on the cart (m/N).
+    r"""Horizontal displacement of the cart and of every bob per unit horizontal force on the cart (m/N).
 
     Parameters
     ----------
@@ -94,10 +95,18 @@ def cart_force_response(
     ndarray of complex, shape (len(omega), n + 1)
         Column 0 the cart (the driving-point receptance), column ``i`` bob ``i``.
         At low frequency the whole system moves as one free mass,
-        ``-1 / ((m_0 + sum m) omega^2)``; at high frequency the cart alone does,
-        ``-1 / (m_0 omega^2)``.  Formed as ``x_j = H_j x_0`` (the bobs following the cart as
-        a chain follows a moving pivot) and ``F = -omega^2 (m_0 + sum m_j H_j) x_0`` (the momentum of the whole
-        system), which keeps the free-body limit's digits.
+        :math:`-1 / ((m_0 + \sum_j m_j)\, \omega^2)`; at high frequency the cart alone does,
+        :math:`-1 / (m_0 \omega^2)`.  Formed as :math:`x_j = H_j x_0` (the bobs following the cart as
+        a chain follows a moving pivot) and :math:`F = -\omega^2 (m_0 + \sum_j m_j H_j)\, x_0` (the momentum of
+        the whole system), which keeps the free-body limit's digits.
+
+    Examples
+    --------
+    >>> import pendpaper as pp
+    >>> cart = pp.Chain.cart([1.0], [1.0], cart_mass=2.0)
+    >>> x = pp.response.cart_force_response(cart, [1e-3, 1e4], pp.response.Structural(0.0))
+    >>> [f"{v:.4g}" for v in x[:, 0].real]  # the cart: -1 / (3 omega^2), then -1 / (2 omega^2)
+    ['-3.333e+05', '-5e-09']
     """
     check(chain, damping)
     if chain.pivot != "cart":
@@ -121,7 +130,7 @@ def cart_force_response(
 
 @set_module("pendpaper.response")
 def loglog_slope(omega: ArrayLike, response: ArrayLike, *, unit: str = "rad/s") -> float:
-    """Least-squares slope of ``log |response|`` against ``log omega``: the roll-off exponent over a band.
+    r"""Least-squares slope of :math:`\log |H|` against :math:`\log \omega`: the roll-off exponent over a band.
 
     Parameters
     ----------
@@ -135,7 +144,7 @@ def loglog_slope(omega: ArrayLike, response: ArrayLike, *, unit: str = "rad/s") 
     Returns
     -------
     float
-        The fitted exponent: ``-2 n`` far above the resonances of ``n`` stages.
+        The fitted exponent: :math:`-2n` far above the resonances of :math:`n` stages.
 
     Examples
     --------
@@ -158,15 +167,15 @@ def loglog_slope(omega: ArrayLike, response: ArrayLike, *, unit: str = "rad/s") 
 def inertial_sensor_response(
     chain: Chain, omega: ArrayLike, damping: Damping, *, bob: int | None = None, unit: str = "rad/s"
 ) -> NDArray[np.complex128]:
-    """The inertial sensor's reading per unit ground acceleration, ``(x_0 - x_b) / a_0`` in s^2 (m per m/s^2).
+    r"""The inertial sensor's reading per unit ground acceleration, :math:`(x_0 - x_b) / a_0` in s^2 (m per m/s^2).
 
-    The frame (the pivot, a tilting platform held level) moves as ``x_0 e^{i omega t}``
-    with acceleration ``a_0 = -omega^2 x_0``; a sensor on the frame reads the frame's
-    displacement relative to bob ``b``, ``x_0 - x_b = (1 - H) x_0`` with ``H`` from
+    The frame (the pivot, a tilting platform held level) moves as :math:`x_0 e^{i \omega t}`
+    with acceleration :math:`a_0 = -\omega^2 x_0`; a sensor on the frame reads the frame's
+    displacement relative to bob :math:`b`, :math:`x_0 - x_b = (1 - H)\, x_0` with :math:`H` from
     :func:`ground_transmissibility`.  It is formed without that subtraction: with
-    ``x = x_0 + w`` the bobs obey ``Z w = omega^2 M 1 x_0`` (``Z`` annihilates a rigid
-    translation: every element acts on relative motion), so the result ``[Z^-1 M 1]_b``
-    keeps its digits down to and at ``omega = 0``.
+    :math:`x = x_0 + w` the bobs obey :math:`Z w = \omega^2 M \mathbf 1 x_0` (:math:`Z` annihilates a rigid
+    translation: every element acts on relative motion), so the result :math:`[Z^{-1} M \mathbf 1]_b`
+    keeps its digits down to and at :math:`\omega = 0`.
 
     Parameters
     ----------
@@ -177,9 +186,17 @@ def inertial_sensor_response(
     Returns
     -------
     ndarray of complex, shape (len(omega),)
-        In s^2: :func:`acceleration_sensitivity` at ``omega = 0`` (divided by ``1 + i eta``
-        with a uniform structural damping); ``-1 / omega^2`` far above the resonances, where
-        the sensor reads displacement, ``x_0 - x_b = x_0``.
+        In s^2: :func:`acceleration_sensitivity` at :math:`\omega = 0` (divided by :math:`1 + i \eta`
+        with a uniform structural damping); :math:`-1 / \omega^2` far above the resonances, where
+        the sensor reads displacement, :math:`x_0 - x_b = x_0`.
+
+    Examples
+    --------
+    >>> import pendpaper as pp
+    >>> chain = pp.Chain.uniform(2, "fixed")
+    >>> s = pp.response.inertial_sensor_response(chain, [0.0, 1000.0], pp.response.Structural(0.0))
+    >>> [f"{v:.6g}" for v in s.real], f"{pp.response.acceleration_sensitivity(chain):.6g}"
+    (['0.203874', '-1e-06'], '0.203874')
     """
     b = driven(chain, damping, bob, ("fixed", "tilt"), "an inertial sensor")
     w = frequencies(omega, positive=False, unit=unit)
@@ -194,22 +211,25 @@ def inertial_sensor_response(
 
 @set_module("pendpaper.response")
 def acceleration_sensitivity(chain: Chain, *, bob: int | None = None) -> float:
-    """The inertial sensor's exact low-frequency limit: ``x_0 - x_b -> c_b a_0``, ``1 - H = -c_b omega^2 + O(omega^4)``.
+    r"""The inertial sensor's exact low-frequency limit: :math:`x_0 - x_b \to c_b a_0`,
+    :math:`1 - H = -c_b \omega^2 + O(\omega^4)`.
 
     Far below the resonances the chain hangs in the frame as in a steady gravity
     field tipped by the frame's acceleration: every link carries the load
-    ``-T_j a_0`` across the tension ``g T_j``.  With a fixed pivot each link then
-    leans by ``-a_0 / g`` whatever the masses, so
+    :math:`-T_j a_0` across the tension :math:`g T_j`.  With a fixed pivot each link then
+    leans by :math:`-a_0 / g` whatever the masses, so
 
-        c_b = (l_1 + ... + l_b) / g,   c_n = L / g (L the chain's total length),
+    .. math::
 
-    exactly, for any chain: the sensor reads ``omega^2 L / g`` times the ground
-    displacement.  On a tilting platform ``c_b = sum_{j<=b} l_j phi_j / g`` with
-    ``K phi = g (l T)`` (``K`` the paper's stiffness in the angles, eq. 77;
-    ``0 < phi_j <= 1``).  Only the first hinge spring, ``k_r1`` (platform to link 1),
+        c_b = \frac{l_1 + \ldots + l_b}{g}, \qquad c_n = \frac{L}{g} \quad (L \text{ the chain's total length}),
+
+    exactly, for any chain: the sensor reads :math:`\omega^2 L / g` times the ground
+    displacement.  On a tilting platform :math:`c_b = \sum_{j \le b} l_j \phi_j / g` with
+    :math:`K \phi = g\, (l T)` (:math:`K` the paper's stiffness in the angles, eq. 77;
+    :math:`0 < \phi_j \le 1`).  Only the first hinge spring, :math:`k_{r1}` (platform to link 1),
     resists the lean: the same lean of every link leaves the hinges between links
-    unstretched, so with ``k_r1 = 0`` ``c_b = Lambda_b / g`` whatever they are, and
-    any ``k_r1 > 0`` lowers it.
+    unstretched, so with :math:`k_{r1} = 0`, :math:`c_b = \Lambda_b / g` whatever they are, and
+    any :math:`k_{r1} > 0` lowers it.
 
     Parameters
     ----------
@@ -221,7 +241,7 @@ def acceleration_sensitivity(chain: Chain, *, bob: int | None = None) -> float:
     Returns
     -------
     float
-        ``c_b`` in s^2: the undamped (and viscous-link) limit of
+        :math:`c_b` in s^2: the undamped (and viscous-link) limit of
         :func:`inertial_sensor_response`.
 
     Examples
@@ -229,7 +249,7 @@ def acceleration_sensitivity(chain: Chain, *, bob: int | None = None) -> float:
     >>> import numpy as np
     >>> import pendpaper as pp
     >>> c = pp.Chain.fixed([3.0, 0.2, 1.0], [0.5, 1.5, 0.25])
-    >>> f"{acceleration_sensitivity(c) * c.g:.12f}"  # = L
+    >>> f"{pp.response.acceleration_sensitivity(c) * c.g:.12f}"  # = L
     '2.250000000000'
     """
     return float(inertial_sensor_response(chain, 0.0, Structural(0.0), bob=bob)[0].real)

@@ -55,7 +55,11 @@ def ground_tilt_response(
     chain: Chain, omega: ArrayLike, damping: Damping, *, height: float, bob: int | None = None,
     unit: str = "rad/s",
 ) -> NDArray[np.complex128]:
-    """Horizontal displacement of a bob per radian of ground tilt about an axis ``height`` below the pivot (m/rad).
+    r"""Horizontal displacement of a bob per radian of ground tilt about an axis ``height`` below the pivot (m/rad).
+
+    A wire exerts no torque, so the tilt :math:`\alpha` reaches the chain only through the translation of the
+    suspension point, :math:`x_0 = h \alpha` to first order: :math:`x_b / \alpha = h H_b(\omega)`, with
+    :math:`H_b` the ground transmissibility (:func:`ground_transmissibility`).
 
     Parameters
     ----------
@@ -66,7 +70,7 @@ def ground_tilt_response(
     damping : ViscousLinks, Structural or Dashpots
         The damping model.
     height : float
-        ``h`` in m: how far below the suspension point the tilt axis lies (negative: above).
+        :math:`h` in m: how far below the suspension point the tilt axis lies (negative: above).
     bob : int, optional
         Which bob, 1-based; default the bottom one.
     unit : {"rad/s", "Hz"}
@@ -75,13 +79,13 @@ def ground_tilt_response(
     Returns
     -------
     ndarray of complex, shape (len(omega),)
-        ``h H_b(omega)``: ``h`` at ``omega = 0`` (the chain follows the translated pivot).
+        :math:`h H_b(\omega)`: :math:`h` at :math:`\omega = 0` (the chain follows the translated pivot).
 
     Examples
     --------
     >>> import pendpaper as pp
-    >>> from pendpaper.response import Structural
-    >>> ground_tilt_response(pp.Chain.fixed([1.0], [1.0]), 0.0, Structural(0.0), height=2.0)
+    >>> pp.response.ground_tilt_response(pp.Chain.fixed([1.0], [1.0]), 0.0, pp.response.Structural(0.0),
+    ...                                  height=2.0).round(6)
     array([2.+0.j])
     """
     b = _wire_hung(chain, damping, bob)
@@ -95,10 +99,17 @@ def ground_tilt_sensor_reading(
     chain: Chain, omega: ArrayLike, damping: Damping, *, height: float, bob: int | None = None,
     unit: str = "rad/s",
 ) -> NDArray[np.complex128]:
-    """What the chain, read as an inertial sensor on the tilting ground, reads per radian of tilt (m/rad).
+    r"""What the chain, read as an inertial sensor on the tilting ground, reads per radian of tilt (m/rad).
 
-    ``r_b / alpha = Lambda_b + h omega^2 S_b`` (module docstring): the bob relative to the
-    tipped frame, along the frame's tipped horizontal axis.
+    The reading :math:`r_b` is the bob relative to the frame point where it hangs at rest (a depth
+    :math:`\Lambda_b = l_1 + \ldots + l_b` below the suspension point), along the frame's tipped horizontal
+    axis; to first order
+
+    .. math::
+
+        \frac{r_b}{\alpha} = \Lambda_b + h\, \omega^2 S_b(\omega),
+
+    with :math:`S_b` the sensor's response to ground acceleration (:func:`inertial_sensor_response`, s^2).
 
     Parameters
     ----------
@@ -108,14 +119,15 @@ def ground_tilt_sensor_reading(
     Returns
     -------
     ndarray of complex, shape (len(omega),)
-        ``Lambda_b`` at ``omega = 0`` (the bob hangs plumb, the frame tips beneath it);
-        ``Lambda_b - h`` far above the resonances (the bob stays put).
+        :math:`\Lambda_b` at :math:`\omega = 0` (the bob hangs plumb, the frame tips beneath it);
+        :math:`\Lambda_b - h` far above the resonances (the bob stays put).
 
     Examples
     --------
     >>> import pendpaper as pp
-    >>> from pendpaper.response import Structural
-    >>> ground_tilt_sensor_reading(pp.Chain.fixed([1.0], [0.5]), [0.0, 1e6], Structural(0.0), height=2.0).real
+    >>> r = pp.response.ground_tilt_sensor_reading(pp.Chain.fixed([1.0], [0.5]), [0.0, 1e6],
+    ...                                            pp.response.Structural(0.0), height=2.0)
+    >>> r.real.round(6)
     array([ 0.5, -1.5])
     """
     b = _wire_hung(chain, damping, bob)
@@ -131,15 +143,17 @@ def ground_tilt_apparent_acceleration(
     chain: Chain, omega: ArrayLike, damping: Damping, *, height: float, bob: int | None = None,
     unit: str = "rad/s",
 ) -> NDArray[np.complex128]:
-    """The horizontal acceleration the sensor reports per radian of ground tilt, ``-r_b / S_b`` in (m/s^2)/rad.
+    r"""The horizontal acceleration the sensor reports per radian of ground tilt, :math:`-r_b / S_b` in (m/s^2)/rad.
 
-    The true acceleration of the suspension point, ``-omega^2 h``, plus the tilt coupling
-    ``-Lambda_b / S_b``, which tends to ``-g`` far below the sensor's resonances.
+    The true acceleration of the suspension point, :math:`-\omega^2 h`, plus the tilt coupling
+    :math:`-\Lambda_b / S_b`, which tends to :math:`-g` far below the sensor's resonances
+    (:math:`S_b \to \Lambda_b / g`, :func:`acceleration_sensitivity`): a slow tilt reads as the acceleration
+    :math:`g \alpha`.
 
     Parameters
     ----------
     chain, omega, damping, height, bob, unit
-        As for :func:`ground_tilt_response`; ``omega > 0``.
+        As for :func:`ground_tilt_response`; :math:`\omega > 0`.
 
     Returns
     -------

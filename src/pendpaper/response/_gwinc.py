@@ -117,9 +117,9 @@ def from_gwinc(suspension: Any, *, coupling: float | None = None) -> tuple[Chain
     Returns
     -------
     chain : Chain
-        Top stage first; ``g = GWINC_G``.
+        Top stage first; ``g`` pygwinc's, 9.80665 m/s^2.
     loss : Suspension
-        As in the module docstring: ``loss.horizontal`` the point-mass chain's diluted loss,
+        As :class:`~pendpaper.response.Suspension` describes: ``loss.horizontal`` the point-mass chain's diluted loss,
         ``loss.fiber`` the bottom stage's fibres, ``loss.vertical`` and ``loss.vertical_loss`` the
         vertical springs, ``loss.coupling`` the angle.
 

@@ -45,25 +45,29 @@ def _mass(chain: Chain, masses: NDArray[np.float64], cart: float) -> NDArray[np.
 
 @set_module("pendpaper.response")
 def quality_factors(chain: Chain, damping: Damping) -> NDArray[np.float64]:
-    """The quality factor ``Q`` of every mode of the damped chain, lowest mode first.
+    r"""The quality factor :math:`Q` of every mode of the damped chain, lowest mode first.
 
     *Viscous damping* (:class:`ViscousLinks`, :class:`Dashpots`): the free motion
-    ``M x'' + C x' + K x = 0`` has the eigenvalues ``lambda`` of the first-order system
-    ``(lambda^2 M + lambda C + K) x = 0``, one pair ``lambda = -zeta omega_r +- i omega_r
-    sqrt(1 - zeta^2)`` per mode, and ::
+    :math:`M \ddot x + C \dot x + K x = 0` has the eigenvalues :math:`\lambda` of the first-order system
+    :math:`(\lambda^2 M + \lambda C + K)\, x = 0`, one pair
+    :math:`\lambda = -\zeta \omega_r \pm i \omega_r \sqrt{1 - \zeta^2}` per mode, and
 
-        Q = abs(Im lambda) / (2 abs(Re lambda)) = sqrt(1 - zeta^2) / (2 zeta),
+    .. math::
 
-    ``1 / (2 zeta)`` for light damping (the resonance's width: ``Q`` is the peak
+        Q = \frac{|\operatorname{Im} \lambda|}{2\, |\operatorname{Re} \lambda|} = \frac{\sqrt{1 - \zeta^2}}{2 \zeta},
+
+    :math:`1 / (2 \zeta)` for light damping (the resonance's width: :math:`Q` is the peak
     frequency over the half-power bandwidth to first order).  *Structural damping*
-    (:class:`Structural`): the complex eigenvalues ``omega^2`` of ``(K_c, M)``, ``K_c``
+    (:class:`Structural`): the complex eigenvalues :math:`\omega^2` of :math:`(K_c, M)`, :math:`K_c`
     the stiffness with every link's (and hinge's) loss, give
 
-        Q = Re(omega^2) / Im(omega^2),
+    .. math::
 
-    exactly ``1 / eta`` for every mode when one ``eta`` serves every link (``K_c = (1 + i
-    eta) K``), and a weighted mean of the links' ``1 / eta_j`` otherwise: a mode's loss
-    is that of the links whose springs store its energy.  A lossless mode has ``Q = inf``.
+        Q = \frac{\operatorname{Re}(\omega^2)}{\operatorname{Im}(\omega^2)},
+
+    exactly :math:`1 / \eta` for every mode when one ``eta`` serves every link
+    (:math:`K_c = (1 + i \eta) K`), and a weighted mean of the links' :math:`1 / \eta_j` otherwise: a mode's
+    loss is that of the links whose springs store its energy.  A lossless mode has :math:`Q = \infty`.
 
     Parameters
     ----------
@@ -75,10 +79,10 @@ def quality_factors(chain: Chain, damping: Damping) -> NDArray[np.float64]:
     Returns
     -------
     ndarray, shape (n,)
-        The ``n`` oscillating modes in ascending order of ``|lambda|`` (of ``Re omega^2`` for
-        structural damping).  A cart chain's free translation (its mode at frequency 0, which
+        The ``n`` oscillating modes in ascending order of :math:`|\lambda|` (of :math:`\operatorname{Re} \omega^2`
+        for structural damping).  A cart chain's free translation (its mode at frequency 0, which
         no element stretches: undamped and not oscillating, so without a ``Q``) is left out:
-        its ``Q`` are aligned with ``natural_frequencies(chain)[1:]``, found with the
+        its ``Q`` are aligned with ``pp.modal.natural_frequencies(chain)[1:]``, found with the
         translation eliminated (the cart moving so that the system's momentum stays zero).
 
     Raises
@@ -91,13 +95,15 @@ def quality_factors(chain: Chain, damping: Damping) -> NDArray[np.float64]:
     --------
     >>> import numpy as np
     >>> import pendpaper as pp
-    >>> quality_factors(pp.Chain.uniform(3, "fixed"), Structural(1e-3))
+    >>> pp.response.quality_factors(pp.Chain.uniform(3, "fixed"), pp.response.Structural(1e-3)).round(6)
     array([1000., 1000., 1000.])
     >>> one = pp.Chain.fixed([2.0], [0.5])  # k = m g / l = 39.24 N/m; Q = sqrt(4 m k - c^2) / (2 c)
-    >>> f"{quality_factors(one, pp.response.Dashpots(0.1))[0]:.6f}", f"{np.sqrt(4 * 2 * 39.24 - 0.01) / 0.2:.6f}"
+    >>> q = pp.response.quality_factors(one, pp.response.Dashpots(0.1))
+    >>> f"{q[0]:.6f}", f"{np.sqrt(4 * 2 * 39.24 - 0.01) / 0.2:.6f}"
     ('88.587527', '88.587527')
     >>> cart = pp.Chain.cart([2.0], [0.5], cart_mass=6.0)  # reduced mass m m_0 / (m + m_0) = 1.5 kg
-    >>> f"{quality_factors(cart, pp.response.Dashpots(0.1))[0]:.6f}", f"{np.sqrt(4 * 1.5 * 39.24 - 0.01) / 0.2:.6f}"
+    >>> q = pp.response.quality_factors(cart, pp.response.Dashpots(0.1))
+    >>> f"{q[0]:.6f}", f"{np.sqrt(4 * 1.5 * 39.24 - 0.01) / 0.2:.6f}"
     ('76.718642', '76.718642')
     """
     driven(chain, damping, None, ("fixed", "tilt", "cart"), "quality factors")

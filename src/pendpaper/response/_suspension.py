@@ -54,18 +54,34 @@ from ._damping import DAMPING_MODELS, Anelastic, Damping, Structural
 
 @dataclass(frozen=True, repr=False)
 class Fiber:
-    """The bottom link's fibres (or wires) as massive strings with bending stiffness: violin modes and flexure.
+    r"""The bottom link's fibres (or wires) as massive strings with bending stiffness: violin modes and flexure.
+
+    The :math:`N` fibres, each of linear density :math:`\mu`, tension :math:`T` and bending stiffness
+    :math:`E I` (complex, :math:`E (1 + i \phi)`), are a string stiffened near its clamps.  Seen from the
+    test mass, with the mass above held, the stage is the frequency-dependent spring (Gonzalez, Class.
+    Quantum Grav. 17, 4409 (2000), eq. 9; pygwinc's ``suspQuad``)
+
+    .. math::
+
+        k(\omega) = N T \kappa \frac{\cos \kappa l + \kappa d \sin \kappa l}{\sin \kappa l - 2 \kappa d \cos \kappa l},
+        \qquad \kappa = \omega \sqrt{\mu / T}, \quad d = \sqrt{E I / T},
+
+    :math:`\kappa` the string's wavenumber and :math:`d` the bending length.  At :math:`\omega \to 0`,
+    :math:`k = N T / (l - 2 d)`: the pendulum shortened by the bending length at each end (the flexure),
+    whose loss gives the dilution :math:`D \approx l / d`; its poles,
+    :math:`\tan \kappa l = 2 \kappa d`, are the violin modes, near
+    :math:`f_p = \frac{p}{2 l} \sqrt{T / \mu}`.
 
     Parameters
     ----------
     wires : float
         How many fibres share the load, > 0.
     linear_density : float
-        Each fibre's mass per length, kg/m, > 0 (``rho A``, the middle of a tapered fibre).
+        Each fibre's mass per length :math:`\mu`, kg/m, > 0 (:math:`\rho A`, the middle of a tapered fibre).
     bending_stiffness : float
-        Each fibre's ``E I`` at its clamps, N m^2, > 0 (a tapered fibre bends at its thicker ends).
+        Each fibre's :math:`E I` at its clamps, N m^2, > 0 (a tapered fibre bends at its thicker ends).
     loss : Anelastic or Structural
-        The fibre material's bending loss angle ``phi`` (one value; not diluted: the dilution follows
+        The fibre material's bending loss angle :math:`\phi` (one value; not diluted: the dilution follows
         from the continuum), e.g. bulk and surface loss with the thermoelastic peak.
 
     Examples
@@ -97,7 +113,7 @@ class Fiber:
                 f"bending_stiffness={self.bending_stiffness!r}, loss={self.loss!r})")
 
     def stiffness(self, omega: ArrayLike, tension: float, length: float) -> NDArray[np.complex128]:
-        """The stage's horizontal spring ``k(omega)`` in N/m (module docstring), at ``omega`` in rad/s (>= 0).
+        r"""The stage's horizontal spring :math:`k(\omega)` in N/m (the class's formula), at ``omega`` in rad/s (>= 0).
 
         ``tension`` is each fibre's (N, > 0), ``length`` the fibres' (m, > 0).
         """
@@ -111,9 +127,9 @@ class Fiber:
         return self.wires * t * (np.cos(x) + kappa * d * np.sin(x)) / (length * sinc - 2 * d * np.cos(x))
 
     def violin_frequencies(self, tension: float, length: float, count: int = 3) -> NDArray[np.float64]:
-        """The first ``count`` violin modes in Hz, lossless, with the fibres' ends held: the poles of
-        :meth:`stiffness`, ``sin(kappa l) = 2 kappa d cos(kappa l)``, by Newton's method from the string's
-        ``kappa l = p pi`` (the bending lengths shorten the vibrating string to about ``l - 2 d``)."""
+        r"""The first ``count`` violin modes in Hz, lossless, with the fibres' ends held: the poles of
+        :meth:`stiffness`, :math:`\sin \kappa l = 2 \kappa d \cos \kappa l`, by Newton's method from the string's
+        :math:`\kappa l = p \pi` (the bending lengths shorten the vibrating string to about :math:`l - 2 d`)."""
         t, length = positive("tension", tension), positive("length", length)
         c, d = np.sqrt(t / self.linear_density), np.sqrt(self.bending_stiffness / t)
         out = []
@@ -133,13 +149,14 @@ NO_LOSS = Structural(0.0)
 
 @dataclass(frozen=True, repr=False)
 class Suspension:
-    """A suspension's whole loss model: the horizontal links, a massive fibre at the bottom, vertical springs.
+    r"""A suspension's whole loss model: the horizontal links, a massive fibre at the bottom, vertical springs.
 
     As a damping model (every function of :mod:`pendpaper.response` takes it) it is the
     horizontal chain: ``horizontal``'s loss on every link, the bottom link replaced by
     ``fiber``'s spring when one is given.  The vertical motion is the chain of
     :meth:`vertical_chain`; :func:`~pendpaper.response.thermal_noise` combines the two by
-    ``direction``.
+    ``direction``: the beam, tilted by the ``coupling`` angle :math:`\theta` (at the ends of a km-long arm the
+    local verticals differ by :math:`\theta = L / R_\text{earth}`), sees :math:`S_x + \theta^2 S_z`.
 
     Parameters
     ----------
@@ -153,7 +170,7 @@ class Suspension:
     vertical_loss : Structural or Anelastic
         The vertical springs' loss (default none).
     coupling : float
-        The vertical-to-beam-line coupling angle ``theta`` in rad (default 0; NaN when unknown).
+        The vertical-to-beam-line coupling angle :math:`\theta` in rad (default 0; NaN when unknown).
 
     Examples
     --------
@@ -195,8 +212,8 @@ class Suspension:
 
     def factors(self, omega: NDArray[np.float64], springs: NDArray[np.float64],
                 lengths: NDArray[np.float64] | None = None) -> tuple[NDArray[np.complex128], NDArray[np.complex128]]:
-        """``(a, b)`` of ``horizontal``, the bottom link's ``a_n = k(omega) / k_n`` from the fibre (``lengths``:
-        the chain's, to give the fibres' length and tension ``k_n l_n / N``)."""
+        r"""``(a, b)`` of ``horizontal``, the bottom link's :math:`a_n = k(\omega) / k_n` from the fibre (``lengths``:
+        the chain's, to give the fibres' length and tension :math:`k_n l_n / N`)."""
         a, b = self.horizontal.factors(omega, springs, lengths)
         if self.fiber is not None:
             if lengths is None:
@@ -212,8 +229,8 @@ class Suspension:
         return False
 
     def vertical_chain(self, chain: Chain) -> tuple[Chain, Anelastic | Structural]:
-        """The vertical motion of ``chain`` as a chain: the same masses on a fixed pivot, link ``j``'s spring
-        ``kv_j`` (its length ``g T_j / kv_j``), and ``vertical_loss``.
+        r"""The vertical motion of ``chain`` as a chain: the same masses on a fixed pivot, link :math:`j`'s spring
+        :math:`k_{vj}` (its length :math:`g T_j / k_{vj}`), and ``vertical_loss``.
 
         A ValueError when the model has no vertical springs, or not one per link of ``chain``.
         """

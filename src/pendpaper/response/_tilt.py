@@ -102,13 +102,15 @@ def _tilt_response(chain: Chain, w: NDArray[np.float64], damping: Damping, bob: 
 def tilt_transmissibility(
     chain: Chain, omega: ArrayLike, damping: Damping, *, bob: int | None = None, unit: str = "rad/s"
 ) -> NDArray[np.complex128]:
-    """Horizontal displacement of a bob per radian of platform tilt, ``x_b / alpha`` in m/rad.
+    r"""Horizontal displacement of a bob per radian of platform tilt, :math:`x_b / \alpha` in m/rad.
 
-    Steady state under ``alpha(t) = A e^{i omega t}``: the platform turns about the
-    fixed pivot and acts on the chain through the first hinge spring, whose damping
-    acts on ``theta_1 - alpha``.  ``x_b`` is the bob's horizontal position in the
-    inertial frame, measured from the pivot (positive where a positive tilt swings
-    the chain); see the module docstring for the conventions.
+    Steady state under :math:`\alpha(t) = A e^{i \omega t}`: the platform turns about the
+    fixed pivot and acts on the chain through the first hinge spring,
+    :math:`\tfrac12 k_{r1} (\theta_1 - \alpha)^2` (paper eq. 67), whose damping acts on
+    :math:`\theta_1 - \alpha`: in horizontal positions a force :math:`s\, k_{r1} \alpha / l_1` on bob 1
+    alone, :math:`(s K - \omega^2 M)\, x = s\, k_{r1} \alpha\, e_1 / l_1`.  :math:`x_b` is the bob's
+    horizontal position in the inertial frame, measured from the pivot, to first order
+    :math:`\sum_{j \le b} l_j \theta_j` (positive where a positive tilt swings the chain).
 
     Parameters
     ----------
@@ -126,9 +128,12 @@ def tilt_transmissibility(
     Returns
     -------
     ndarray of complex, shape (len(omega),)
-        At ``omega = 0`` the static tilt of the chain, ``sum_{j<=b} l_j rho_1 ...
-        rho_j`` (module docstring), for either damping model; far above the
-        resonances it falls to 0.
+        At :math:`\omega = 0` the static tilt of the chain, :math:`\sum_{j \le b} l_j \rho_1 \cdots \rho_j`,
+        for either damping model, with from the bottom up :math:`\rho_n = k_{rn} / (k_{rn} + g l_n T_n)` and
+        :math:`\rho_j = k_{rj} / (k_{rj} + g l_j T_j + k_{r,j+1} (1 - \rho_{j+1}))`: between 0 (no first
+        hinge: the chain hangs plumb) and :math:`\Lambda_b = l_1 + \ldots + l_b` (rigid hinges).  Far above
+        the resonances it falls to 0, as :math:`\omega^{-2p}` with :math:`p = 1 + \lceil (b - 1) / 2 \rceil`
+        when no hinge is slack.
 
     Raises
     ------
@@ -139,9 +144,9 @@ def tilt_transmissibility(
     Examples
     --------
     >>> import pendpaper as pp
-    >>> from pendpaper.response import Structural
     >>> one = pp.Chain.tilt([1.0], [1.0], stiffness=1.0)  # static: l k / (k + m g l)
-    >>> f"{tilt_transmissibility(one, 0.0, Structural(0.0))[0].real:.6f}", f"{1 / (1 + 9.81):.6f}"
+    >>> x = pp.response.tilt_transmissibility(one, 0.0, pp.response.Structural(0.0))
+    >>> f"{x[0].real:.6f}", f"{1 / (1 + 9.81):.6f}"
     ('0.092507', '0.092507')
     """
     b = _tilt_chain(chain, damping, bob)
@@ -152,16 +157,18 @@ def tilt_transmissibility(
 def tilt_sensor_reading(
     chain: Chain, omega: ArrayLike, damping: Damping, *, bob: int | None = None, unit: str = "rad/s"
 ) -> NDArray[np.complex128]:
-    """What a displacement sensor fixed to the tilting platform reads, per radian of tilt (m/rad).
+    r"""What a displacement sensor fixed to the tilting platform reads, per radian of tilt (m/rad).
 
     The reading is the bob's coordinate along the platform's tilted horizontal axis,
-    relative to the point of the platform where the bob hangs at rest, ``r_b = x_b
-    cos(alpha) + y_b sin(alpha)``; to first order
+    relative to the point of the platform where the bob hangs at rest,
+    :math:`r_b = x_b \cos\alpha + y_b \sin\alpha` (:math:`y_b` the bob's height, negative below the
+    pivot); to first order
 
-        r_b / alpha = x_b / alpha - Lambda_b,   Lambda_b = l_1 + ... + l_b,
+    .. math::
 
-    (module docstring).  The same sensor, with the platform level and translated by
-    ``x_0``, reads ``x_b - x_0``.
+        \frac{r_b}{\alpha} = \frac{x_b}{\alpha} - \Lambda_b, \qquad \Lambda_b = l_1 + \ldots + l_b.
+
+    The same sensor, with the platform level and translated by :math:`x_0`, reads :math:`x_b - x_0`.
 
     Parameters
     ----------
@@ -171,18 +178,17 @@ def tilt_sensor_reading(
     Returns
     -------
     ndarray of complex, shape (len(omega),)
-        ``-g c_b`` at ``omega = 0``, with ``c_b`` the inertial sensor's
+        :math:`-g c_b` at :math:`\omega = 0`, with :math:`c_b` the inertial sensor's
         acceleration sensitivity (:func:`pendpaper.response.acceleration_sensitivity`):
-        a slow tilt reads as the acceleration ``g alpha``.  ``-Lambda_b`` far above
+        a slow tilt reads as the acceleration :math:`g \alpha`.  :math:`-\Lambda_b` far above
         the resonances, where the bob stays put and the frame turns beneath it.
 
     Examples
     --------
     >>> import pendpaper as pp
-    >>> from pendpaper.response import Structural, acceleration_sensitivity
     >>> c = pp.Chain.uniform(3, "tilt")
-    >>> r0 = tilt_sensor_reading(c, 0.0, Structural(0.0))[0].real
-    >>> f"{r0:.6f}", f"{-c.g * acceleration_sensitivity(c):.6f}"
+    >>> r0 = pp.response.tilt_sensor_reading(c, 0.0, pp.response.Structural(0.0))[0].real
+    >>> f"{r0:.6f}", f"{-c.g * pp.response.acceleration_sensitivity(c):.6f}"
     ('-2.966519', '-2.966519')
     """
     b = _tilt_chain(chain, damping, bob)
@@ -218,14 +224,16 @@ def _tilted_frame(chain: Chain, w: NDArray[np.float64], damping: Damping
 def tilt_apparent_acceleration(
     chain: Chain, omega: ArrayLike, damping: Damping, *, bob: int | None = None, unit: str = "rad/s"
 ) -> NDArray[np.complex128]:
-    """The ground acceleration that the platform sensor cannot tell from one radian of tilt, (m/s^2)/rad.
+    r"""The ground acceleration that the platform sensor cannot tell from one radian of tilt, (m/s^2)/rad.
 
-    A translation of the level platform with acceleration ``a_0`` makes the sensor of
-    :func:`tilt_sensor_reading` read ``x_b - x_0 = -S a_0``, with ``S`` from
-    :func:`pendpaper.response.inertial_sensor_response`; a tilt ``alpha`` makes it
-    read ``r_b``.  The ratio
+    A translation of the level platform with acceleration :math:`a_0` makes the sensor of
+    :func:`tilt_sensor_reading` read :math:`x_b - x_0 = -S a_0`, with :math:`S` from
+    :func:`pendpaper.response.inertial_sensor_response`; a tilt :math:`\alpha` makes it
+    read :math:`r_b`.  The ratio
 
-        a_apparent / alpha = -r_b / (S alpha)
+    .. math::
+
+        \frac{a_\text{apparent}}{\alpha} = -\frac{r_b}{S \alpha}
 
     is the tilt-horizontal coupling of the sensor read as an accelerometer.
 
@@ -238,10 +246,10 @@ def tilt_apparent_acceleration(
     Returns
     -------
     complex ndarray, shape (len(omega),)
-        In (m/s^2)/rad: exactly ``g`` at ``omega = 0`` for every tilt chain, whatever its hinges,
-        undamped or with viscous link damping (``g (1 + i eta)`` with structural
-        damping, whose loss does not vanish at zero frequency); ``-Lambda_b
-        omega^2`` far above the resonances, where the sensor reads displacement.
+        In (m/s^2)/rad: exactly :math:`g` at :math:`\omega = 0` for every tilt chain, whatever its hinges,
+        undamped or with viscous link damping (:math:`g (1 + i \eta)` with structural
+        damping, whose loss does not vanish at zero frequency); :math:`-\Lambda_b \omega^2`
+        far above the resonances, where the sensor reads displacement.
 
     Examples
     --------
@@ -264,17 +272,17 @@ def simulated_tilt_response(
     chain: Chain, omega: ArrayLike, *, amplitude: float = 1e-4, periods: int = 10, bob: int | None = None,
     unit: str = "rad/s",
 ) -> tuple[NDArray[np.complex128], NDArray[np.complex128]]:
-    """``x_b / alpha`` and ``r_b / alpha`` measured on the nonlinear, undamped simulation.
+    r""":math:`x_b / \alpha` and :math:`r_b / \alpha` measured on the nonlinear, undamped simulation.
 
     For each ``omega`` the full equations of motion (:func:`pendpaper.nonlinear.simulate`)
-    are driven by ``alpha(t) = amplitude sin(omega t)``, starting from the linear
-    steady state (``theta = 0``, ``theta' = amplitude omega Theta`` with ``(K - omega^2
-    M) Theta = k_r1 e_1``) so that no free oscillation is excited to first order.  The
-    exact ``x_b = sum l_j sin(theta_j)`` and ``r_b = x_b cos(alpha) + y_b sin(alpha)``
-    are fitted by least squares with ``P sin(omega t) + Q cos(omega t)`` over
-    ``periods`` whole periods (64 samples each), and ``(P + i Q) / amplitude`` is
+    are driven by :math:`\alpha(t) = A \sin(\omega t)` (:math:`A` the ``amplitude``), starting from the
+    linear steady state (:math:`\theta = 0`, :math:`\dot\theta = A \omega \Theta` with
+    :math:`(K - \omega^2 M)\, \Theta = k_{r1} e_1`) so that no free oscillation is excited to first order.
+    The exact :math:`x_b = \sum_j l_j \sin\theta_j` and :math:`r_b = x_b \cos\alpha + y_b \sin\alpha`
+    are fitted by least squares with :math:`P \sin(\omega t) + Q \cos(\omega t)` over
+    ``periods`` whole periods (64 samples each), and :math:`(P + i Q) / A` is
     returned: the counterpart of :func:`tilt_transmissibility` and
-    :func:`tilt_sensor_reading` with ``Structural(0.0)``, to within ``O(amplitude^2)``
+    :func:`tilt_sensor_reading` with ``Structural(0.0)``, to within :math:`O(A^2)`
     (the equations are odd in the angles and the tilt).
 
     Parameters
@@ -286,7 +294,7 @@ def simulated_tilt_response(
         model is undamped).
     amplitude : float
         Tilt amplitude in rad, > 0 (small: the result is the linear one to
-        ``O(amplitude^2)``).
+        :math:`O(A^2)`).
     periods : int
         Drive periods simulated and fitted, >= 1.
     bob : int, optional
