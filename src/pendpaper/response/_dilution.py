@@ -1,26 +1,28 @@
-"""Dissipation dilution: the loss of a pendulum stage is its wires' bending loss, diluted by gravity.
+r"""Dissipation dilution: the loss of a pendulum stage is its wires' bending loss, diluted by gravity.
 
 A pendulum's restoring force is mostly gravity, which is lossless; only the small
 part stored in the wires' elastic bending near their clamps dissipates.  A wire of
-Young's modulus ``E``, radius ``r`` (``I = pi r^4 / 4``) under tension ``T`` bends
-over the length ``d = sqrt(E I / T)`` at each end, and the stage's loss angle is the
-wire's, ``phi``, divided by the dilution factor
+Young's modulus :math:`E`, radius :math:`r` (:math:`I = \pi r^4 / 4`) under tension :math:`T` bends
+over the length :math:`d = \sqrt{E I / T}` at each end, and the stage's loss angle is the
+wire's, :math:`\phi`, divided by the dilution factor
 
-    D = l / sqrt(E I / T),
+.. math::
 
-with ``T`` the tension per wire: the weight below the stage shared among its ``N``
+    D = \frac{l}{\sqrt{E I / T}},
+
+with :math:`T` the tension per wire: the weight below the stage shared among its :math:`N`
 wires.  This is pygwinc's model (``gwinc.suspension.suspQuad``: ``dil = length /
 d_bend``, ``d_bend = sqrt(Y I / tension)``, ``tension = M g / N``, and a horizontal
-spring ``k = M g / l`` with the imaginary part ``k phi / D``): the stage becomes the
-complex spring ``k_j (1 + i phi_j / D_j)``, a :class:`~pendpaper.response.Structural`
-model with ``eta_j = phi_j / D_j``, and the pendulum modes have ``Q ~ D / phi`` -- the
-wire's own ``Q = 1 / phi`` times the dilution (exactly, for every mode, when every
-stage has the same ``phi / D``).
+spring :math:`k = M g / l` with the imaginary part :math:`k \phi / D`): the stage becomes the
+complex spring :math:`k_j (1 + i \phi_j / D_j)`, a :class:`~pendpaper.response.Structural`
+model with :math:`\eta_j = \phi_j / D_j`, and the pendulum modes have :math:`Q \approx D / \phi` -- the
+wire's own :math:`Q = 1 / \phi` times the dilution (exactly, for every mode, when every
+stage has the same :math:`\phi / D`).
 
 The aLIGO quadruple suspension (pygwinc's ``aLIGO`` budget; masses 22.1, 21.8, 39.6,
 39.6 kg and lengths 0.416, 0.277, 0.341, 0.59 m, top first) hangs from steel wires
-(``E = 212 GPa``, ``phi = 2e-4``) of radii 520, 350, 310 um (2, 4, 4 wires) and
-silica fibres (``E = 72 GPa``) whose 400 um ends bend: the dilution factors are
+(:math:`E` = 212 GPa, :math:`\phi = 2 \times 10^{-4}`) of radii 520, 350, 310 um (2, 4, 4 wires) and
+silica fibres (:math:`E` = 72 GPa) whose 400 um ends bend: the dilution factors are
 about 93, 87, 121 and 153 (pygwinc's file takes 87, 80 and 106 for the steel stages).
 """
 

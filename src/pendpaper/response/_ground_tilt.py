@@ -1,36 +1,42 @@
-"""Ground tilt: a wire-hung chain on ground that turns about an axis a height ``h`` below the suspension point.
+r"""Ground tilt: a wire-hung chain on ground that turns about an axis a height :math:`h` below the suspension point.
 
 The chain hangs from a fixed pivot (wires: no hinge springs) on a frame that turns by
-``alpha(t)`` about a horizontal axis a height ``h`` below the point of suspension.
-A positive ``alpha`` carries the suspension point towards ``+x``: it moves by
-``(h sin alpha, -h (1 - cos alpha))``, to first order the horizontal translation
-``x_0 = h alpha``.  A wire exerts no torque, so the turning of the frame reaches the
+:math:`\alpha(t)` about a horizontal axis a height :math:`h` below the point of suspension.
+A positive :math:`\alpha` carries the suspension point towards :math:`+x`: it moves by
+:math:`(h \sin\alpha, -h (1 - \cos\alpha))`, to first order the horizontal translation
+:math:`x_0 = h \alpha`.  A wire exerts no torque, so the turning of the frame reaches the
 chain only through that translation, and every bob's response is
 
-    x_b / alpha = h H_b(omega)   (m/rad),
+.. math::
 
-``H_b`` the ground transmissibility (:func:`pendpaper.response.ground_transmissibility`).
+    \frac{x_b}{\alpha} = h\, H_b(\omega) \quad \text{(m/rad)},
+
+:math:`H_b` the ground transmissibility (:func:`pendpaper.response.ground_transmissibility`).
 
 What a frame-mounted sensor reads is another matter.  The sensor of
 :func:`pendpaper.response.inertial_sensor_response` -- the chain itself, read as the
 bob's position relative to the frame -- measures along the frame's own horizontal
-axis, which tips with the ground: ``e = (cos alpha, -sin alpha)``.  Relative to the
-frame point ``P_b`` where bob ``b`` hangs at rest (a depth ``Lambda_b = l_1 + ... + l_b``
+axis, which tips with the ground: :math:`e = (\cos\alpha, -\sin\alpha)`.  Relative to the
+frame point :math:`P_b` where bob :math:`b` hangs at rest (a depth :math:`\Lambda_b = l_1 + \ldots + l_b`
 below the suspension point along the frame's tipped vertical), the reading is
-``r_b = (X_b - P_b) . e``, to first order
+:math:`r_b = (X_b - P_b) \cdot e`, to first order
 
-    r_b / alpha = Lambda_b + h omega^2 S_b(omega),
+.. math::
 
-``S_b`` the sensor's response to ground acceleration (s^2).  A translation ``x_0`` alone
-reads ``x_b - x_0 = -S_b a_0``; so the sensor, calibrated as an accelerometer, reports
-``a_apparent = -r_b / S_b = a_0 - (Lambda_b / S_b) alpha``, and far below its resonance,
-where ``S_b -> Lambda_b / g`` (:func:`pendpaper.response.acceleration_sensitivity`),
+    \frac{r_b}{\alpha} = \Lambda_b + h\, \omega^2 S_b(\omega),
 
-    a_apparent -> a_0 - g alpha:
+:math:`S_b` the sensor's response to ground acceleration (s^2).  A translation :math:`x_0` alone
+reads :math:`x_b - x_0 = -S_b a_0`; so the sensor, calibrated as an accelerometer, reports
+:math:`a_\text{apparent} = -r_b / S_b = a_0 - (\Lambda_b / S_b)\, \alpha`, and far below its resonance,
+where :math:`S_b \to \Lambda_b / g` (:func:`pendpaper.response.acceleration_sensitivity`),
+
+.. math::
+
+    a_\text{apparent} \to a_0 - g \alpha:
 
 the tilt-horizontal coupling that no inertial sensor escapes.  As a displacement
-(``-a / omega^2``) the tilt adds ``g alpha / omega^2``, which swamps the true
-translation ``h alpha`` below ``omega = sqrt(g / h)``.
+(:math:`-a / \omega^2`) the tilt adds :math:`g \alpha / \omega^2`, which swamps the true
+translation :math:`h \alpha` below :math:`\omega = \sqrt{g / h}`.
 """
 
 from __future__ import annotations

@@ -1,42 +1,46 @@
-"""The whole suspension: a massive fibre at the bottom, vertical springs, and the vertical motion seen by the beam.
+r"""The whole suspension: a massive fibre at the bottom, vertical springs, and the vertical motion seen by the beam.
 
 Two additions to the point-mass chain, both as pygwinc models its quadruple suspension
 (``gwinc.suspension.suspQuad``; Gonzalez, Class. Quantum Grav. 17, 4409 (2000), "GG"):
 
-**A massive fibre** (:class:`Fiber`).  The bottom link's ``N`` fibres, each of linear density
-``mu``, tension ``T`` and bending stiffness ``E I`` (complex, ``E (1 + i phi)``), are a string
+**A massive fibre** (:class:`Fiber`).  The bottom link's :math:`N` fibres, each of linear density
+:math:`\mu`, tension :math:`T` and bending stiffness :math:`E I` (complex, :math:`E (1 + i \phi)`), are a string
 stiffened near its clamps.  Seen from the test mass, with the mass above held, the stage is
 the frequency-dependent spring (GG eq. 9)
 
-    k(omega) = N T kappa (cos kappa l + kappa d sin kappa l) / (sin kappa l - 2 kappa d cos kappa l),
+.. math::
 
-``kappa = omega sqrt(mu / T)`` the string's wavenumber and ``d = sqrt(E I / T)`` the bending
+    k(\omega) = N T \kappa\, \frac{\cos \kappa l + \kappa d \sin \kappa l}{\sin \kappa l - 2 \kappa d \cos \kappa l},
+
+:math:`\kappa = \omega \sqrt{\mu / T}` the string's wavenumber and :math:`d = \sqrt{E I / T}` the bending
 length.  Its limits are the physics the point-mass link lacks:
 
-* ``omega -> 0``: ``k = N T / (l - 2 d)``, the pendulum shortened by the bending length at each
-  end (the *flexure*: 1.3 % stiffer for aLIGO's fibres), and, since ``d`` grows as
-  ``sqrt(1 + i phi) ~ 1 + i phi / 2``, ``Im k / Re k = phi d / (l - 2 d)``: the dissipation
-  dilution ``D = (l - 2 d) / d ~ l / d`` follows from the continuum (pygwinc's ``l / d`` above);
-* its poles, ``tan kappa l = 2 kappa d``: the **violin modes**, near ``f_p = p / (2 l) sqrt(T / mu)``,
-  where the fibre's own mass resonates (``|k|`` through infinity, the test mass nearly held).
+* :math:`\omega \to 0`: :math:`k = N T / (l - 2 d)`, the pendulum shortened by the bending length at each
+  end (the *flexure*: 1.3 % stiffer for aLIGO's fibres), and, since :math:`d` grows as
+  :math:`\sqrt{1 + i \phi} \approx 1 + i \phi / 2`,
+  :math:`\operatorname{Im} k / \operatorname{Re} k = \phi d / (l - 2 d)`: the dissipation dilution
+  :math:`D = (l - 2 d) / d \approx l / d` follows from the continuum (pygwinc's :math:`l / d` above);
+* its poles, :math:`\tan \kappa l = 2 \kappa d`: the **violin modes**, near
+  :math:`f_p = \frac{p}{2 l} \sqrt{T / \mu}`, where the fibre's own mass resonates (:math:`|k|` through
+  infinity, the test mass nearly held).
 
-The fibre enters the chain as link ``n``'s spring ``a_n k_n`` with ``a_n = k(omega) / k_n``, and
+The fibre enters the chain as link :math:`n`'s spring :math:`a_n k_n` with :math:`a_n = k(\omega) / k_n`, and
 couples the mass above through the same spring: pygwinc's approximation.  For the test mass's own
 response (its thermal noise) it is exact where the mass above is still, as it is at these
 frequencies (40 kg against grams of fibre); a string held at both ends passes the motion of one end
-to the other with ``N T kappa / sin kappa l`` instead (without the bending terms), so transmission
-through the fibres differs from it by ``cos kappa l`` (the peers chapter).
+to the other with :math:`N T \kappa / \sin \kappa l` instead (without the bending terms), so transmission
+through the fibres differs from it by :math:`\cos \kappa l` (the peers chapter).
 
 **Vertical springs** (:class:`Suspension`, ``vertical=``).  Each link may carry a vertical spring
-``kv_j`` (blades; the fibres' stretch ``N E A / l``) with its own loss (the blades' bulk and
+:math:`k_{vj}` (blades; the fibres' stretch :math:`N E A / l`) with its own loss (the blades' bulk and
 thermoelastic loss, :class:`~pendpaper.response.Anelastic`).  The vertical motion is a chain of
 the same masses and these springs: :meth:`Suspension.vertical_chain` returns it as a
-:class:`~pendpaper.model.Chain` whose link springs are the ``kv_j``, so every function of
+:class:`~pendpaper.model.Chain` whose link springs are the :math:`k_{vj}`, so every function of
 :mod:`pendpaper.response` and :mod:`pendpaper.modal` applies to it (the bounce modes, the vertical
 transmissibility, the vertical thermal noise).  The beam line is not quite horizontal at the two
-ends of a km-long arm -- the local verticals differ by ``theta = L / R_earth`` -- so a vertical
-motion ``z`` moves the test mass along the beam by ``theta z``, and the thermal noise seen by the
-beam is ``S_x + theta^2 S_z`` (pygwinc's ``VHCoupling.theta``).
+ends of a km-long arm -- the local verticals differ by :math:`\theta = L / R_\text{earth}` -- so a vertical
+motion :math:`z` moves the test mass along the beam by :math:`\theta z`, and the thermal noise seen by the
+beam is :math:`S_x + \theta^2 S_z` (pygwinc's ``VHCoupling.theta``).
 """
 
 from __future__ import annotations

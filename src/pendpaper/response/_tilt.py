@@ -1,69 +1,72 @@
-"""The tilting pivot as an input: transfer functions from the platform's tilt to the bobs.
+r"""The tilting pivot as an input: transfer functions from the platform's tilt to the bobs.
 
 The paper's tilting pivot (Sects. 4-5) is a platform that turns about the point of
-suspension, which itself does not move.  The tilt ``alpha`` (rad) enters only
-through the first hinge spring, ``k_r1 (theta_1 - alpha)^2 / 2`` (paper eq. 67,
-:mod:`pendpaper.nonlinear`), where ``theta_j`` are the absolute link angles from the
-downward vertical and a positive angle swings a bob towards ``+x``: the platform
-tilted by ``alpha`` wants link 1 at the angle ``alpha``.
+suspension, which itself does not move.  The tilt :math:`\alpha` (rad) enters only
+through the first hinge spring, :math:`\tfrac12 k_{r1} (\theta_1 - \alpha)^2` (paper eq. 67,
+:mod:`pendpaper.nonlinear`), where :math:`\theta_j` are the absolute link angles from the
+downward vertical and a positive angle swings a bob towards :math:`+x`: the platform
+tilted by :math:`\alpha` wants link 1 at the angle :math:`\alpha`.
 
 Conventions
 -----------
-* **Horizontal displacement** ``x_b``: the bob's horizontal position in the inertial
-  (laboratory) frame, measured from the fixed pivot, ``x_b = sum_{j<=b} l_j
-  sin(theta_j)`` (:func:`pendpaper.model.bob_positions`); to first order
-  ``sum_{j<=b} l_j theta_j``.
+* **Horizontal displacement** :math:`x_b`: the bob's horizontal position in the inertial
+  (laboratory) frame, measured from the fixed pivot, :math:`x_b = \sum_{j \le b} l_j \sin\theta_j`
+  (:func:`pendpaper.model.bob_positions`); to first order :math:`\sum_{j \le b} l_j \theta_j`.
 * **Damping** acts on the first hinge as on every other spring
-  (:mod:`pendpaper.response`): on the relative angle ``theta_1 - alpha``.  The hinge
-  torque ``s(omega) k_r1 (theta_1 - alpha)`` -- with ``s = 1 + i omega beta`` for
-  :class:`~pendpaper.response.ViscousLinks` (a dashpot ``beta k_r1`` across the hinge)
-  and ``s = 1 + i eta`` for :class:`~pendpaper.response.Structural` -- leaves the
-  forcing ``s k_r1 alpha`` on ``theta_1``.  In the horizontal positions of
-  :mod:`pendpaper.model` that is a force ``s k_r1 alpha / l_1`` on bob 1 alone,
-  and ``(s K - omega^2 M) x = s k_r1 alpha e_1 / l_1``.
-* **Platform-frame sensor reading** ``r_b``: what a displacement sensor fixed to the
+  (:mod:`pendpaper.response`): on the relative angle :math:`\theta_1 - \alpha`.  The hinge
+  torque :math:`s(\omega)\, k_{r1} (\theta_1 - \alpha)` -- with :math:`s = 1 + i \omega \beta` for
+  :class:`~pendpaper.response.ViscousLinks` (a dashpot :math:`\beta k_{r1}` across the hinge)
+  and :math:`s = 1 + i \eta` for :class:`~pendpaper.response.Structural` -- leaves the
+  forcing :math:`s\, k_{r1} \alpha` on :math:`\theta_1`.  In the horizontal positions of
+  :mod:`pendpaper.model` that is a force :math:`s\, k_{r1} \alpha / l_1` on bob 1 alone,
+  and :math:`(s K - \omega^2 M)\, x = s\, k_{r1} \alpha\, e_1 / l_1`.
+* **Platform-frame sensor reading** :math:`r_b`: what a displacement sensor fixed to the
   platform measures.  The platform's axes turn with it: its "down" axis is
-  ``(sin alpha, -cos alpha)``, its horizontal axis ``e = (cos alpha, sin alpha)``.
-  The sensor reads the bob's coordinate along ``e`` relative to the point of the
-  frame where the bob hangs at rest, ``P_b = Lambda_b (sin alpha, -cos alpha)``, with
-  ``Lambda_b = l_1 + ... + l_b``.  ``P_b`` lies on the frame's down axis, so
-  ``P_b . e = 0`` and exactly ``r_b = x_b cos(alpha) + y_b sin(alpha)`` (``y_b`` the
-  bob's height, negative below the pivot); to first order ``r_b = x_b - Lambda_b
-  alpha``.  With the platform held level and translated by ``x_0`` the same sensor
-  reads ``x_b - x_0`` (:func:`pendpaper.response.ground_transmissibility`).
+  :math:`(\sin\alpha, -\cos\alpha)`, its horizontal axis :math:`e = (\cos\alpha, \sin\alpha)`.
+  The sensor reads the bob's coordinate along :math:`e` relative to the point of the
+  frame where the bob hangs at rest, :math:`P_b = \Lambda_b (\sin\alpha, -\cos\alpha)`, with
+  :math:`\Lambda_b = l_1 + \ldots + l_b`.  :math:`P_b` lies on the frame's down axis, so
+  :math:`P_b \cdot e = 0` and exactly :math:`r_b = x_b \cos\alpha + y_b \sin\alpha` (:math:`y_b` the
+  bob's height, negative below the pivot); to first order :math:`r_b = x_b - \Lambda_b \alpha`.
+  With the platform held level and translated by :math:`x_0` the same sensor
+  reads :math:`x_b - x_0` (:func:`pendpaper.response.ground_transmissibility`).
 
-Low-frequency limits (exact; ``omega -> 0``)
---------------------------------------------
-The chain follows the tilted equilibrium ``K theta = k_r1 alpha e_1``.  In the
-angles this is a ladder: link ``j`` is tied to the vertical by ``g l_j T_j`` and to
-its neighbours by the hinges, so ``theta_j = alpha rho_1 ... rho_j`` with, from the
-bottom up, ``rho_n = k_rn / (k_rn + g l_n T_n)`` and ``rho_j = k_rj / (k_rj + g l_j T_j
-+ k_r(j+1) (1 - rho_(j+1)))``; hence
+Low-frequency limits (exact; :math:`\omega \to 0`)
+--------------------------------------------------
+The chain follows the tilted equilibrium :math:`K \theta = k_{r1} \alpha\, e_1`.  In the
+angles this is a ladder: link :math:`j` is tied to the vertical by :math:`g l_j T_j` and to
+its neighbours by the hinges, so :math:`\theta_j = \alpha \rho_1 \cdots \rho_j` with, from the
+bottom up, :math:`\rho_n = k_{rn} / (k_{rn} + g l_n T_n)` and
+:math:`\rho_j = k_{rj} / (k_{rj} + g l_j T_j + k_{r,j+1} (1 - \rho_{j+1}))`; hence
 
-    x_b / alpha -> sum_{j<=b} l_j rho_1 ... rho_j,
+.. math::
 
-between 0 (no first hinge: the chain hangs plumb) and ``Lambda_b`` (rigid hinges:
-the chain tilts with the platform).  Since ``K 1 = g (l T) + k_r1 e_1``, the
-complement ``phi = 1 - theta / alpha`` solves ``K phi = g (l T)``, the angles of the
-chain in a frame accelerating at ``-g``: the sensor's static reading is
+    \frac{x_b}{\alpha} \to \sum_{j \le b} l_j \rho_1 \cdots \rho_j,
 
-    r_b / alpha -> -g c_b,
+between 0 (no first hinge: the chain hangs plumb) and :math:`\Lambda_b` (rigid hinges:
+the chain tilts with the platform).  Since :math:`K \mathbf 1 = g\, (l T) + k_{r1} e_1`, the
+complement :math:`\phi = 1 - \theta / \alpha` solves :math:`K \phi = g\, (l T)`, the angles of the
+chain in a frame accelerating at :math:`-g`: the sensor's static reading is
 
-with ``c_b`` the inertial sensor's acceleration sensitivity
-(:func:`pendpaper.response.acceleration_sensitivity`: ``x_b - x_0 -> -c_b a_0`` for a
-ground acceleration ``a_0``).  A slow tilt ``alpha`` therefore reads exactly as a
-horizontal acceleration ``g alpha``, whatever the masses, lengths and hinges
-(:func:`tilt_apparent_acceleration` tends to ``g``): the tilt-horizontal coupling
+.. math::
+
+    \frac{r_b}{\alpha} \to -g c_b,
+
+with :math:`c_b` the inertial sensor's acceleration sensitivity
+(:func:`pendpaper.response.acceleration_sensitivity`: :math:`x_b - x_0 \to -c_b a_0` for a
+ground acceleration :math:`a_0`).  A slow tilt :math:`\alpha` therefore reads exactly as a
+horizontal acceleration :math:`g \alpha`, whatever the masses, lengths and hinges
+(:func:`tilt_apparent_acceleration` tends to :math:`g`): the tilt-horizontal coupling
 that no passive pendulum escapes at low frequency.  For a fixed-like chain
-(``c_b = Lambda_b / g``) the reading is ``-Lambda_b alpha``.
+(:math:`c_b = \Lambda_b / g`) the reading is :math:`-\Lambda_b \alpha`.
 
 High frequencies
 ----------------
-The bobs stay put in inertial space: ``x_b / alpha`` falls as ``omega^(-2 p)``,
-``p = 1 + ceil((b - 1) / 2)`` when no hinge is slack (a hinge couples a bob to
+The bobs stay put in inertial space: :math:`x_b / \alpha` falls as :math:`\omega^{-2p}`,
+:math:`p = 1 + \lceil (b - 1) / 2 \rceil` when no hinge is slack (a hinge couples a bob to
 the bob two stages up, so the tilt skips stages; a ground translation, which enters
-on bobs 1 and 2, falls as ``omega^(-2 ceil(b / 2))`` for the same reason), and the
-sensor reads the frame turning beneath the bob, ``r_b / alpha -> -Lambda_b``.
+on bobs 1 and 2, falls as :math:`\omega^{-2 \lceil b / 2 \rceil}` for the same reason), and the
+sensor reads the frame turning beneath the bob, :math:`r_b / \alpha \to -\Lambda_b`.
 """
 
 from __future__ import annotations
