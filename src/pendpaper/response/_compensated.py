@@ -1,20 +1,20 @@
-"""The residual ``f - Z u`` of the chain's dynamic stiffness in double-double arithmetic, element by element.
+r"""The residual :math:`f - Z u` of the chain's dynamic stiffness in double-double arithmetic, element by element.
 
 A hinge far stiffer than gravity bends by a tiny fraction of the link angles it
-joins: the bend ``theta_j - theta_{j-1}`` of a nearly rigidly turning chain is
-formed by cancellation, and in double precision its rounding, ``eps theta``, times
-the stiffness ``k_r`` leaks into the soft, gravity-held motion as ``eps k_r / (g T
-l)`` (relative).  The banded LU of :mod:`pendpaper.response._dynamics` is one such
+joins: the bend :math:`\theta_j - \theta_{j-1}` of a nearly rigidly turning chain is
+formed by cancellation, and in double precision its rounding, :math:`\epsilon \theta`, times
+the stiffness :math:`k_r` leaks into the soft, gravity-held motion as :math:`\epsilon k_r / (g T l)`
+(relative).  The banded LU of :mod:`pendpaper.response._dynamics` is one such
 double-precision evaluation, so :func:`residual` re-evaluates the forces of a
 computed response with every operation error-free or compensated (Dekker's
 TwoSum and TwoProduct: unevaluated sums ``hi + lo`` of two doubles, about 32
-digits, on every platform) -- the link stretches ``u_j - u_{j-1}``, the angles
-``theta_j = stretch / l_j``, the bends, the hinge torques and their sums on every
-bob -- and iterative refinement (``x <- x + Z^-1 r``, the correction solved in
+digits, on every platform) -- the link stretches :math:`u_j - u_{j-1}`, the angles
+:math:`\theta_j = \text{stretch} / l_j`, the bends, the hinge torques and their sums on every
+bob -- and iterative refinement (:math:`x \leftarrow x + Z^{-1} r`, the correction solved in
 double) then carries the response to double precision, however stiff the hinges.
 The sums are the plain ("sloppy") double-double addition, whose error is about
-``eps^2`` times the terms' size: the residual's, relative to the forces it balances.
-Dekker's splitting overflows above ``~1e300 / 2**27``; a residual that overflows is
+:math:`\epsilon^2` times the terms' size: the residual's, relative to the forces it balances.
+Dekker's splitting overflows above :math:`\sim 10^{300} / 2^{27}`; a residual that overflows is
 not used (:func:`pendpaper.response._dynamics.refined`).
 """
 

@@ -1,28 +1,31 @@
-"""The damping models: loss per link (and hinge), as complex factors on each element's stiffness.
+r"""The damping models: loss per link (and hinge), as complex factors on each element's stiffness.
 
-Link ``j`` of a chain is, in horizontal bob positions (:mod:`pendpaper.model`), a
-spring ``k_j = g T_j / l_j`` between ``u_{j-1}`` and ``u_j`` (``u_0`` the pivot's
-frame); on a tilting pivot hinge ``j`` adds ``k_rj (theta_j - theta_{j-1})^2 / 2``
-(``theta_0`` the platform).  A damping model says how each of these elements
-dissipates at the angular frequency ``omega``: the dynamic stiffness is
+Link :math:`j` of a chain is, in horizontal bob positions (:mod:`pendpaper.model`), a
+spring :math:`k_j = g T_j / l_j` between :math:`u_{j-1}` and :math:`u_j` (:math:`u_0` the pivot's
+frame); on a tilting pivot hinge :math:`j` adds :math:`\tfrac12 k_{rj} (\theta_j - \theta_{j-1})^2`
+(:math:`\theta_0` the platform).  A damping model says how each of these elements
+dissipates at the angular frequency :math:`\omega`: the dynamic stiffness is
 
-    Z(omega) = sum_j a_j(omega) k_j e_j e_j^T + sum_j b_j(omega) k_rj h_j h_j^T - omega^2 M,
+.. math::
 
-with ``e_j`` the link's relative displacement, ``h_j`` the hinge's relative angle,
-and complex factors ``a_j`` (the link's spring) and ``b_j`` (its hinge).  Every
+    Z(\omega) = \sum_j a_j(\omega)\, k_j\, e_j e_j^{\mathsf T}
+              + \sum_j b_j(\omega)\, k_{rj}\, h_j h_j^{\mathsf T} - \omega^2 M,
+
+with :math:`e_j` the link's relative displacement, :math:`h_j` the hinge's relative angle,
+and complex factors :math:`a_j` (the link's spring) and :math:`b_j` (its hinge).  Every
 model acts on relative motion only: a rigid translation of the whole chain and
 its frame costs nothing, so none couples a bob to inertial space.
 
-* :class:`ViscousLinks` -- a dashpot ``beta_j k`` across link ``j``'s spring and hinge:
-  ``a_j = b_j = 1 + i omega beta_j``.
-* :class:`Structural` -- hysteretic loss: ``a_j = b_j = 1 + i eta_j``.
-* :class:`Dashpots` -- a physical dashpot ``c_j`` (N s/m) on the relative horizontal
-  motion of link ``j``'s two ends (link 1: the top bob against the pivot's frame):
-  ``a_j = 1 + i omega c_j / k_j``, ``b_j = 1`` (hinges undamped).
+* :class:`ViscousLinks` -- a dashpot :math:`\beta_j k` across link :math:`j`'s spring and hinge:
+  :math:`a_j = b_j = 1 + i \omega \beta_j`.
+* :class:`Structural` -- hysteretic loss: :math:`a_j = b_j = 1 + i \eta_j`.
+* :class:`Dashpots` -- a physical dashpot :math:`c_j` (N s/m) on the relative horizontal
+  motion of link :math:`j`'s two ends (link 1: the top bob against the pivot's frame):
+  :math:`a_j = 1 + i \omega c_j / k_j`, :math:`b_j = 1` (hinges undamped).
 * :class:`Anelastic` -- hysteretic loss with one thermoelastic (Debye) relaxation per link,
-  ``a_j = b_j = 1 + i (eta_j + delta_j omega tau_j / (1 + omega^2 tau_j^2))`` (Zener's
+  :math:`a_j = b_j = 1 + i \left(\eta_j + \delta_j \omega \tau_j / (1 + \omega^2 \tau_j^2)\right)` (Zener's
   standard anelastic solid to first order in the loss): a wire's or a blade's loss angle
-  as pygwinc computes it, with the thermoelastic peak at ``omega = 1 / tau_j``.
+  as pygwinc computes it, with the thermoelastic peak at :math:`\omega = 1 / \tau_j`.
 
 A parameter is a scalar (every link alike) or one value per link, top first; the
 length is checked against the chain when the model is used.

@@ -1,27 +1,27 @@
-"""The damped dynamic stiffness in bob positions, assembled element by element, and its banded solve.
+r"""The damped dynamic stiffness in bob positions, assembled element by element, and its banded solve.
 
-``Z(omega) = sum_j a_j k_j e_j e_j^T + sum_j b_j k_rj h_j h_j^T + i omega C - omega^2 M``
-(:mod:`pendpaper.response._damping`) over the positions ``u_0`` (the pivot's frame)
-... ``u_n``.  Each element is added on its own -- a link's spring on the band
+:math:`Z(\omega) = \sum_j a_j k_j\, e_j e_j^{\mathsf T} + \sum_j b_j k_{rj}\, h_j h_j^{\mathsf T} - \omega^2 M`
+(the damping models' factors :math:`a_j, b_j`) over the positions :math:`u_0` (the pivot's frame)
+:math:`\ldots u_n`.  Each element is added on its own -- a link's spring on the band
 between its two ends, a hinge's on the three positions its relative angle spans --
 so no entry is formed as a difference of larger ones, and the matrix is assembled
 in the reduced units of :func:`pendpaper.modal.reduced_chain` (powers of two:
-exact), where ``Z`` is ``2**-(mass + 2 time)`` times the given one.
+exact), where :math:`Z` is ``2**-(mass + 2 time)`` times the given one.
 
 The bobs' rows are solved by LAPACK's banded LU (``gbsv``).  With the pivot
 prescribed, ``Z`` restricted to the bobs is a (penta)diagonal matrix whose
 off-diagonal entries are the elements' couplings; far above the resonances it is
-diagonally dominant (``-omega^2 M``), no row is exchanged, and the elimination is
+diagonally dominant (:math:`-\omega^2 M`), no row is exchanged, and the elimination is
 the continued fraction of the chain, whose every step keeps its relative accuracy.
 
-A hinge far stiffer than gravity is the exception: it bends by a fraction ``~ g T l /
-k_r`` of the link angles it joins, and the LU's rounding of that bend, ``eps theta``,
-times ``k_r`` leaks ``eps k_r / (g T l)`` into the soft motion.  A chain with hinges is
+A hinge far stiffer than gravity is the exception: it bends by a fraction :math:`\sim g T l / k_r`
+of the link angles it joins, and the LU's rounding of that bend, :math:`\epsilon \theta`,
+times :math:`k_r` leaks :math:`\epsilon k_r / (g T l)` into the soft motion.  A chain with hinges is
 therefore refined (:func:`refined`): the residual of the computed positions is formed
 element by element in double-double arithmetic (:mod:`._compensated`) and the
 correction solved by the same LU, each step multiplying the error by that leak.  The
 tests compare every transfer function with a 40-digit mpmath solve, with hinges up to
-``10^12`` times their links' gravity stiffness.
+:math:`10^{12}` times their links' gravity stiffness.
 """
 
 from __future__ import annotations

@@ -1,4 +1,4 @@
-"""A force on a bob: the receptance ``x_bob / F_at``, and the thermal noise it implies (fluctuation-dissipation)."""
+r"""A force on a bob: the receptance :math:`x_b / F_a`, and the thermal noise it implies (fluctuation-dissipation)."""
 
 from __future__ import annotations
 

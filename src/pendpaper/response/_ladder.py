@@ -1,21 +1,27 @@
-"""The chain without hinges as a ladder: the continued fraction of its dynamic stiffness, relatively accurate.
+r"""The chain without hinges as a ladder: the continued fraction of its dynamic stiffness, relatively accurate.
 
-On a fixed pivot or a cart (no hinges) ``Z`` is tridiagonal: link ``j`` is the complex
-spring ``a_j k_j`` between ``u_{j-1}`` and ``u_j``.  Seen from bob ``j``, everything
-below it is one complex spring; eliminating from the bottom up, with ``E_j = omega^2 e_j``,
+On a fixed pivot or a cart (no hinges) :math:`Z` is tridiagonal: link :math:`j` is the complex
+spring :math:`a_j k_j` between :math:`u_{j-1}` and :math:`u_j`.  Seen from bob :math:`j`, everything
+below it is one complex spring; eliminating from the bottom up, with :math:`E_j = \omega^2 e_j`,
 
-    e_n = -m_n,   e_j = a k e_(j+1) / (a k + omega^2 e_(j+1)) - m_j   (a k of link j + 1),
+.. math::
 
-and bob ``j`` follows the one above it as ``x_j = rho_j x_(j-1)``,
+    e_n = -m_n, \qquad
+    e_j = \frac{a_{j+1} k_{j+1}\, e_{j+1}}{a_{j+1} k_{j+1} + \omega^2 e_{j+1}} - m_j,
 
-    rho_j = a_j k_j / (a_j k_j + omega^2 e_j),   1 - rho_j = omega^2 e_j / (a_j k_j + omega^2 e_j).
+and bob :math:`j` follows the one above it as :math:`x_j = \rho_j x_{j-1}`,
 
-Below the first resonance every ``e_j`` is negative and every denominator positive,
-far above the last one the ``-m`` terms dominate: in neither is anything cancelled, so
-``H_b = rho_1 ... rho_b`` and ``1 - H_b = sum_(i<=b) (1 - rho_i) rho_1 ... rho_(i-1)``
-keep their relative accuracy -- the second without subtracting ``H_b`` from 1.  Against a
+.. math::
+
+    \rho_j = \frac{a_j k_j}{a_j k_j + \omega^2 e_j}, \qquad
+    1 - \rho_j = \frac{\omega^2 e_j}{a_j k_j + \omega^2 e_j}.
+
+Below the first resonance every :math:`e_j` is negative and every denominator positive,
+far above the last one the :math:`-m` terms dominate: in neither is anything cancelled, so
+:math:`H_b = \rho_1 \cdots \rho_b` and :math:`1 - H_b = \sum_{i \le b} (1 - \rho_i)\, \rho_1 \cdots \rho_{i-1}`
+keep their relative accuracy -- the second without subtracting :math:`H_b` from 1.  Against a
 40-digit solve this is about 50 times closer than the banded LU in the sensor's
-``1 - H`` between the resonances.
+:math:`1 - H` between the resonances.
 """
 
 from __future__ import annotations
