@@ -1,28 +1,31 @@
-"""The damping models: loss per link (and hinge), as complex factors on each element's stiffness.
+r"""The damping models: loss per link (and hinge), as complex factors on each element's stiffness.
 
-Link ``j`` of a chain is, in horizontal bob positions (:mod:`pendpaper.model`), a
-spring ``k_j = g T_j / l_j`` between ``u_{j-1}`` and ``u_j`` (``u_0`` the pivot's
-frame); on a tilting pivot hinge ``j`` adds ``k_rj (theta_j - theta_{j-1})^2 / 2``
-(``theta_0`` the platform).  A damping model says how each of these elements
-dissipates at the angular frequency ``omega``: the dynamic stiffness is
+Link :math:`j` of a chain is, in horizontal bob positions (:mod:`pendpaper.model`), a
+spring :math:`k_j = g T_j / l_j` between :math:`u_{j-1}` and :math:`u_j` (:math:`u_0` the pivot's
+frame); on a tilting pivot hinge :math:`j` adds :math:`\tfrac12 k_{rj} (\theta_j - \theta_{j-1})^2`
+(:math:`\theta_0` the platform).  A damping model says how each of these elements
+dissipates at the angular frequency :math:`\omega`: the dynamic stiffness is
 
-    Z(omega) = sum_j a_j(omega) k_j e_j e_j^T + sum_j b_j(omega) k_rj h_j h_j^T - omega^2 M,
+.. math::
 
-with ``e_j`` the link's relative displacement, ``h_j`` the hinge's relative angle,
-and complex factors ``a_j`` (the link's spring) and ``b_j`` (its hinge).  Every
+    Z(\omega) = \sum_j a_j(\omega)\, k_j\, e_j e_j^{\mathsf T}
+              + \sum_j b_j(\omega)\, k_{rj}\, h_j h_j^{\mathsf T} - \omega^2 M,
+
+with :math:`e_j` the link's relative displacement, :math:`h_j` the hinge's relative angle,
+and complex factors :math:`a_j` (the link's spring) and :math:`b_j` (its hinge).  Every
 model acts on relative motion only: a rigid translation of the whole chain and
 its frame costs nothing, so none couples a bob to inertial space.
 
-* :class:`ViscousLinks` -- a dashpot ``beta_j k`` across link ``j``'s spring and hinge:
-  ``a_j = b_j = 1 + i omega beta_j``.
-* :class:`Structural` -- hysteretic loss: ``a_j = b_j = 1 + i eta_j``.
-* :class:`Dashpots` -- a physical dashpot ``c_j`` (N s/m) on the relative horizontal
-  motion of link ``j``'s two ends (link 1: the top bob against the pivot's frame):
-  ``a_j = 1 + i omega c_j / k_j``, ``b_j = 1`` (hinges undamped).
+* :class:`ViscousLinks` -- a dashpot :math:`\beta_j k` across link :math:`j`'s spring and hinge:
+  :math:`a_j = b_j = 1 + i \omega \beta_j`.
+* :class:`Structural` -- hysteretic loss: :math:`a_j = b_j = 1 + i \eta_j`.
+* :class:`Dashpots` -- a physical dashpot :math:`c_j` (N s/m) on the relative horizontal
+  motion of link :math:`j`'s two ends (link 1: the top bob against the pivot's frame):
+  :math:`a_j = 1 + i \omega c_j / k_j`, :math:`b_j = 1` (hinges undamped).
 * :class:`Anelastic` -- hysteretic loss with one thermoelastic (Debye) relaxation per link,
-  ``a_j = b_j = 1 + i (eta_j + delta_j omega tau_j / (1 + omega^2 tau_j^2))`` (Zener's
+  :math:`a_j = b_j = 1 + i \left(\eta_j + \delta_j \omega \tau_j / (1 + \omega^2 \tau_j^2)\right)` (Zener's
   standard anelastic solid to first order in the loss): a wire's or a blade's loss angle
-  as pygwinc computes it, with the thermoelastic peak at ``omega = 1 / tau_j``.
+  as pygwinc computes it, with the thermoelastic peak at :math:`\omega = 1 / \tau_j`.
 
 A parameter is a scalar (every link alike) or one value per link, top first; the
 length is checked against the chain when the model is used.
@@ -71,18 +74,19 @@ def _repr(name: str, value: float | NDArray[np.float64]) -> str:
 
 @dataclass(frozen=True, repr=False)
 class ViscousLinks:
-    """Viscous dashpots in parallel with every link (and hinge) spring: ``c_j = beta_j k_j``.
+    r"""Viscous dashpots in parallel with every link (and hinge) spring: :math:`c_j = \beta_j k_j`.
 
     Parameters
     ----------
     beta : float or array_like
         Seconds, >= 0: one value for every link, or one per link (top first).  With a
-        single ``beta`` the damping is ``C = beta K`` and mode ``r`` has the damping
-        ratio ``zeta_r = beta omega_r / 2``.
+        single ``beta`` the damping is :math:`C = \beta K` and mode :math:`r` has the damping
+        ratio :math:`\zeta_r = \beta \omega_r / 2`.
 
     Examples
     --------
-    >>> ViscousLinks([0.1, 0, 0, 0])  # the top stage damped only
+    >>> import pendpaper as pp
+    >>> pp.response.ViscousLinks([0.1, 0, 0, 0])  # the top stage damped only
     ViscousLinks(beta=[0.1, 0.0, 0.0, 0.0])
     """
 
@@ -96,12 +100,12 @@ class ViscousLinks:
 
     def factors(self, omega: NDArray[np.float64], springs: NDArray[np.float64],
                 lengths: NDArray[np.float64] | None = None) -> tuple[NDArray[np.complex128], NDArray[np.complex128]]:
-        """``(a, b)``, shape ``(len(omega), n)``: ``1 + i omega beta_j`` for the links and the hinges alike."""
+        r"""``(a, b)``, shape ``(len(omega), n)``: :math:`1 + i \omega \beta_j` for the links and the hinges alike."""
         a = 1 + 1j * omega[:, None] * _per_link("beta", self.beta, springs.size)[None, :]
         return a, a
 
     def factor(self, omega: NDArray[np.float64]) -> NDArray[np.complex128]:
-        """``s(omega) = 1 + i omega beta`` of a single ``beta`` (``Z = s K - omega^2 M``)."""
+        r""":math:`s(\omega) = 1 + i \omega \beta` of a single ``beta`` (:math:`Z = s K - \omega^2 M`)."""
         return 1 + 1j * np.asarray(omega) * _single("beta", self.beta)
 
     def uniform(self) -> bool:
@@ -111,20 +115,21 @@ class ViscousLinks:
 
 @dataclass(frozen=True, repr=False)
 class Structural:
-    """Structural (hysteretic) damping: link ``j``'s spring (and hinge) becomes ``k_j (1 + i eta_j)``.
+    r"""Structural (hysteretic) damping: link :math:`j`'s spring (and hinge) becomes :math:`k_j (1 + i \eta_j)`.
 
     Parameters
     ----------
     eta : float or array_like
         Loss factor, >= 0: one for every link, or one per link (top first).  With a
-        single ``eta`` every mode's quality factor is exactly ``Q = 1 / eta``
+        single ``eta`` every mode's quality factor is exactly :math:`Q = 1 / \eta`
         (:func:`pendpaper.response.quality_factors`); the wires' diluted loss
         (:func:`pendpaper.response.diluted_loss`) is a ``Structural`` model with one
-        ``eta_j = phi_j / D_j`` per stage.
+        :math:`\eta_j = \phi_j / D_j` per stage.
 
     Examples
     --------
-    >>> Structural(1e-3), Structural([1e-3, 0.0])
+    >>> import pendpaper as pp
+    >>> pp.response.Structural(1e-3), pp.response.Structural([1e-3, 0.0])
     (Structural(eta=0.001), Structural(eta=[0.001, 0.0]))
     """
 
@@ -138,13 +143,13 @@ class Structural:
 
     def factors(self, omega: NDArray[np.float64], springs: NDArray[np.float64],
                 lengths: NDArray[np.float64] | None = None) -> tuple[NDArray[np.complex128], NDArray[np.complex128]]:
-        """``(a, b)``, shape ``(len(omega), n)``: ``1 + i eta_j`` at every frequency."""
+        r"""``(a, b)``, shape ``(len(omega), n)``: :math:`1 + i \eta_j` at every frequency."""
         eta = _per_link("eta", self.eta, springs.size)
         a = np.broadcast_to(1 + 1j * eta, (omega.size, springs.size)).copy()
         return a, a
 
     def factor(self, omega: NDArray[np.float64]) -> NDArray[np.complex128]:
-        """``s(omega) = 1 + i eta`` of a single ``eta``, at every frequency (``Z = s K - omega^2 M``)."""
+        r""":math:`s(\omega) = 1 + i \eta` of a single ``eta``, at every frequency (:math:`Z = s K - \omega^2 M`)."""
         return np.full(np.shape(omega), 1 + 1j * _single("eta", self.eta))
 
     def uniform(self) -> bool:
@@ -154,9 +159,9 @@ class Structural:
 
 @dataclass(frozen=True, repr=False)
 class Dashpots:
-    """Physical dashpots, one per link, on the relative horizontal motion of the link's two ends.
+    r"""Physical dashpots, one per link, on the relative horizontal motion of the link's two ends.
 
-    Dashpot ``j`` (N s/m) pushes on bob ``j`` with ``-c_j (u_j' - u_{j-1}')`` and on the
+    Dashpot :math:`j` (N s/m) pushes on bob :math:`j` with :math:`-c_j (\dot u_j - \dot u_{j-1})` and on the
     mass above with the opposite force; dashpot 1 acts between the top bob and the
     pivot's frame (the ground, the tilting platform or the cart).  The hinges of a
     tilting pivot stay undamped.
@@ -168,7 +173,8 @@ class Dashpots:
 
     Examples
     --------
-    >>> Dashpots([5.0, 0.0, 0.0, 0.0])  # an eddy-current damper on the top stage only
+    >>> import pendpaper as pp
+    >>> pp.response.Dashpots([5.0, 0.0, 0.0, 0.0])  # an eddy-current damper on the top stage only
     Dashpots(c=[5.0, 0.0, 0.0, 0.0])
     """
 
@@ -182,7 +188,7 @@ class Dashpots:
 
     def factors(self, omega: NDArray[np.float64], springs: NDArray[np.float64],
                 lengths: NDArray[np.float64] | None = None) -> tuple[NDArray[np.complex128], NDArray[np.complex128]]:
-        """``(a, b)``: ``a_j = 1 + i omega c_j / k_j`` (``springs`` the ``k_j`` in N/m), ``b_j = 1``."""
+        r"""``(a, b)``: :math:`a_j = 1 + i \omega c_j / k_j` (``springs`` the :math:`k_j` in N/m), :math:`b_j = 1`."""
         c = _per_link("c", self.c, springs.size)
         with np.errstate(over="ignore", under="ignore"):
             a = 1 + 1j * omega[:, None] * (c / springs)[None, :]
@@ -195,19 +201,19 @@ class Dashpots:
 
 @dataclass(frozen=True, repr=False)
 class Anelastic:
-    """Structural loss with a thermoelastic relaxation: ``eta_j + delta_j omega tau_j / (1 + (omega tau_j)^2)``.
+    r"""Structural loss with thermoelastic relaxation: :math:`\eta_j + \delta_j \omega\tau_j / (1 + \omega^2\tau_j^2)`.
 
     The loss of a wire bending at its clamps, or of a blade spring, as pygwinc computes it
     (``gwinc.suspension.wireTELoss``, ``bladeTELoss``): a frequency-independent part (bulk and
-    surface loss) and Zener's thermoelastic peak of height ``delta_j / 2`` at ``omega = 1 / tau_j``.
-    Link ``j``'s spring (and hinge) becomes ``k_j (1 + i eta_j(omega))``.
+    surface loss) and Zener's thermoelastic peak of height :math:`\delta_j / 2` at :math:`\omega = 1 / \tau_j`.
+    Link :math:`j`'s spring (and hinge) becomes :math:`k_j (1 + i \eta_j(\omega))`.
 
     Parameters
     ----------
     eta : float or array_like
         The frequency-independent loss, >= 0: one value, or one per link (top first).
     delta : float or array_like
-        The relaxation strength, >= 0 (for a diluted wire, its thermoelastic ``Delta`` over the dilution).
+        The relaxation strength, >= 0 (for a diluted wire, its thermoelastic :math:`\Delta` over the dilution).
     tau : float or array_like
         The relaxation time in s, >= 0.
 
@@ -231,7 +237,7 @@ class Anelastic:
         return f"Anelastic({_repr('eta', self.eta)}, {_repr('delta', self.delta)}, {_repr('tau', self.tau)})"
 
     def loss(self, omega: object, n: int) -> NDArray[np.float64]:
-        """``eta_j(omega)``, shape ``(len(omega), n)``, for angular frequencies ``omega`` (rad/s) and ``n`` links."""
+        r""":math:`\eta_j(\omega)`, shape ``(len(omega), n)``, at angular frequencies ``omega`` (rad/s), ``n`` links."""
         w = np.atleast_1d(np.asarray(omega, dtype=float))[:, None]
         eta, delta, tau = (_per_link(name, getattr(self, name), n)[None, :] for name in ("eta", "delta", "tau"))
         with np.errstate(over="ignore"):
@@ -240,7 +246,7 @@ class Anelastic:
 
     def factors(self, omega: NDArray[np.float64], springs: NDArray[np.float64],
                 lengths: NDArray[np.float64] | None = None) -> tuple[NDArray[np.complex128], NDArray[np.complex128]]:
-        """``(a, b)``, shape ``(len(omega), n)``: ``1 + i eta_j(omega)``."""
+        r"""``(a, b)``, shape ``(len(omega), n)``: :math:`1 + i \eta_j(\omega)`."""
         a = 1 + 1j * self.loss(omega, springs.size)
         return a, a
 

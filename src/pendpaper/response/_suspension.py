@@ -1,42 +1,46 @@
-"""The whole suspension: a massive fibre at the bottom, vertical springs, and the vertical motion seen by the beam.
+r"""The whole suspension: a massive fibre at the bottom, vertical springs, and the vertical motion seen by the beam.
 
 Two additions to the point-mass chain, both as pygwinc models its quadruple suspension
 (``gwinc.suspension.suspQuad``; Gonzalez, Class. Quantum Grav. 17, 4409 (2000), "GG"):
 
-**A massive fibre** (:class:`Fiber`).  The bottom link's ``N`` fibres, each of linear density
-``mu``, tension ``T`` and bending stiffness ``E I`` (complex, ``E (1 + i phi)``), are a string
+**A massive fibre** (:class:`Fiber`).  The bottom link's :math:`N` fibres, each of linear density
+:math:`\mu`, tension :math:`T` and bending stiffness :math:`E I` (complex, :math:`E (1 + i \phi)`), are a string
 stiffened near its clamps.  Seen from the test mass, with the mass above held, the stage is
 the frequency-dependent spring (GG eq. 9)
 
-    k(omega) = N T kappa (cos kappa l + kappa d sin kappa l) / (sin kappa l - 2 kappa d cos kappa l),
+.. math::
 
-``kappa = omega sqrt(mu / T)`` the string's wavenumber and ``d = sqrt(E I / T)`` the bending
+    k(\omega) = N T \kappa\, \frac{\cos \kappa l + \kappa d \sin \kappa l}{\sin \kappa l - 2 \kappa d \cos \kappa l},
+
+:math:`\kappa = \omega \sqrt{\mu / T}` the string's wavenumber and :math:`d = \sqrt{E I / T}` the bending
 length.  Its limits are the physics the point-mass link lacks:
 
-* ``omega -> 0``: ``k = N T / (l - 2 d)``, the pendulum shortened by the bending length at each
-  end (the *flexure*: 1.3 % stiffer for aLIGO's fibres), and, since ``d`` grows as
-  ``sqrt(1 + i phi) ~ 1 + i phi / 2``, ``Im k / Re k = phi d / (l - 2 d)``: the dissipation
-  dilution ``D = (l - 2 d) / d ~ l / d`` follows from the continuum (pygwinc's ``l / d`` above);
-* its poles, ``tan kappa l = 2 kappa d``: the **violin modes**, near ``f_p = p / (2 l) sqrt(T / mu)``,
-  where the fibre's own mass resonates (``|k|`` through infinity, the test mass nearly held).
+* :math:`\omega \to 0`: :math:`k = N T / (l - 2 d)`, the pendulum shortened by the bending length at each
+  end (the *flexure*: 1.3 % stiffer for aLIGO's fibres), and, since :math:`d` grows as
+  :math:`\sqrt{1 + i \phi} \approx 1 + i \phi / 2`,
+  :math:`\operatorname{Im} k / \operatorname{Re} k = \phi d / (l - 2 d)`: the dissipation dilution
+  :math:`D = (l - 2 d) / d \approx l / d` follows from the continuum (pygwinc's :math:`l / d` above);
+* its poles, :math:`\tan \kappa l = 2 \kappa d`: the **violin modes**, near
+  :math:`f_p = \frac{p}{2 l} \sqrt{T / \mu}`, where the fibre's own mass resonates (:math:`|k|` through
+  infinity, the test mass nearly held).
 
-The fibre enters the chain as link ``n``'s spring ``a_n k_n`` with ``a_n = k(omega) / k_n``, and
+The fibre enters the chain as link :math:`n`'s spring :math:`a_n k_n` with :math:`a_n = k(\omega) / k_n`, and
 couples the mass above through the same spring: pygwinc's approximation.  For the test mass's own
 response (its thermal noise) it is exact where the mass above is still, as it is at these
 frequencies (40 kg against grams of fibre); a string held at both ends passes the motion of one end
-to the other with ``N T kappa / sin kappa l`` instead (without the bending terms), so transmission
-through the fibres differs from it by ``cos kappa l`` (the peers chapter).
+to the other with :math:`N T \kappa / \sin \kappa l` instead (without the bending terms), so transmission
+through the fibres differs from it by :math:`\cos \kappa l` (the peers chapter).
 
 **Vertical springs** (:class:`Suspension`, ``vertical=``).  Each link may carry a vertical spring
-``kv_j`` (blades; the fibres' stretch ``N E A / l``) with its own loss (the blades' bulk and
+:math:`k_{vj}` (blades; the fibres' stretch :math:`N E A / l`) with its own loss (the blades' bulk and
 thermoelastic loss, :class:`~pendpaper.response.Anelastic`).  The vertical motion is a chain of
 the same masses and these springs: :meth:`Suspension.vertical_chain` returns it as a
-:class:`~pendpaper.model.Chain` whose link springs are the ``kv_j``, so every function of
+:class:`~pendpaper.model.Chain` whose link springs are the :math:`k_{vj}`, so every function of
 :mod:`pendpaper.response` and :mod:`pendpaper.modal` applies to it (the bounce modes, the vertical
 transmissibility, the vertical thermal noise).  The beam line is not quite horizontal at the two
-ends of a km-long arm -- the local verticals differ by ``theta = L / R_earth`` -- so a vertical
-motion ``z`` moves the test mass along the beam by ``theta z``, and the thermal noise seen by the
-beam is ``S_x + theta^2 S_z`` (pygwinc's ``VHCoupling.theta``).
+ends of a km-long arm -- the local verticals differ by :math:`\theta = L / R_\text{earth}` -- so a vertical
+motion :math:`z` moves the test mass along the beam by :math:`\theta z`, and the thermal noise seen by the
+beam is :math:`S_x + \theta^2 S_z` (pygwinc's ``VHCoupling.theta``).
 """
 
 from __future__ import annotations
@@ -54,18 +58,34 @@ from ._damping import DAMPING_MODELS, Anelastic, Damping, Structural
 
 @dataclass(frozen=True, repr=False)
 class Fiber:
-    """The bottom link's fibres (or wires) as massive strings with bending stiffness: violin modes and flexure.
+    r"""The bottom link's fibres (or wires) as massive strings with bending stiffness: violin modes and flexure.
+
+    The :math:`N` fibres, each of linear density :math:`\mu`, tension :math:`T` and bending stiffness
+    :math:`E I` (complex, :math:`E (1 + i \phi)`), are a string stiffened near its clamps.  Seen from the
+    test mass, with the mass above held, the stage is the frequency-dependent spring (Gonzalez, Class.
+    Quantum Grav. 17, 4409 (2000), eq. 9; pygwinc's ``suspQuad``)
+
+    .. math::
+
+        k(\omega) = N T \kappa \frac{\cos \kappa l + \kappa d \sin \kappa l}{\sin \kappa l - 2 \kappa d \cos \kappa l},
+        \qquad \kappa = \omega \sqrt{\mu / T}, \quad d = \sqrt{E I / T},
+
+    :math:`\kappa` the string's wavenumber and :math:`d` the bending length.  At :math:`\omega \to 0`,
+    :math:`k = N T / (l - 2 d)`: the pendulum shortened by the bending length at each end (the flexure),
+    whose loss gives the dilution :math:`D \approx l / d`; its poles,
+    :math:`\tan \kappa l = 2 \kappa d`, are the violin modes, near
+    :math:`f_p = \frac{p}{2 l} \sqrt{T / \mu}`.
 
     Parameters
     ----------
     wires : float
         How many fibres share the load, > 0.
     linear_density : float
-        Each fibre's mass per length, kg/m, > 0 (``rho A``, the middle of a tapered fibre).
+        Each fibre's mass per length :math:`\mu`, kg/m, > 0 (:math:`\rho A`, the middle of a tapered fibre).
     bending_stiffness : float
-        Each fibre's ``E I`` at its clamps, N m^2, > 0 (a tapered fibre bends at its thicker ends).
+        Each fibre's :math:`E I` at its clamps, N m^2, > 0 (a tapered fibre bends at its thicker ends).
     loss : Anelastic or Structural
-        The fibre material's bending loss angle ``phi`` (one value; not diluted: the dilution follows
+        The fibre material's bending loss angle :math:`\phi` (one value; not diluted: the dilution follows
         from the continuum), e.g. bulk and surface loss with the thermoelastic peak.
 
     Examples
@@ -97,7 +117,7 @@ class Fiber:
                 f"bending_stiffness={self.bending_stiffness!r}, loss={self.loss!r})")
 
     def stiffness(self, omega: ArrayLike, tension: float, length: float) -> NDArray[np.complex128]:
-        """The stage's horizontal spring ``k(omega)`` in N/m (module docstring), at ``omega`` in rad/s (>= 0).
+        r"""The stage's horizontal spring :math:`k(\omega)` in N/m (the class's formula), at ``omega`` in rad/s (>= 0).
 
         ``tension`` is each fibre's (N, > 0), ``length`` the fibres' (m, > 0).
         """
@@ -111,9 +131,9 @@ class Fiber:
         return self.wires * t * (np.cos(x) + kappa * d * np.sin(x)) / (length * sinc - 2 * d * np.cos(x))
 
     def violin_frequencies(self, tension: float, length: float, count: int = 3) -> NDArray[np.float64]:
-        """The first ``count`` violin modes in Hz, lossless, with the fibres' ends held: the poles of
-        :meth:`stiffness`, ``sin(kappa l) = 2 kappa d cos(kappa l)``, by Newton's method from the string's
-        ``kappa l = p pi`` (the bending lengths shorten the vibrating string to about ``l - 2 d``)."""
+        r"""The first ``count`` violin modes in Hz, lossless, with the fibres' ends held: the poles of
+        :meth:`stiffness`, :math:`\sin \kappa l = 2 \kappa d \cos \kappa l`, by Newton's method from the string's
+        :math:`\kappa l = p \pi` (the bending lengths shorten the vibrating string to about :math:`l - 2 d`)."""
         t, length = positive("tension", tension), positive("length", length)
         c, d = np.sqrt(t / self.linear_density), np.sqrt(self.bending_stiffness / t)
         out = []
@@ -133,13 +153,14 @@ NO_LOSS = Structural(0.0)
 
 @dataclass(frozen=True, repr=False)
 class Suspension:
-    """A suspension's whole loss model: the horizontal links, a massive fibre at the bottom, vertical springs.
+    r"""A suspension's whole loss model: the horizontal links, a massive fibre at the bottom, vertical springs.
 
     As a damping model (every function of :mod:`pendpaper.response` takes it) it is the
     horizontal chain: ``horizontal``'s loss on every link, the bottom link replaced by
     ``fiber``'s spring when one is given.  The vertical motion is the chain of
     :meth:`vertical_chain`; :func:`~pendpaper.response.thermal_noise` combines the two by
-    ``direction``.
+    ``direction``: the beam, tilted by the ``coupling`` angle :math:`\theta` (at the ends of a km-long arm the
+    local verticals differ by :math:`\theta = L / R_\text{earth}`), sees :math:`S_x + \theta^2 S_z`.
 
     Parameters
     ----------
@@ -153,7 +174,7 @@ class Suspension:
     vertical_loss : Structural or Anelastic
         The vertical springs' loss (default none).
     coupling : float
-        The vertical-to-beam-line coupling angle ``theta`` in rad (default 0; NaN when unknown).
+        The vertical-to-beam-line coupling angle :math:`\theta` in rad (default 0; NaN when unknown).
 
     Examples
     --------
@@ -195,8 +216,8 @@ class Suspension:
 
     def factors(self, omega: NDArray[np.float64], springs: NDArray[np.float64],
                 lengths: NDArray[np.float64] | None = None) -> tuple[NDArray[np.complex128], NDArray[np.complex128]]:
-        """``(a, b)`` of ``horizontal``, the bottom link's ``a_n = k(omega) / k_n`` from the fibre (``lengths``:
-        the chain's, to give the fibres' length and tension ``k_n l_n / N``)."""
+        r"""``(a, b)`` of ``horizontal``, the bottom link's :math:`a_n = k(\omega) / k_n` from the fibre (``lengths``:
+        the chain's, to give the fibres' length and tension :math:`k_n l_n / N`)."""
         a, b = self.horizontal.factors(omega, springs, lengths)
         if self.fiber is not None:
             if lengths is None:
@@ -212,8 +233,8 @@ class Suspension:
         return False
 
     def vertical_chain(self, chain: Chain) -> tuple[Chain, Anelastic | Structural]:
-        """The vertical motion of ``chain`` as a chain: the same masses on a fixed pivot, link ``j``'s spring
-        ``kv_j`` (its length ``g T_j / kv_j``), and ``vertical_loss``.
+        r"""The vertical motion of ``chain`` as a chain: the same masses on a fixed pivot, link :math:`j`'s spring
+        :math:`k_{vj}` (its length :math:`g T_j / k_{vj}`), and ``vertical_loss``.
 
         A ValueError when the model has no vertical springs, or not one per link of ``chain``.
         """

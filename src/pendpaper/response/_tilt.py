@@ -1,69 +1,72 @@
-"""The tilting pivot as an input: transfer functions from the platform's tilt to the bobs.
+r"""The tilting pivot as an input: transfer functions from the platform's tilt to the bobs.
 
 The paper's tilting pivot (Sects. 4-5) is a platform that turns about the point of
-suspension, which itself does not move.  The tilt ``alpha`` (rad) enters only
-through the first hinge spring, ``k_r1 (theta_1 - alpha)^2 / 2`` (paper eq. 67,
-:mod:`pendpaper.nonlinear`), where ``theta_j`` are the absolute link angles from the
-downward vertical and a positive angle swings a bob towards ``+x``: the platform
-tilted by ``alpha`` wants link 1 at the angle ``alpha``.
+suspension, which itself does not move.  The tilt :math:`\alpha` (rad) enters only
+through the first hinge spring, :math:`\tfrac12 k_{r1} (\theta_1 - \alpha)^2` (paper eq. 67,
+:mod:`pendpaper.nonlinear`), where :math:`\theta_j` are the absolute link angles from the
+downward vertical and a positive angle swings a bob towards :math:`+x`: the platform
+tilted by :math:`\alpha` wants link 1 at the angle :math:`\alpha`.
 
 Conventions
 -----------
-* **Horizontal displacement** ``x_b``: the bob's horizontal position in the inertial
-  (laboratory) frame, measured from the fixed pivot, ``x_b = sum_{j<=b} l_j
-  sin(theta_j)`` (:func:`pendpaper.model.bob_positions`); to first order
-  ``sum_{j<=b} l_j theta_j``.
+* **Horizontal displacement** :math:`x_b`: the bob's horizontal position in the inertial
+  (laboratory) frame, measured from the fixed pivot, :math:`x_b = \sum_{j \le b} l_j \sin\theta_j`
+  (:func:`pendpaper.model.bob_positions`); to first order :math:`\sum_{j \le b} l_j \theta_j`.
 * **Damping** acts on the first hinge as on every other spring
-  (:mod:`pendpaper.response`): on the relative angle ``theta_1 - alpha``.  The hinge
-  torque ``s(omega) k_r1 (theta_1 - alpha)`` -- with ``s = 1 + i omega beta`` for
-  :class:`~pendpaper.response.ViscousLinks` (a dashpot ``beta k_r1`` across the hinge)
-  and ``s = 1 + i eta`` for :class:`~pendpaper.response.Structural` -- leaves the
-  forcing ``s k_r1 alpha`` on ``theta_1``.  In the horizontal positions of
-  :mod:`pendpaper.model` that is a force ``s k_r1 alpha / l_1`` on bob 1 alone,
-  and ``(s K - omega^2 M) x = s k_r1 alpha e_1 / l_1``.
-* **Platform-frame sensor reading** ``r_b``: what a displacement sensor fixed to the
+  (:mod:`pendpaper.response`): on the relative angle :math:`\theta_1 - \alpha`.  The hinge
+  torque :math:`s(\omega)\, k_{r1} (\theta_1 - \alpha)` -- with :math:`s = 1 + i \omega \beta` for
+  :class:`~pendpaper.response.ViscousLinks` (a dashpot :math:`\beta k_{r1}` across the hinge)
+  and :math:`s = 1 + i \eta` for :class:`~pendpaper.response.Structural` -- leaves the
+  forcing :math:`s\, k_{r1} \alpha` on :math:`\theta_1`.  In the horizontal positions of
+  :mod:`pendpaper.model` that is a force :math:`s\, k_{r1} \alpha / l_1` on bob 1 alone,
+  and :math:`(s K - \omega^2 M)\, x = s\, k_{r1} \alpha\, e_1 / l_1`.
+* **Platform-frame sensor reading** :math:`r_b`: what a displacement sensor fixed to the
   platform measures.  The platform's axes turn with it: its "down" axis is
-  ``(sin alpha, -cos alpha)``, its horizontal axis ``e = (cos alpha, sin alpha)``.
-  The sensor reads the bob's coordinate along ``e`` relative to the point of the
-  frame where the bob hangs at rest, ``P_b = Lambda_b (sin alpha, -cos alpha)``, with
-  ``Lambda_b = l_1 + ... + l_b``.  ``P_b`` lies on the frame's down axis, so
-  ``P_b . e = 0`` and exactly ``r_b = x_b cos(alpha) + y_b sin(alpha)`` (``y_b`` the
-  bob's height, negative below the pivot); to first order ``r_b = x_b - Lambda_b
-  alpha``.  With the platform held level and translated by ``x_0`` the same sensor
-  reads ``x_b - x_0`` (:func:`pendpaper.response.ground_transmissibility`).
+  :math:`(\sin\alpha, -\cos\alpha)`, its horizontal axis :math:`e = (\cos\alpha, \sin\alpha)`.
+  The sensor reads the bob's coordinate along :math:`e` relative to the point of the
+  frame where the bob hangs at rest, :math:`P_b = \Lambda_b (\sin\alpha, -\cos\alpha)`, with
+  :math:`\Lambda_b = l_1 + \ldots + l_b`.  :math:`P_b` lies on the frame's down axis, so
+  :math:`P_b \cdot e = 0` and exactly :math:`r_b = x_b \cos\alpha + y_b \sin\alpha` (:math:`y_b` the
+  bob's height, negative below the pivot); to first order :math:`r_b = x_b - \Lambda_b \alpha`.
+  With the platform held level and translated by :math:`x_0` the same sensor
+  reads :math:`x_b - x_0` (:func:`pendpaper.response.ground_transmissibility`).
 
-Low-frequency limits (exact; ``omega -> 0``)
---------------------------------------------
-The chain follows the tilted equilibrium ``K theta = k_r1 alpha e_1``.  In the
-angles this is a ladder: link ``j`` is tied to the vertical by ``g l_j T_j`` and to
-its neighbours by the hinges, so ``theta_j = alpha rho_1 ... rho_j`` with, from the
-bottom up, ``rho_n = k_rn / (k_rn + g l_n T_n)`` and ``rho_j = k_rj / (k_rj + g l_j T_j
-+ k_r(j+1) (1 - rho_(j+1)))``; hence
+Low-frequency limits (exact; :math:`\omega \to 0`)
+--------------------------------------------------
+The chain follows the tilted equilibrium :math:`K \theta = k_{r1} \alpha\, e_1`.  In the
+angles this is a ladder: link :math:`j` is tied to the vertical by :math:`g l_j T_j` and to
+its neighbours by the hinges, so :math:`\theta_j = \alpha \rho_1 \cdots \rho_j` with, from the
+bottom up, :math:`\rho_n = k_{rn} / (k_{rn} + g l_n T_n)` and
+:math:`\rho_j = k_{rj} / (k_{rj} + g l_j T_j + k_{r,j+1} (1 - \rho_{j+1}))`; hence
 
-    x_b / alpha -> sum_{j<=b} l_j rho_1 ... rho_j,
+.. math::
 
-between 0 (no first hinge: the chain hangs plumb) and ``Lambda_b`` (rigid hinges:
-the chain tilts with the platform).  Since ``K 1 = g (l T) + k_r1 e_1``, the
-complement ``phi = 1 - theta / alpha`` solves ``K phi = g (l T)``, the angles of the
-chain in a frame accelerating at ``-g``: the sensor's static reading is
+    \frac{x_b}{\alpha} \to \sum_{j \le b} l_j \rho_1 \cdots \rho_j,
 
-    r_b / alpha -> -g c_b,
+between 0 (no first hinge: the chain hangs plumb) and :math:`\Lambda_b` (rigid hinges:
+the chain tilts with the platform).  Since :math:`K \mathbf 1 = g\, (l T) + k_{r1} e_1`, the
+complement :math:`\phi = 1 - \theta / \alpha` solves :math:`K \phi = g\, (l T)`, the angles of the
+chain in a frame accelerating at :math:`-g`: the sensor's static reading is
 
-with ``c_b`` the inertial sensor's acceleration sensitivity
-(:func:`pendpaper.response.acceleration_sensitivity`: ``x_b - x_0 -> -c_b a_0`` for a
-ground acceleration ``a_0``).  A slow tilt ``alpha`` therefore reads exactly as a
-horizontal acceleration ``g alpha``, whatever the masses, lengths and hinges
-(:func:`tilt_apparent_acceleration` tends to ``g``): the tilt-horizontal coupling
+.. math::
+
+    \frac{r_b}{\alpha} \to -g c_b,
+
+with :math:`c_b` the inertial sensor's acceleration sensitivity
+(:func:`pendpaper.response.acceleration_sensitivity`: :math:`x_b - x_0 \to -c_b a_0` for a
+ground acceleration :math:`a_0`).  A slow tilt :math:`\alpha` therefore reads exactly as a
+horizontal acceleration :math:`g \alpha`, whatever the masses, lengths and hinges
+(:func:`tilt_apparent_acceleration` tends to :math:`g`): the tilt-horizontal coupling
 that no passive pendulum escapes at low frequency.  For a fixed-like chain
-(``c_b = Lambda_b / g``) the reading is ``-Lambda_b alpha``.
+(:math:`c_b = \Lambda_b / g`) the reading is :math:`-\Lambda_b \alpha`.
 
 High frequencies
 ----------------
-The bobs stay put in inertial space: ``x_b / alpha`` falls as ``omega^(-2 p)``,
-``p = 1 + ceil((b - 1) / 2)`` when no hinge is slack (a hinge couples a bob to
+The bobs stay put in inertial space: :math:`x_b / \alpha` falls as :math:`\omega^{-2p}`,
+:math:`p = 1 + \lceil (b - 1) / 2 \rceil` when no hinge is slack (a hinge couples a bob to
 the bob two stages up, so the tilt skips stages; a ground translation, which enters
-on bobs 1 and 2, falls as ``omega^(-2 ceil(b / 2))`` for the same reason), and the
-sensor reads the frame turning beneath the bob, ``r_b / alpha -> -Lambda_b``.
+on bobs 1 and 2, falls as :math:`\omega^{-2 \lceil b / 2 \rceil}` for the same reason), and the
+sensor reads the frame turning beneath the bob, :math:`r_b / \alpha \to -\Lambda_b`.
 """
 
 from __future__ import annotations
@@ -102,13 +105,15 @@ def _tilt_response(chain: Chain, w: NDArray[np.float64], damping: Damping, bob: 
 def tilt_transmissibility(
     chain: Chain, omega: ArrayLike, damping: Damping, *, bob: int | None = None, unit: str = "rad/s"
 ) -> NDArray[np.complex128]:
-    """Horizontal displacement of a bob per radian of platform tilt, ``x_b / alpha`` in m/rad.
+    r"""Horizontal displacement of a bob per radian of platform tilt, :math:`x_b / \alpha` in m/rad.
 
-    Steady state under ``alpha(t) = A e^{i omega t}``: the platform turns about the
-    fixed pivot and acts on the chain through the first hinge spring, whose damping
-    acts on ``theta_1 - alpha``.  ``x_b`` is the bob's horizontal position in the
-    inertial frame, measured from the pivot (positive where a positive tilt swings
-    the chain); see the module docstring for the conventions.
+    Steady state under :math:`\alpha(t) = A e^{i \omega t}`: the platform turns about the
+    fixed pivot and acts on the chain through the first hinge spring,
+    :math:`\tfrac12 k_{r1} (\theta_1 - \alpha)^2` (paper eq. 67), whose damping acts on
+    :math:`\theta_1 - \alpha`: in horizontal positions a force :math:`s\, k_{r1} \alpha / l_1` on bob 1
+    alone, :math:`(s K - \omega^2 M)\, x = s\, k_{r1} \alpha\, e_1 / l_1`.  :math:`x_b` is the bob's
+    horizontal position in the inertial frame, measured from the pivot, to first order
+    :math:`\sum_{j \le b} l_j \theta_j` (positive where a positive tilt swings the chain).
 
     Parameters
     ----------
@@ -126,9 +131,12 @@ def tilt_transmissibility(
     Returns
     -------
     ndarray of complex, shape (len(omega),)
-        At ``omega = 0`` the static tilt of the chain, ``sum_{j<=b} l_j rho_1 ...
-        rho_j`` (module docstring), for either damping model; far above the
-        resonances it falls to 0.
+        At :math:`\omega = 0` the static tilt of the chain, :math:`\sum_{j \le b} l_j \rho_1 \cdots \rho_j`,
+        for either damping model, with from the bottom up :math:`\rho_n = k_{rn} / (k_{rn} + g l_n T_n)` and
+        :math:`\rho_j = k_{rj} / (k_{rj} + g l_j T_j + k_{r,j+1} (1 - \rho_{j+1}))`: between 0 (no first
+        hinge: the chain hangs plumb) and :math:`\Lambda_b = l_1 + \ldots + l_b` (rigid hinges).  Far above
+        the resonances it falls to 0, as :math:`\omega^{-2p}` with :math:`p = 1 + \lceil (b - 1) / 2 \rceil`
+        when no hinge is slack.
 
     Raises
     ------
@@ -139,9 +147,9 @@ def tilt_transmissibility(
     Examples
     --------
     >>> import pendpaper as pp
-    >>> from pendpaper.response import Structural
     >>> one = pp.Chain.tilt([1.0], [1.0], stiffness=1.0)  # static: l k / (k + m g l)
-    >>> f"{tilt_transmissibility(one, 0.0, Structural(0.0))[0].real:.6f}", f"{1 / (1 + 9.81):.6f}"
+    >>> x = pp.response.tilt_transmissibility(one, 0.0, pp.response.Structural(0.0))
+    >>> f"{x[0].real:.6f}", f"{1 / (1 + 9.81):.6f}"
     ('0.092507', '0.092507')
     """
     b = _tilt_chain(chain, damping, bob)
@@ -152,16 +160,18 @@ def tilt_transmissibility(
 def tilt_sensor_reading(
     chain: Chain, omega: ArrayLike, damping: Damping, *, bob: int | None = None, unit: str = "rad/s"
 ) -> NDArray[np.complex128]:
-    """What a displacement sensor fixed to the tilting platform reads, per radian of tilt (m/rad).
+    r"""What a displacement sensor fixed to the tilting platform reads, per radian of tilt (m/rad).
 
     The reading is the bob's coordinate along the platform's tilted horizontal axis,
-    relative to the point of the platform where the bob hangs at rest, ``r_b = x_b
-    cos(alpha) + y_b sin(alpha)``; to first order
+    relative to the point of the platform where the bob hangs at rest,
+    :math:`r_b = x_b \cos\alpha + y_b \sin\alpha` (:math:`y_b` the bob's height, negative below the
+    pivot); to first order
 
-        r_b / alpha = x_b / alpha - Lambda_b,   Lambda_b = l_1 + ... + l_b,
+    .. math::
 
-    (module docstring).  The same sensor, with the platform level and translated by
-    ``x_0``, reads ``x_b - x_0``.
+        \frac{r_b}{\alpha} = \frac{x_b}{\alpha} - \Lambda_b, \qquad \Lambda_b = l_1 + \ldots + l_b.
+
+    The same sensor, with the platform level and translated by :math:`x_0`, reads :math:`x_b - x_0`.
 
     Parameters
     ----------
@@ -171,18 +181,17 @@ def tilt_sensor_reading(
     Returns
     -------
     ndarray of complex, shape (len(omega),)
-        ``-g c_b`` at ``omega = 0``, with ``c_b`` the inertial sensor's
+        :math:`-g c_b` at :math:`\omega = 0`, with :math:`c_b` the inertial sensor's
         acceleration sensitivity (:func:`pendpaper.response.acceleration_sensitivity`):
-        a slow tilt reads as the acceleration ``g alpha``.  ``-Lambda_b`` far above
+        a slow tilt reads as the acceleration :math:`g \alpha`.  :math:`-\Lambda_b` far above
         the resonances, where the bob stays put and the frame turns beneath it.
 
     Examples
     --------
     >>> import pendpaper as pp
-    >>> from pendpaper.response import Structural, acceleration_sensitivity
     >>> c = pp.Chain.uniform(3, "tilt")
-    >>> r0 = tilt_sensor_reading(c, 0.0, Structural(0.0))[0].real
-    >>> f"{r0:.6f}", f"{-c.g * acceleration_sensitivity(c):.6f}"
+    >>> r0 = pp.response.tilt_sensor_reading(c, 0.0, pp.response.Structural(0.0))[0].real
+    >>> f"{r0:.6f}", f"{-c.g * pp.response.acceleration_sensitivity(c):.6f}"
     ('-2.966519', '-2.966519')
     """
     b = _tilt_chain(chain, damping, bob)
@@ -218,14 +227,16 @@ def _tilted_frame(chain: Chain, w: NDArray[np.float64], damping: Damping
 def tilt_apparent_acceleration(
     chain: Chain, omega: ArrayLike, damping: Damping, *, bob: int | None = None, unit: str = "rad/s"
 ) -> NDArray[np.complex128]:
-    """The ground acceleration that the platform sensor cannot tell from one radian of tilt, (m/s^2)/rad.
+    r"""The ground acceleration that the platform sensor cannot tell from one radian of tilt, (m/s^2)/rad.
 
-    A translation of the level platform with acceleration ``a_0`` makes the sensor of
-    :func:`tilt_sensor_reading` read ``x_b - x_0 = -S a_0``, with ``S`` from
-    :func:`pendpaper.response.inertial_sensor_response`; a tilt ``alpha`` makes it
-    read ``r_b``.  The ratio
+    A translation of the level platform with acceleration :math:`a_0` makes the sensor of
+    :func:`tilt_sensor_reading` read :math:`x_b - x_0 = -S a_0`, with :math:`S` from
+    :func:`pendpaper.response.inertial_sensor_response`; a tilt :math:`\alpha` makes it
+    read :math:`r_b`.  The ratio
 
-        a_apparent / alpha = -r_b / (S alpha)
+    .. math::
+
+        \frac{a_\text{apparent}}{\alpha} = -\frac{r_b}{S \alpha}
 
     is the tilt-horizontal coupling of the sensor read as an accelerometer.
 
@@ -238,10 +249,10 @@ def tilt_apparent_acceleration(
     Returns
     -------
     complex ndarray, shape (len(omega),)
-        In (m/s^2)/rad: exactly ``g`` at ``omega = 0`` for every tilt chain, whatever its hinges,
-        undamped or with viscous link damping (``g (1 + i eta)`` with structural
-        damping, whose loss does not vanish at zero frequency); ``-Lambda_b
-        omega^2`` far above the resonances, where the sensor reads displacement.
+        In (m/s^2)/rad: exactly :math:`g` at :math:`\omega = 0` for every tilt chain, whatever its hinges,
+        undamped or with viscous link damping (:math:`g (1 + i \eta)` with structural
+        damping, whose loss does not vanish at zero frequency); :math:`-\Lambda_b \omega^2`
+        far above the resonances, where the sensor reads displacement.
 
     Examples
     --------
@@ -264,17 +275,17 @@ def simulated_tilt_response(
     chain: Chain, omega: ArrayLike, *, amplitude: float = 1e-4, periods: int = 10, bob: int | None = None,
     unit: str = "rad/s",
 ) -> tuple[NDArray[np.complex128], NDArray[np.complex128]]:
-    """``x_b / alpha`` and ``r_b / alpha`` measured on the nonlinear, undamped simulation.
+    r""":math:`x_b / \alpha` and :math:`r_b / \alpha` measured on the nonlinear, undamped simulation.
 
     For each ``omega`` the full equations of motion (:func:`pendpaper.nonlinear.simulate`)
-    are driven by ``alpha(t) = amplitude sin(omega t)``, starting from the linear
-    steady state (``theta = 0``, ``theta' = amplitude omega Theta`` with ``(K - omega^2
-    M) Theta = k_r1 e_1``) so that no free oscillation is excited to first order.  The
-    exact ``x_b = sum l_j sin(theta_j)`` and ``r_b = x_b cos(alpha) + y_b sin(alpha)``
-    are fitted by least squares with ``P sin(omega t) + Q cos(omega t)`` over
-    ``periods`` whole periods (64 samples each), and ``(P + i Q) / amplitude`` is
+    are driven by :math:`\alpha(t) = A \sin(\omega t)` (:math:`A` the ``amplitude``), starting from the
+    linear steady state (:math:`\theta = 0`, :math:`\dot\theta = A \omega \Theta` with
+    :math:`(K - \omega^2 M)\, \Theta = k_{r1} e_1`) so that no free oscillation is excited to first order.
+    The exact :math:`x_b = \sum_j l_j \sin\theta_j` and :math:`r_b = x_b \cos\alpha + y_b \sin\alpha`
+    are fitted by least squares with :math:`P \sin(\omega t) + Q \cos(\omega t)` over
+    ``periods`` whole periods (64 samples each), and :math:`(P + i Q) / A` is
     returned: the counterpart of :func:`tilt_transmissibility` and
-    :func:`tilt_sensor_reading` with ``Structural(0.0)``, to within ``O(amplitude^2)``
+    :func:`tilt_sensor_reading` with ``Structural(0.0)``, to within :math:`O(A^2)`
     (the equations are odd in the angles and the tilt).
 
     Parameters
@@ -286,7 +297,7 @@ def simulated_tilt_response(
         model is undamped).
     amplitude : float
         Tilt amplitude in rad, > 0 (small: the result is the linear one to
-        ``O(amplitude^2)``).
+        :math:`O(A^2)`).
     periods : int
         Drive periods simulated and fitted, >= 1.
     bob : int, optional
