@@ -98,7 +98,8 @@ def test_the_wheel_holds_the_package_data_and_the_command(dist: Path) -> None:
     assert not [n for n in names if n.startswith(("tests/", "book/", "tools/"))]
     book_tooling = ("ledger", "printed")  # the equation ledger and the paper's printed equations (book/_lib)
     assert not [n for n in names if n.startswith("pendpaper/symbolic/") and any(t in n for t in book_tooling)]
-    assert "pendpaper/symbolic/_lagrange.py" in names  # what the derivations teach is installed
+    # what the derivations teach is installed
+    assert {"pendpaper/symbolic/_lagrange.py", "pendpaper/symbolic/_kinematics.py"} <= set(names)
     entry = zipfile.ZipFile(wheel).read("pendpaper-0.1.0.dist-info/entry_points.txt").decode()
     assert "pendpaper = pendpaper.cli:main" in entry
 

@@ -22,9 +22,9 @@ from .._namespace import require
 require("sympy", "pendpaper.symbolic", "symbolic")
 
 from ._display import show  # noqa: E402  (after the guard)
+from ._kinematics import euler_lagrange, pivot_position, positions, time_derivative, velocities  # noqa: E402
 from ._lagrange import (  # noqa: E402
     equations_of_motion,
-    euler_lagrange,
     gravitational_energy,
     hinge_bending,
     hinge_energy,
@@ -33,12 +33,8 @@ from ._lagrange import (  # noqa: E402
     linearized_equations,
     linearized_forcing,
     linearized_matrices,
-    pivot_position,
-    positions,
     potential_energy,
     quadratic_lagrangian,
-    time_derivative,
-    velocities,
 )
 from ._mechanics import mechanics_matrices  # noqa: E402
 from ._series import taylor_polynomial  # noqa: E402
