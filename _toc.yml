@@ -42,6 +42,7 @@ parts:
           - file: book/api/veering
           - file: book/api/continuum
           - file: book/api/response
+          - file: book/api/response-suspension
           - file: book/api/response-tilt
           - file: book/api/nonlinear
           - file: book/api/parametric
@@ -57,6 +58,7 @@ parts:
           - file: book/api/figures-tilt
           - file: book/api/figures-stiffness
           - file: book/api/symbolic
+          - file: book/api/symbolic-steps
           - file: book/api/internals
           - file: book/api/kernels
           - file: book/api/figure-internals

@@ -29,7 +29,8 @@ PAGES = {  # namespace -> its page, relative to book/
 }
 INTERNALS = {"pendpaper._prose": "api/internals"}  # not public: the book's tooling, last
 MORE_PAGES = {  # a namespace page -> the pages that continue it (each under ~25,000 px on a phone)
-    "api/response": ["api/response-tilt"],
+    "api/response": ["api/response-suspension", "api/response-tilt"],
+    "api/symbolic": ["api/symbolic-steps"],
     "api/figures": ["api/figures-translation", "api/figures-masses", "api/figures-lengths", "api/figures-tilt",
                     "api/figures-stiffness"],
     "api/internals": ["api/kernels", "api/figure-internals", "api/figure-drawing"],

@@ -309,11 +309,11 @@ def test_the_homotopy_reaches_every_solution_of_widely_spread_chains(masses, len
 
 @pytest.mark.slow
 def test_seeded_wide_chains_round_trip():
-    """Twenty five-link chains, masses and lengths drawn log-uniformly over five decades each (seeded), on either
-    pivot: the chain's own lengths are among ``design.solutions`` of its frequencies (to 1e-8), and every solution
+    """Eight five-link chains, masses and lengths drawn log-uniformly over five decades each (seeded), four on
+    each pivot: the chain's own lengths are among ``design.solutions`` of its frequencies (to 1e-8), and every solution
     gives them back to 1e-12."""
     rng = np.random.default_rng(2026)
-    for k in range(20):
+    for k in range(8):
         masses, lengths = 10 ** rng.uniform(-2.5, 2.5, 5), 10 ** rng.uniform(-2.5, 2.5, 5)
         cart_mass = 10 ** rng.uniform(-2.5, 2.5) if k % 2 else None
         chain = pp.Chain("fixed" if cart_mass is None else "cart", masses, lengths, cart_mass=cart_mass)

@@ -36,8 +36,8 @@ Low-frequency limits (exact; :math:`\omega \to 0`)
 The chain follows the tilted equilibrium :math:`K \theta = k_{r1} \alpha\, e_1`.  In the
 angles this is a ladder: link :math:`j` is tied to the vertical by :math:`g l_j T_j` and to
 its neighbours by the hinges, so :math:`\theta_j = \alpha \rho_1 \cdots \rho_j` with, from the
-bottom up, :math:`\rho_n = k_{rn} / (k_{rn} + g l_n T_n)` and
-:math:`\rho_j = k_{rj} / (k_{rj} + g l_j T_j + k_{r,j+1} (1 - \rho_{j+1}))`; hence
+bottom up, :math:`\rho_n = \frac{k_{rn}}{k_{rn} + g l_n T_n}` and
+:math:`\rho_j = \frac{k_{rj}}{k_{rj} + g l_j T_j + k_{r,j+1} (1 - \rho_{j+1})}`; hence
 
 .. math::
 
@@ -132,8 +132,8 @@ def tilt_transmissibility(
     -------
     ndarray of complex, shape (len(omega),)
         At :math:`\omega = 0` the static tilt of the chain, :math:`\sum_{j \le b} l_j \rho_1 \cdots \rho_j`,
-        for either damping model, with from the bottom up :math:`\rho_n = k_{rn} / (k_{rn} + g l_n T_n)` and
-        :math:`\rho_j = k_{rj} / (k_{rj} + g l_j T_j + k_{r,j+1} (1 - \rho_{j+1}))`: between 0 (no first
+        for either damping model, with from the bottom up :math:`\rho_n = \frac{k_{rn}}{k_{rn} + g l_n T_n}` and
+        :math:`\rho_j = \frac{k_{rj}}{k_{rj} + g l_j T_j + k_{r,j+1} (1 - \rho_{j+1})}`: between 0 (no first
         hinge: the chain hangs plumb) and :math:`\Lambda_b = l_1 + \ldots + l_b` (rigid hinges).  Far above
         the resonances it falls to 0, as :math:`\omega^{-2p}` with :math:`p = 1 + \lceil (b - 1) / 2 \rceil`
         when no hinge is slack.
