@@ -28,7 +28,12 @@ def elastic(chain: pp.Chain) -> np.ndarray:
     return w[1:] if chain.pivot == "cart" else w
 
 
-@pytest.mark.parametrize("claim_id", IDS)
+SLOW_CLAIMS = {"adding-above-raises", "adding-below-lowers", "pivot-lowers-kapitza-threshold",
+               "pivot-raises-frequencies", "tilt-bottom-mass"}
+"""The claims whose evaluation takes over a second (``--durations``): run by ``make test``, not ``make check``."""
+
+
+@pytest.mark.parametrize("claim_id", [pytest.param(c, marks=pytest.mark.slow) if c in SLOW_CLAIMS else c for c in IDS])
 def test_verdict_is_the_one_the_book_states(claim_id):
     r = claims.evaluate(claim_id)
     assert r.verdict == claims.CLAIMS[claim_id].expected

@@ -26,6 +26,7 @@ from pathlib import Path
 import matplotlib
 import numpy as np
 import pytest
+from test_reference import public_docstrings
 
 import pendpaper
 
@@ -42,11 +43,19 @@ def package_modules() -> list[str]:
 
 
 def docstring_examples() -> list[doctest.DocTest]:
+    """The examples of the docstrings no reader sees (private modules and functions, the internals pages).
+
+    A public docstring's examples are run by ``tests/test_reference.py``, alone in an empty namespace, as a reader
+    pastes them; here they would only run a second time.
+    """
+    public = {doc for doc, _ in public_docstrings().values()}
     finder = doctest.DocTestFinder(exclude_empty=True)
     found: dict[str, doctest.DocTest] = {}
     for name in ["pendpaper", *package_modules()]:
         module = importlib.import_module(name)
         for test in finder.find(module, name):
+            if test.docstring in public:
+                continue
             if any(not e.options.get(doctest.SKIP) for e in test.examples):
                 found.setdefault(test.name, test)  # a public name reached from two modules is one example
     return sorted(found.values(), key=lambda t: t.name)
@@ -56,7 +65,7 @@ EXAMPLES = docstring_examples()
 
 
 def test_the_package_has_docstring_examples():
-    assert len(EXAMPLES) >= 20
+    assert len(EXAMPLES) >= 10  # the private ones; the public ones (over 60) are test_reference's
 
 
 @pytest.mark.parametrize("test", EXAMPLES, ids=lambda t: t.name)
