@@ -39,7 +39,10 @@ UNITS = re.compile(r"\((?:[^()]*?[,;]\s*|)" + UNIT + r"\s*(?:,|;|\band\b|\bor\b|
 
 
 def saved_width_in(fig) -> float:
-    """The width of ``fig`` saved as the notebooks save it (PNG, tight box), inches, from the PNG's pixels."""
+    """The width of ``fig`` saved as the notebooks save it (PNG, tight box), inches, from the PNG's pixels.
+
+    Saving draws the figure: its tick labels and the Hz twins' limits exist from here on.
+    """
     buffer = io.BytesIO()
     with paper_style():  # as the notebooks (notebook_setup) and the command line save it
         fig.savefig(buffer, format="png", dpi=DPI, bbox_inches="tight")
@@ -47,9 +50,9 @@ def saved_width_in(fig) -> float:
     return Image.open(buffer).size[0] / DPI
 
 
-def text_px(fig) -> list[tuple[str, float]]:
-    """Every shown text of ``fig`` and its height on the phone, CSS px (font size in pt / 72 * px per inch)."""
-    width = saved_width_in(fig)  # draws the figure: tick labels exist from here on
+def text_px(fig, width: float) -> list[tuple[str, float]]:
+    """Every shown text of ``fig`` (drawn, saved ``width`` inches wide) and its height on the phone, CSS px (font
+    size in pt / 72 * px per inch)."""
     hidden = {id(t) for ax in fig.axes if not ax.axison for t in ax.xaxis.findobj(Text) + ax.yaxis.findobj(Text)}
     return [(t.get_text(), t.get_fontsize() / 72 * PHONE_PX / width) for t in fig.findobj(Text)
             if t.get_visible() and t.get_text().strip() and id(t) not in hidden]
@@ -59,27 +62,20 @@ def hz_twins(ax) -> list:
     return [child for child in ax.child_axes if "Hz" in (child.get_ylabel() + child.get_xlabel())]
 
 
-@pytest.fixture(scope="module", params=range(1, 51), ids=lambda n: f"fig{n:02d}")
-def paper_figure(request):
+@pytest.mark.slow
+@pytest.mark.parametrize("number", range(1, 51), ids=lambda n: f"fig{n:02d}")
+def test_every_text_reads_on_a_phone_and_every_frequency_axis_has_a_hz_twin(number):
+    """Each paper figure, drawn and saved once as the notebooks save it: every text at least 9 px at the phone's
+    width, and every axis in rad/s with its twin in Hz over the same range divided by 2 pi."""
     with paper_style():
-        return request.param, figures.figure(request.param)
-
-
-@pytest.mark.slow
-def test_every_text_is_at_least_9_px_on_a_phone(paper_figure):
-    number, fig = paper_figure
-    small = [(text, round(px, 2)) for text, px in text_px(fig) if px < LEAST_PX]
+        fig = figures.figure(number)
+    width = saved_width_in(fig)
+    small = [(text, round(px, 2)) for text, px in text_px(fig, width) if px < LEAST_PX]
     assert not small, f"Fig. {number}: text under {LEAST_PX} px at {PHONE_PX} px width: {small}"
-    assert saved_width_in(fig) <= 9.0 / 72 * PHONE_PX / LEAST_PX  # 4.75 in: a 9 pt font reads at 9 px
-
-
-@pytest.mark.slow
-def test_every_frequency_axis_has_a_hz_twin(paper_figure):
-    number, fig = paper_figure
+    assert width <= 9.0 / 72 * PHONE_PX / LEAST_PX  # 4.75 in: a 9 pt font reads at 9 px
     frequency_axes = [ax for ax in fig.axes if "rad/s" in ax.get_ylabel()]
     if number >= 8:  # the data figures plot frequencies; the schematics draw chains
         assert frequency_axes, f"Fig. {number} has no frequency axis"
-    fig.draw_without_rendering()
     for ax in frequency_axes:
         (twin,) = hz_twins(ax)
         # the twin's range is the axis's divided by 2 pi, wherever the axis ends
