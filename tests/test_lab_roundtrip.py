@@ -235,21 +235,37 @@ SAVE = """async (path) => {
 }""".replace("PANEL_FN", PANEL)
 
 
-def _open(chromium, lab, name: str):
+@pytest.fixture(scope="module")
+def lab_page(chromium, lab):
+    """One JupyterLab page for the module's notebooks (Lab's application is loaded once, as a reader's tab is):
+    each test opens its notebook in it and closes it again, its kernel shut down."""
     base, token, _root = lab
     context = chromium.new_context(viewport={"width": 1366, "height": 900})
     context.set_default_timeout(STARTUP * 1000)
     page = context.new_page()
-    page.goto(f"{base}/lab/tree/book/{name}?reset&token={token}")  # reset: no tabs restored from a workspace
-    page.wait_for_function(f"(path) => window.jupyterapp && ({PANEL})(path) && ({PANEL})(path).sessionContext",
-                           arg=f"book/{name}")
-    assert page.evaluate(SETTLED, f"book/{name}")
-    return context, page
-
-
-def _close(context, page, name: str) -> None:
-    page.evaluate(f"async (path) => {{ await ({PANEL})(path).sessionContext.shutdown(); }}", f"book/{name}")
+    page.goto(f"{base}/lab/tree/book?reset&token={token}")  # reset: no tabs restored from a workspace
+    page.wait_for_function("() => window.jupyterapp")
+    page.evaluate("async () => { await window.jupyterapp.started; await window.jupyterapp.restored; }")
+    yield page
     context.close()
+
+
+def _open(page, name: str) -> None:
+    """Open ``book/name`` in Lab (File > Open's command) and wait until its kernel runs and Lab wrote from it."""
+    path = f"book/{name}"
+    page.evaluate("async (path) => { await window.jupyterapp.commands.execute('docmanager:open', {path}); }", path)
+    page.wait_for_function(f"(path) => ({PANEL})(path) && ({PANEL})(path).sessionContext", arg=path)
+    assert page.evaluate(SETTLED, path)
+
+
+def _close(page, name: str) -> None:
+    """Shut the notebook's kernel down and close its tab, unsaved changes dropped."""
+    page.evaluate(f"""async (path) => {{
+        const panel = ({PANEL})(path);
+        await panel.sessionContext.shutdown();
+        panel.context.model.dirty = false;
+        panel.close();
+    }}""", f"book/{name}")
 
 
 def test_the_round_trip_covers_what_every_notebook_holds():
@@ -260,14 +276,14 @@ def test_the_round_trip_covers_what_every_notebook_holds():
 @pytest.mark.browser
 @pytest.mark.xdist_group("lab")  # one JupyterLab for the module (stage 2 runs --dist loadgroup)
 @pytest.mark.parametrize("path", ROUND_TRIP, ids=lambda p: p.name)
-def test_opening_and_saving_in_lab_changes_no_byte(chromium, lab, path):
-    context, page = _open(chromium, lab, path.name)
+def test_opening_and_saving_in_lab_changes_no_byte(lab_page, lab, path):
     saved = lab[2] / "book" / path.name
     before = saved.stat().st_mtime_ns
+    _open(lab_page, path.name)
     try:
-        assert page.evaluate(SAVE, f"book/{path.name}") is False
+        assert lab_page.evaluate(SAVE, f"book/{path.name}") is False
     finally:
-        _close(context, page, path.name)
+        _close(lab_page, path.name)
     assert saved.stat().st_mtime_ns != before, "Lab did not write the file"
     committed, written = path.read_bytes(), saved.read_bytes()
     if written != committed:
@@ -280,21 +296,23 @@ def test_opening_and_saving_in_lab_changes_no_byte(chromium, lab, path):
 
 @pytest.mark.browser
 @pytest.mark.xdist_group("lab")
-def test_running_and_saving_in_lab_gives_the_stored_notebook(chromium, lab):
+def test_running_and_saving_in_lab_gives_the_stored_notebook(lab_page, lab):
     """Run all in Lab, save: the canonical form of what Lab wrote is the committed notebook (to the tolerance
     fresh_notebooks allows for the machine's bytes: PNG pixels, glued numbers' last digits), and Lab showed the
     numbers of the text beside the cells that compute them."""
     from fresh_notebooks import _same_showing, _stored
 
     path = ROOT / "book" / RUN_IN_LAB
-    context, page = _open(chromium, lab, RUN_IN_LAB)
+    page = lab_page
+    _open(page, RUN_IN_LAB)
     try:
         page.set_default_timeout(RUN * 1000)
         assert page.evaluate(RUN_ALL, f"book/{RUN_IN_LAB}") is True
         assert page.evaluate(SAVE, f"book/{RUN_IN_LAB}") is False
         shown = page.locator(".jp-OutputArea-output").all_inner_texts()
     finally:
-        _close(context, page, RUN_IN_LAB)
+        page.set_default_timeout(STARTUP * 1000)
+        _close(page, RUN_IN_LAB)
     saved = lab[2] / "book" / RUN_IN_LAB
     ran = nbformat.reads(canonical(saved), as_version=4)
     committed = nbformat.read(path, as_version=4)
