@@ -51,11 +51,13 @@ draft: setup
 #  1. unit and property tests, and nbval over book/*.ipynb: each notebook executed once, every cell compared with the
 #     committed one (tests/fresh_notebooks.py), the executions stored in the execution cache;
 #  2. the browser tests: the book built strictly from those executions (`make book`'s build, which then executes
-#     nothing) and opened page by page in Chromium, on a phone and widened to a desktop; test by test on two
-#     workers, the JupyterLab tests together on one (xdist_group "lab").
+#     nothing) and opened page by page in Chromium, on a phone and widened to a desktop; test by test on
+#     BROWSER_JOBS workers, the JupyterLab tests together on one (xdist_group "lab"), which start first: they need
+#     no book, and run while another worker builds it.
 # Files run on TEST_JOBS workers, each file (notebook) whole on one; property tests use hypothesis's derandomized
 # profile "ci" (tests/profiles.py).  The last line totals both runs.
 TEST_JOBS ?= 3
+BROWSER_JOBS ?= 3
 RESULTS := _build/test-results
 # The notebook runs' plugins (tools/nbval.txt): nbval, its kernels over Unix sockets (tests/nbval_ipc.py: no TCP port
 # race between workers), and the harness that checks and keeps each execution (tests/fresh_notebooks.py).
@@ -66,8 +68,8 @@ BROWSER_TESTS := $(shell cat tools/browser_tests.txt)
 test: setup
 	bash tools/setup-system.sh
 	rm -rf $(RESULTS)
-	$(BIN)/python -m pytest -n $(TEST_JOBS) --dist loadfile -m "not browser" $(NBVAL) --junitxml=$(RESULTS)/1-tests.xml
-	$(BIN)/python -m pytest -n 2 --dist loadgroup -m browser $(BROWSER_TESTS) --junitxml=$(RESULTS)/2-browser.xml
+	$(BIN)/python -m pytest -n $(TEST_JOBS) --dist loadfile --no-loadscope-reorder -m "not browser" $(NBVAL) --junitxml=$(RESULTS)/1-tests.xml
+	$(BIN)/python -m pytest -n $(BROWSER_JOBS) --dist loadgroup --no-loadscope-reorder -m browser $(BROWSER_TESTS) --junitxml=$(RESULTS)/2-browser.xml
 	$(BIN)/python tools/test_summary.py $(RESULTS)
 
 # Every test as on another CPU: numpy without its AVX-512 kernels, OpenBLAS with another kernel

@@ -131,7 +131,6 @@ def test_the_notebooks_extra_installs_every_module_the_package_imports():
     assert {"myst-nb", "ipykernel", "jupyterlab"} <= declared("notebooks")
 
 
-@pytest.mark.slow
 def stop_server(proc: subprocess.Popen) -> None:
     """Stop a server started in its own process group: SIGTERM, then SIGKILL if it has not gone in 30 s."""
     if proc.poll() is None:
@@ -141,13 +140,6 @@ def stop_server(proc: subprocess.Popen) -> None:
         except subprocess.TimeoutExpired:
             os.killpg(proc.pid, signal.SIGKILL)
             proc.wait(timeout=30)
-
-
-@pytest.mark.slow
-def test_jupyterlab_is_the_pinned_version():
-    jupyter = Path(sys.executable).with_name("jupyter")
-    done = subprocess.run([str(jupyter), "lab", "--version"], capture_output=True, text=True, timeout=120, check=True)
-    assert done.stdout.strip() == pinned("jupyterlab")
 
 
 def test_the_pendpaper_kernelspec_is_this_environment():
@@ -185,7 +177,8 @@ def _wait(what: str, probe, deadline: float, proc: subprocess.Popen):
 @pytest.mark.slow
 def test_make_lab_serves_the_book_on_localhost_with_the_project_kernels(tmp_path):
     """`make lab` on a port the system picks: bound to 127.0.0.1, at the repository root, the URL printed, the
-    kernelspecs served, and a "python3" kernel (the one the notebooks name) started with this interpreter."""
+    kernelspecs served, the pinned JupyterLab (its page's appVersion), and a "python3" kernel (the one the notebooks
+    name) started with this interpreter."""
     runtime = tmp_path / "runtime"
     env = {k: v for k, v in os.environ.items() if k not in {"DISPLAY", "WAYLAND_DISPLAY", "JUPYTER_PORT"}}
     env |= {"JUPYTER_RUNTIME_DIR": str(runtime), "JUPYTER_CONFIG_DIR": str(tmp_path / "config")}
