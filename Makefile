@@ -9,9 +9,11 @@ STAMP := $(VENV)/.pendpaper-installed
 export PATH := $(CURDIR)/$(BIN):$(PATH)
 export MPLBACKEND := Agg
 export PYDEVD_DISABLE_FILE_VALIDATION := 1
-# Bytecode is compiled once, at install (uv --compile-bytecode), and cached for the project's own modules: a
-# machine that sets PYTHONDONTWRITEBYTECODE would otherwise compile every module again in every process (each
-# test worker, notebook kernel and command the tests start), much of the test run's time.
+# Bytecode is written once and reused: at set-up for the modules the project's processes import
+# (tools/warm_bytecode.py; compiling every module of every package, uv's --compile-bytecode, takes 20 s of CPU
+# for modules never imported), the rest at their first import.  A machine that sets PYTHONDONTWRITEBYTECODE would
+# otherwise compile every module again in every process (each test worker, notebook kernel and command the tests
+# start), much of the test run's time.
 unexport PYTHONDONTWRITEBYTECODE
 
 .PHONY: setup book draft test test-portable check fuzz lint notebooks lab figures benchmark dist clean
@@ -22,8 +24,9 @@ setup: $(STAMP)
 $(STAMP): requirements.txt pyproject.toml Makefile
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
 	test -x $(BIN)/uv || $(BIN)/python -m pip install --quiet --disable-pip-version-check "$$(grep '^uv==' requirements.txt)"
-	$(BIN)/uv pip install --quiet --compile-bytecode --python $(BIN)/python -r requirements.txt
+	$(BIN)/uv pip install --quiet --python $(BIN)/python -r requirements.txt
 	$(BIN)/uv pip install --quiet --python $(BIN)/python --no-deps --no-build-isolation -e .
+	MPLBACKEND=Agg $(BIN)/python tools/warm_bytecode.py
 	$(BIN)/python -m ipykernel install --sys-prefix --name pendpaper --display-name "Python (pendpaper)" >/dev/null
 	touch $(STAMP)
 
