@@ -96,38 +96,59 @@ class _Orbits:
         self.model, self.nd, self.cart = _Model(chain), chain.ndof, int(chain.pivot == "cart")
         self.hinge = hinge_stiffness(chain)
         self.reverse = {"brake": np.repeat([1.0, -1.0], self.nd), "odd": np.repeat([-1.0, 1.0], self.nd)}
+        self.mass = np.full((self.nd, self.nd), self.model.total)  # M(q) of the cart: its row 0 and column 0 vary
 
-    def jacobian(self, y: NDArray[np.float64]) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
-        """``dy/dt`` and ``d(dy/dt)/dy`` at zero tilt: ``qddot = M^-1 f``, ``d qddot = M^-1 (df - dM qddot)``."""
-        nd, c, mdl, mu = self.nd, self.cart, self.model, self.model.moment
-        (m, f), th, w = mdl.dynamics(y[:nd], y[nd:], 0.0), y[c:nd], y[nd + c :]
-        s, co = mdl.inertia * np.sin(th[:, None] - th), mdl.inertia * np.cos(th[:, None] - th)
+    def accelerations(self, y: NDArray[np.float64]) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+        """``qddot = M^-1 f`` and its derivative ``d qddot / d(q, qdot) = M^-1 (df - dM qddot)``, shape ``(nd, 2 nd)``,
+        at zero tilt: the integrator's inner loop, written out for one state (no broadcasting, one sine and one
+        cosine of the angle differences, one Cholesky factorization)."""
+        nd, c, mu = self.nd, self.cart, self.model.moment
+        th, w = y[c:nd], y[nd + c :]
+        w2, across = w * w, th[:, None] - th
+        s, co, sin_th = self.model.inertia * np.sin(across), self.model.inertia * np.cos(across), np.sin(th)
+        f = np.empty(nd)
+        f[c:] = -(s @ w2) - self.model.weight * sin_th
+        if self.hinge is not None:
+            f[c:] -= self.hinge @ th  # the hinge torques at zero tilt
+        if c:
+            cos_th, m = np.cos(th), self.mass
+            m[0, 1:] = m[1:, 0] = mu * cos_th
+            m[1:, 1:] = co
+            f[0] = (sin_th * w2) @ mu
+        else:
+            m = co
         chol, a, info = dposv(m, f)
         if info:
             raise RuntimeError(f"mass matrix not positive definite at q = {y[:nd]!r}")
-        at, diag, df = a[c:], np.diag_indices(th.size), np.zeros((nd, 2 * nd))  # df: d(f - dM/dq qddot)/d(q, qdot)
-        block = co * w**2
-        block[diag] -= co @ w**2 + mdl.weight * np.cos(th)
-        g = s * at  # (dM/dq_m qddot)_i
-        g[diag] -= s @ at
+        at, df = a[c:], np.zeros((nd, 2 * nd))  # df: d(f - dM/dq qddot)/d(q, qdot)
+        block = co * w2 - s * at  # the angles' block: d f / d theta_m - (dM/dtheta_m qddot), off the diagonal
+        diagonal = co @ w2 + self.model.weight * np.cos(th) - s @ at
         if c:
-            df[0, 1:nd], df[0, nd + 1 :] = mu * np.cos(th) * w**2 + mu * np.sin(th) * at, 2.0 * mu * np.sin(th) * w
-            g[diag] -= mu * np.sin(th) * a[0]
-        df[c:, c:nd] = block - g if self.hinge is None else block - self.hinge - g
+            df[0, 1:nd], df[0, nd + 1 :] = mu * cos_th * w2 + mu * sin_th * at, 2.0 * mu * sin_th * w
+            diagonal -= mu * sin_th * a[0]
+        block.flat[:: th.size + 1] -= diagonal
+        df[c:, c:nd] = block if self.hinge is None else block - self.hinge
         df[c:, nd + c :] = -2.0 * s * w
+        return a, dpotrs(chol, df)[0]
+
+    def jacobian(self, y: NDArray[np.float64]) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+        """``dy/dt`` and ``d(dy/dt)/dy`` at zero tilt (:meth:`accelerations`)."""
+        nd = self.nd
+        a, dqddot = self.accelerations(y)
         jac = np.zeros((2 * nd, 2 * nd))
         jac[:nd, nd:] = np.eye(nd)
-        jac[nd:] = dpotrs(chol, df)[0]
+        jac[nd:] = dqddot
         return np.concatenate((y[nd:], a)), jac
 
     def flow(self, y0: NDArray[np.float64], t_end: float, dense: bool = False) -> tuple:
         """``y(t_end)``, the transition matrix ``dy(t_end)/dy0`` and (``dense``) the solution."""
-        size = y0.size
+        size, nd = y0.size, self.nd
 
         def rhs(t: float, z: NDArray[np.float64]) -> NDArray[np.float64]:
-            out, (ydot, jac) = np.empty_like(z), self.jacobian(z[:size])
+            out, (a, dqddot) = np.empty_like(z), self.accelerations(z[:size])
             var, phi = out[size:].reshape(size, size), z[size:].reshape(size, size)
-            out[:size], var[: self.nd], var[self.nd :] = ydot, phi[self.nd :], jac[self.nd :] @ phi  # d(Phi)/dt = J Phi
+            out[:nd], out[nd:size], var[:nd] = z[nd:size], a, phi[nd:]
+            np.matmul(dqddot, phi, out=var[nd:])  # d(Phi)/dt = J Phi
             return out
 
         sol = scipy.integrate.solve_ivp(rhs, (0.0, t_end), np.concatenate((y0, np.eye(size).ravel())),
