@@ -155,13 +155,18 @@ def backbone(
                             None, sig0, None, np.inf)]
     crossings: list[BranchPoint] = []
 
+    solved: dict[tuple[float, float, float], tuple] = {}
+
     def at(p0: tuple, p1: tuple, a: float) -> tuple:
-        """The orbit of amplitude ``a`` between the points ``p0`` and ``p1``."""
-        s = (a - p0[0]) / (p1[0] - p0[0])
-        found = solve(a, (1 - s) * p0[1] + s * p1[1], (1 - s) * p0[2] + s * p1[2])
-        if found is None:
+        """The orbit of amplitude ``a`` between the points ``p0`` and ``p1`` (kept: a root or a minimum that a search
+        returns is one of its iterates, and is asked for again)."""
+        key = (p0[0], p1[0], a)
+        if key not in solved:
+            s = (a - p0[0]) / (p1[0] - p0[0])
+            solved[key] = solve(a, (1 - s) * p0[1] + s * p1[1], (1 - s) * p0[2] + s * p1[2])
+        if solved[key] is None:
             raise RuntimeError(f"backbone of mode {mode}: cannot locate the multiplier crossing near {a:.6g} rad")
-        return found
+        return solved[key]
 
     def watched(p: tuple, kind: int, ref: tuple) -> float:
         """Positive as at ``ref``, negative where a pair has passed +1 (kind 1), -1 (kind -1) or left the circle off
