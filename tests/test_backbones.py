@@ -220,13 +220,23 @@ def test_single_pendulum_has_no_nontrivial_multipliers():
                                rtol=1e-9)
 
 
+@pytest.fixture(scope="module")
+def fixed2_mode2():
+    """The fixed double pendulum's mode-2 backbone to 60 degrees and on past its branch point at 61.95 degrees: one
+    continuation for the two tests of that mode (stable to 60 degrees; the branch point and the points either side)."""
+    return bb.backbone(pp.Chain.uniform(2, "fixed"), 2, np.radians([30.0, 60.0, 61.9, 62.0]))
+
+
 @pytest.mark.slow
 @pytest.mark.parametrize("mode", [1, 2])
-def test_fixed_pivot_double_pendulum_backbones_are_stable_to_60_degrees(mode):
-    b = bb.backbone(pp.Chain.uniform(2, "fixed"), mode, np.radians([30.0, 60.0]))
-    assert b.branch_points == ()
-    assert b.stable.all()
-    np.testing.assert_allclose(np.abs(b.multipliers), 1.0, atol=1e-9)
+def test_fixed_pivot_double_pendulum_backbones_are_stable_to_60_degrees(mode, request):
+    b = (request.getfixturevalue("fixed2_mode2") if mode == 2
+         else bb.backbone(pp.Chain.uniform(2, "fixed"), mode, np.radians([30.0, 60.0])))
+    to60 = b.amplitude <= np.radians(60.0)
+    assert to60.sum() == 2
+    assert [p for p in b.branch_points if p.amplitude <= np.radians(60.0)] == []
+    assert b.stable[to60].all()
+    np.testing.assert_allclose(np.abs(b.multipliers[to60]), 1.0, atol=1e-9)
 
 
 @pytest.fixture(scope="module")
@@ -318,11 +328,11 @@ def test_a_band_narrower_than_the_smallest_step_is_not_stepped_over():
 
 
 @pytest.mark.slow
-def test_fixed_double_pendulum_mode_2_loses_stability_at_61_95_degrees():
-    b = bb.backbone(pp.Chain.uniform(2, "fixed"), 2, np.radians([61.9, 62.0]))
+def test_fixed_double_pendulum_mode_2_loses_stability_at_61_95_degrees(fixed2_mode2):
+    b = fixed2_mode2
     assert [(p.kind, p.family) for p in b.branch_points] == [(1, "non-reversible")]
     assert np.degrees(b.branch_points[0].amplitude) == pytest.approx(61.9457, abs=1e-4)
-    assert list(b.stable) == [True, False]
+    assert list(b.stable[2:]) == [True, False]  # at 61.9 and 62 degrees
 
 
 # ---------------------------------------------------------------- bad input
