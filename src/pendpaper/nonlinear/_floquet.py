@@ -102,19 +102,19 @@ class _Orbits:
         """``qddot = M^-1 f`` and its derivative ``d qddot / d(q, qdot) = M^-1 (df - dM qddot)``, shape ``(nd, 2 nd)``,
         at zero tilt: the integrator's inner loop, written out for one state (no broadcasting, one sine and one
         cosine of the angle differences, one Cholesky factorization)."""
-        nd, c, mu = self.nd, self.cart, self.model.moment
+        nd, c, mdl = self.nd, self.cart, self.model  # ndarray.dot: less overhead than @ on these tiny arrays
         th, w = y[c:nd], y[nd + c :]
-        w2, across = w * w, th[:, None] - th
-        s, co, sin_th = self.model.inertia * np.sin(across), self.model.inertia * np.cos(across), np.sin(th)
+        w2, across, sin_th, cos_th = w * w, np.subtract.outer(th, th), np.sin(th), np.cos(th)
+        s, co = mdl.inertia * np.sin(across), mdl.inertia * np.cos(across)
         f = np.empty(nd)
-        f[c:] = -(s @ w2) - self.model.weight * sin_th
+        f[c:] = -s.dot(w2) - mdl.weight * sin_th
         if self.hinge is not None:
-            f[c:] -= self.hinge @ th  # the hinge torques at zero tilt
+            f[c:] -= self.hinge.dot(th)  # the hinge torques at zero tilt
         if c:
-            cos_th, m = np.cos(th), self.mass
-            m[0, 1:] = m[1:, 0] = mu * cos_th
+            mu_sin, mu_cos, m = mdl.moment * sin_th, mdl.moment * cos_th, self.mass
+            m[0, 1:] = m[1:, 0] = mu_cos
             m[1:, 1:] = co
-            f[0] = (sin_th * w2) @ mu
+            f[0] = mu_sin.dot(w2)
         else:
             m = co
         chol, a, info = dposv(m, f)
@@ -122,13 +122,13 @@ class _Orbits:
             raise RuntimeError(f"mass matrix not positive definite at q = {y[:nd]!r}")
         at, df = a[c:], np.zeros((nd, 2 * nd))  # df: d(f - dM/dq qddot)/d(q, qdot)
         block = co * w2 - s * at  # the angles' block: d f / d theta_m - (dM/dtheta_m qddot), off the diagonal
-        diagonal = co @ w2 + self.model.weight * np.cos(th) - s @ at
+        diagonal = co.dot(w2) + mdl.weight * cos_th - s.dot(at)
         if c:
-            df[0, 1:nd], df[0, nd + 1 :] = mu * cos_th * w2 + mu * sin_th * at, 2.0 * mu * sin_th * w
-            diagonal -= mu * sin_th * a[0]
+            df[0, 1:nd], df[0, nd + 1 :] = mu_cos * w2 + mu_sin * at, 2.0 * mu_sin * w
+            diagonal -= mu_sin * a[0]
         block.flat[:: th.size + 1] -= diagonal
         df[c:, c:nd] = block if self.hinge is None else block - self.hinge
-        df[c:, nd + c :] = -2.0 * s * w
+        df[c:, nd + c :] = s * (-2.0 * w)
         return a, dpotrs(chol, df)[0]
 
     def jacobian(self, y: NDArray[np.float64]) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
@@ -148,7 +148,7 @@ class _Orbits:
             out, (a, dqddot) = np.empty_like(z), self.accelerations(z[:size])
             var, phi = out[size:].reshape(size, size), z[size:].reshape(size, size)
             out[:nd], out[nd:size], var[:nd] = z[nd:size], a, phi[nd:]
-            np.matmul(dqddot, phi, out=var[nd:])  # d(Phi)/dt = J Phi
+            np.dot(dqddot, phi, out=var[nd:])  # d(Phi)/dt = J Phi
             return out
 
         sol = scipy.integrate.solve_ivp(rhs, (0.0, t_end), np.concatenate((y0, np.eye(size).ravel())),

@@ -310,9 +310,9 @@ def equations_of_motion(chain: Chain, alpha: Alpha = 0.0, *, lift: Lift | None =
                                                                                     lift(t)))
         if force is not None:
             f[0] += finite(f"force(t, y) at t = {float(t)!r}", force(t, y))
-        # M(q) is symmetric positive definite: Cholesky (LAPACK dposv), far cheaper than np.linalg.solve here
-        with np.errstate(over="ignore", invalid="ignore"):
-            _, qddot, info = dposv(m, f)
+        # M(q) is symmetric positive definite: Cholesky (LAPACK dposv), far cheaper than np.linalg.solve here (and,
+        # not a ufunc, it warns of no overflow: the check below reports one)
+        _, qddot, info = dposv(m, f)
         if info:
             raise RuntimeError(f"mass matrix not positive definite at t = {t!r}, q = {q!r}")
         if not np.isfinite(qddot).all():
