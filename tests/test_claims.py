@@ -28,8 +28,7 @@ def elastic(chain: pp.Chain) -> np.ndarray:
     return w[1:] if chain.pivot == "cart" else w
 
 
-SLOW_CLAIMS = {"adding-above-raises", "adding-below-lowers", "pivot-lowers-kapitza-threshold",
-               "pivot-raises-frequencies", "tilt-bottom-mass"}
+SLOW_CLAIMS = {"pivot-lowers-kapitza-threshold"}
 """The claims whose evaluation takes over a second (``--durations``): run by ``make test``, not ``make check``."""
 
 

@@ -213,7 +213,10 @@ def certified_roots(masses, target, starts, digits=50):
     """Newton's method at ``digits`` digits (mpmath), independent of the package's solvers, on the design equations
     ``f_i(y) = det(lambda_i I - D H) / (lambda_i prod_{k != i} (lambda_i - lambda_k)) = 0`` in ``y = ln d``
     (``f_i`` is about ``(lambda_i - mu_i) / lambda_i``, ``mu`` the spectrum of ``D H``: well scaled), from each
-    start (real or complex).  Returns each root, its residual and ``|det J|`` (a simple root if well away from 0)."""
+    start (real or complex), with the Jacobian ``J`` of the start throughout (the chord method: a start within
+    ``delta`` of a simple root gains a factor of about ``delta`` a step, and each step costs one evaluation instead
+    of ``n + 1``).  Returns each root, its residual and ``|det J|`` (a simple root if well away from 0; ``J`` is the
+    root's to about ``delta``, far inside that margin)."""
     with mpmath.workdps(digits):
         m = [mpmath.mpf(float(x)) for x in masses]
         r = [mpmath.mpf(0)] + [a / b for a, b in zip(m[1:], m[:-1], strict=True)]  # fixed pivot
@@ -234,17 +237,19 @@ def certified_roots(masses, target, starts, digits=50):
         step_size, roots = mpmath.mpf(10) ** (-digits // 2), []
         for start in starts:
             y = [mpmath.mpmathify(complex(v)) if np.iscomplexobj(v) else mpmath.mpf(float(v)) for v in start]
-            for _ in range(30):
-                fy, jac = f(y), mpmath.matrix(n, n)
-                for j in range(n):  # forward differences: the Jacobian to 1e-25, Newton's rate
-                    fj = f([v + step_size if k == j else v for k, v in enumerate(y)])
-                    for i in range(n):
-                        jac[i, j] = (fj[i] - fy[i]) / step_size
-                step = mpmath.lu_solve(jac, mpmath.matrix(fy))
+            fy, jac = f(y), mpmath.matrix(n, n)
+            for j in range(n):  # forward differences: the Jacobian to 1e-25
+                fj = f([v + step_size if k == j else v for k, v in enumerate(y)])
+                for i in range(n):
+                    jac[i, j] = (fj[i] - fy[i]) / step_size
+            lu, pivots = mpmath.mp.LU_decomp(jac)  # once per start (kept for det)
+            for _ in range(30):  # the chord method: each step gains as many digits as the start is close (1e-8)
+                step = mpmath.mp.U_solve(lu, mpmath.mp.L_solve(lu, mpmath.matrix(fy), pivots))
                 y = [v - s for v, s in zip(y, step, strict=True)]
+                fy = f(y)
                 if max(abs(s) for s in step) < mpmath.mpf(10) ** (8 - digits):
                     break
-            roots.append((y, max(abs(v) for v in f(y)), abs(mpmath.det(jac))))
+            roots.append((y, max(abs(v) for v in fy), abs(mpmath.det(jac))))
         return roots
 
 

@@ -23,6 +23,7 @@ from ._framework import (
     Family,
     baseline,
     random_chains,
+    remembered_spectra,
     verdict,
 )
 
@@ -100,7 +101,8 @@ def evaluate(claim_id: str) -> ClaimResult:
     families, first = [], None
     for name, systems, paper in claim.families:
         chains = systems()
-        witnesses = [claim.check(c) for c in chains]
+        with remembered_spectra():
+            witnesses = [claim.check(c) for c in chains]
         failed = [w for w in witnesses if w is not None]
         families.append(Family(name, len(chains), len(failed), paper))
         first = first or (failed[0] if failed else None)

@@ -6,7 +6,9 @@ See :mod:`pendpaper.claims` for how claims are read and judged.
 from __future__ import annotations
 
 import textwrap
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterator, Sequence
+from contextlib import contextmanager
+from contextvars import ContextVar
 from dataclasses import dataclass
 
 import numpy as np
@@ -189,10 +191,37 @@ class Claim:
 # ---------------------------------------------------------------------------- systems
 
 
+_SPECTRA: ContextVar[dict[int, tuple[Chain, NDArray[np.float64]]] | None] = ContextVar("_SPECTRA", default=None)
+"""Within :func:`remembered_spectra`: each chain's frequencies by the chain's id, the chain kept beside them."""
+
+
+@contextmanager
+def remembered_spectra() -> Iterator[None]:
+    """Within, :func:`_elastic` solves each chain object once.
+
+    A claim's check compares the same two chains in every mode (one :class:`Witness` per mode, each asking for
+    both spectra, and again for its rounding tolerance): without this the frequencies of a pair of chains of
+    ``n`` links are computed ``4 n`` times instead of twice.  Chains are immutable, so a chain's frequencies stay
+    its own; it is kept beside them so that its id is not given to another chain while they are remembered.
+    """
+    token = _SPECTRA.set({})
+    try:
+        yield
+    finally:
+        _SPECTRA.reset(token)
+
+
 def _elastic(chain: Chain) -> NDArray[np.float64]:
-    """Non-zero natural frequencies (the cart's rigid-body zero dropped), ascending."""
+    """Non-zero natural frequencies (the cart's rigid-body zero dropped), ascending (read-only)."""
+    memo = _SPECTRA.get()
+    if memo is not None and id(chain) in memo:
+        return memo[id(chain)][1]
     w = natural_frequencies(chain)
-    return w[1:] if chain.pivot == "cart" else w
+    w = w[1:] if chain.pivot == "cart" else w
+    w.flags.writeable = False
+    if memo is not None:
+        memo[id(chain)] = (chain, w)
+    return w
 
 
 def _sweep(chain: Chain, parameter: str, values: NDArray[np.float64], link: int | None = None) -> NDArray[np.float64]:

@@ -68,16 +68,21 @@ def _minors(h: Array, member: NDArray[np.bool_], u: complex) -> tuple[NDArray[np
 
 def _system(d: NDArray[np.complex128], member: NDArray[np.bool_], by_size: Array, minors: NDArray[np.complex128],
             target: Array) -> tuple[NDArray[np.complex128], NDArray[np.complex128]]:
-    """``F / e_k(lambda) - 1`` for every path (rows of ``d``) and its Jacobian in ``d``."""
-    n = d.shape[1]
+    """``F / e_k(lambda) - 1`` for every path (rows of ``d``) and its Jacobian in ``d``.
+
+    A monomial's derivative in ``d_j`` is the product of its other factors: the product of those before ``j``
+    times that of those after it (running products from either end), so no factor is divided out (``d_j`` may
+    be tiny or zero along a path)."""
     factors = np.where(member[None], d[:, None, :], 1.0)  # (paths, subsets, n)
-    mono = factors.prod(axis=2)
+    before = np.ones_like(factors)
+    np.cumprod(factors[:, :, :-1], axis=2, out=before[:, :, 1:])
+    after = np.ones_like(factors)
+    after[:, :, :-1] = np.cumprod(factors[:, :, :0:-1], axis=2)[:, :, ::-1]
+    mono = before[:, :, -1] * factors[:, :, -1]
     f = (mono * minors) @ by_size / target - 1.0
-    jac = np.empty((d.shape[0], n, n), complex)
-    for j in range(n):
-        without = factors.copy()
-        without[:, :, j] = 1.0
-        jac[:, :, j] = (np.where(member[None, :, j], without.prod(axis=2), 0.0) * minors) @ by_size / target
+    # (paths, subsets, j): the derivative of each monomial in d_j, zero where j is not a member
+    slopes = np.where(member[None], before * after, 0.0) * minors[None, :, None]
+    jac = by_size.T @ slopes / target[None, :, None]
     return f, jac
 
 
