@@ -79,7 +79,16 @@ def _check(name, ours, ref):
 @given(cases())
 def test_every_transfer_function_against_40_digits(case):
     chain, damping, omega, bob, at = case
-    ref = lambda kind, **kw: np.array([reference(kind, chain, w, damping, bob, **kw) for w in omega])  # noqa: E731
+    solved = {}
+
+    def ref(kind, **kw):
+        """The 40-digit reference of ``kind`` at every frequency, solved once per case (the tilt's sensor reference
+        is asked for twice, the force's twice when ``at == bob``)."""
+        key = (kind, *sorted(kw.items()))
+        if key not in solved:
+            solved[key] = np.array([reference(kind, chain, w, damping, bob, **kw) for w in omega])
+        return solved[key]
+
     if chain.pivot == "cart":
         got = response.cart_force_response(chain, omega, damping)
         _check("cart", got[:, 0], np.array([reference("cart", chain, w, damping, 0) for w in omega]))
