@@ -17,6 +17,7 @@ import pendpaper as pp
 from pendpaper import design
 from pendpaper.design import _homotopy
 from pendpaper.design._stages import coupling_matrix
+from pendpaper.model import ChainArrays
 
 G = 9.81
 
@@ -332,11 +333,16 @@ def test_seeded_wide_chains_round_trip():
 # ---------------------------------------------------------------------------------------------- unrealizable, n = 3
 def brute_force_finds_none(target, masses, starts=300):
     """Independent of the homotopy: Levenberg-Marquardt on the forward solver's log-frequencies in log-lengths,
-    from ``starts`` random lengths in 0.05-20 m; True when none reaches a misfit below 1e-9."""
+    from ``starts`` random lengths in 0.05-20 m; True when none reaches a misfit below 1e-9.
+
+    The solver is ``natural_frequencies``' own, :func:`pendpaper.modal.batch_frequencies`, called without the
+    checks ``natural_frequencies`` makes of its arguments on each of the ~18,000 calls (more than half of a call on
+    three links): the same frequencies to the bit."""
     rng = np.random.default_rng(1)
 
     def misfit(y):
-        return np.log(pp.natural_frequencies(pp.Chain.fixed(masses, np.exp(y)))) - np.log(target)
+        chain = ChainArrays.from_chain(pp.Chain.fixed(masses, np.exp(y)))
+        return np.log(pp.modal.batch_frequencies(chain)[0]) - np.log(target)
 
     for _ in range(starts):
         fit = least_squares(misfit, rng.uniform(np.log(0.05), np.log(20), len(masses)), method="lm", max_nfev=400)
