@@ -13,6 +13,7 @@ from profiles import examples
 import pendpaper as pp
 import pendpaper._linalg.lanczos
 import pendpaper.modal
+import pendpaper.testing._multiprecision
 from pendpaper._linalg.dqds import relative_error_bound
 from pendpaper._linalg.lanczos import NoConvergence, largest_eigenpairs
 from pendpaper._linalg.lapack import bidiagonal_singular_values, error_bound
@@ -309,8 +310,26 @@ def test_lanczos_reports_no_convergence():
     np.testing.assert_allclose(np.abs(vectors[-3:, ::-1]), np.eye(3), atol=1e-7)
 
 
+@pytest.fixture
+def references_solved_once(monkeypatch):
+    """:func:`~pendpaper.testing.reference_frequencies` remembered for each chain and arguments, where
+    :func:`~pendpaper.testing.long_chain_reference` calls it: a reference and its error estimate (the same
+    interpolation through fewer nodes) solve the same node chains, each now once."""
+    real, solved = pendpaper.testing._multiprecision.reference_frequencies, {}
+
+    def remembered(chain, indices, digits=30):
+        stiffness = None if chain.stiffness is None else chain.stiffness.tobytes()
+        key = (chain.pivot, chain.masses.tobytes(), chain.lengths.tobytes(), chain.g, chain.cart_mass, stiffness,
+               tuple(indices), digits)
+        if key not in solved:
+            solved[key] = real(chain, indices, digits)
+        return solved[key]
+
+    monkeypatch.setattr(pendpaper.testing._multiprecision, "reference_frequencies", remembered)
+
+
 @pytest.mark.slow
-def test_hanging_chain_limit_and_its_one_over_n_law():
+def test_hanging_chain_limit_and_its_one_over_n_law(references_solved_once):
     """A uniform chain of unit length: omega_k (N) -> (j_0k / 2) sqrt(g) with N (omega / omega_inf - 1) -> -1/4."""
     n = 4000
     omega = pp.natural_frequencies(pp.Chain.uniform(n, "fixed", mass=1 / n, length=1 / n), k=3)
