@@ -227,11 +227,13 @@ def certified_roots(masses, target, starts, digits=50):
 
         def f(y):
             d = [mpmath.exp(v) for v in y]
+            diagonal = [dj * (1 + rj) for dj, rj in zip(d, r, strict=True)]  # of D H; the products of its
+            coupling = [None] + [d[j] * d[j - 1] * r[j] for j in range(1, n)]  # off-diagonal pairs
             out = []
             for i in range(n):  # the leading principal minors of lambda_i I - D H, by their three-term recurrence
-                before, p = mpmath.mpf(1), lam[i] - d[0] * (1 + r[0])
+                before, p = mpmath.mpf(1), lam[i] - diagonal[0]
                 for j in range(1, n):
-                    before, p = p, (lam[i] - d[j] * (1 + r[j])) * p - d[j] * d[j - 1] * r[j] * before
+                    before, p = p, (lam[i] - diagonal[j]) * p - coupling[j] * before
                 out.append(p / weight[i])
             return out
 
