@@ -17,6 +17,7 @@ import pendpaper as pp
 from pendpaper import design
 from pendpaper.design import _homotopy
 from pendpaper.design._stages import coupling_matrix
+from pendpaper.model import ChainArrays
 
 G = 9.81
 
@@ -213,7 +214,10 @@ def certified_roots(masses, target, starts, digits=50):
     """Newton's method at ``digits`` digits (mpmath), independent of the package's solvers, on the design equations
     ``f_i(y) = det(lambda_i I - D H) / (lambda_i prod_{k != i} (lambda_i - lambda_k)) = 0`` in ``y = ln d``
     (``f_i`` is about ``(lambda_i - mu_i) / lambda_i``, ``mu`` the spectrum of ``D H``: well scaled), from each
-    start (real or complex).  Returns each root, its residual and ``|det J|`` (a simple root if well away from 0)."""
+    start (real or complex), with the Jacobian ``J`` of the start throughout (the chord method: a start within
+    ``delta`` of a simple root gains a factor of about ``delta`` a step, and each step costs one evaluation instead
+    of ``n + 1``).  Returns each root, its residual and ``|det J|`` (a simple root if well away from 0; ``J`` is the
+    root's to about ``delta``, far inside that margin)."""
     with mpmath.workdps(digits):
         m = [mpmath.mpf(float(x)) for x in masses]
         r = [mpmath.mpf(0)] + [a / b for a, b in zip(m[1:], m[:-1], strict=True)]  # fixed pivot
@@ -223,28 +227,32 @@ def certified_roots(masses, target, starts, digits=50):
 
         def f(y):
             d = [mpmath.exp(v) for v in y]
+            diagonal = [dj * (1 + rj) for dj, rj in zip(d, r, strict=True)]  # of D H; the products of its
+            coupling = [None] + [d[j] * d[j - 1] * r[j] for j in range(1, n)]  # off-diagonal pairs
             out = []
             for i in range(n):  # the leading principal minors of lambda_i I - D H, by their three-term recurrence
-                before, p = mpmath.mpf(1), lam[i] - d[0] * (1 + r[0])
+                before, p = mpmath.mpf(1), lam[i] - diagonal[0]
                 for j in range(1, n):
-                    before, p = p, (lam[i] - d[j] * (1 + r[j])) * p - d[j] * d[j - 1] * r[j] * before
+                    before, p = p, (lam[i] - diagonal[j]) * p - coupling[j] * before
                 out.append(p / weight[i])
             return out
 
         step_size, roots = mpmath.mpf(10) ** (-digits // 2), []
         for start in starts:
             y = [mpmath.mpmathify(complex(v)) if np.iscomplexobj(v) else mpmath.mpf(float(v)) for v in start]
-            for _ in range(30):
-                fy, jac = f(y), mpmath.matrix(n, n)
-                for j in range(n):  # forward differences: the Jacobian to 1e-25, Newton's rate
-                    fj = f([v + step_size if k == j else v for k, v in enumerate(y)])
-                    for i in range(n):
-                        jac[i, j] = (fj[i] - fy[i]) / step_size
-                step = mpmath.lu_solve(jac, mpmath.matrix(fy))
+            fy, jac = f(y), mpmath.matrix(n, n)
+            for j in range(n):  # forward differences: the Jacobian to 1e-25
+                fj = f([v + step_size if k == j else v for k, v in enumerate(y)])
+                for i in range(n):
+                    jac[i, j] = (fj[i] - fy[i]) / step_size
+            lu, pivots = mpmath.mp.LU_decomp(jac)  # once per start (kept for det)
+            for _ in range(30):  # the chord method: each step gains as many digits as the start is close (1e-8)
+                step = mpmath.mp.U_solve(lu, mpmath.mp.L_solve(lu, mpmath.matrix(fy), pivots))
                 y = [v - s for v, s in zip(y, step, strict=True)]
+                fy = f(y)
                 if max(abs(s) for s in step) < mpmath.mpf(10) ** (8 - digits):
                     break
-            roots.append((y, max(abs(v) for v in f(y)), abs(mpmath.det(jac))))
+            roots.append((y, max(abs(v) for v in fy), abs(mpmath.det(jac))))
         return roots
 
 
@@ -327,11 +335,16 @@ def test_seeded_wide_chains_round_trip():
 # ---------------------------------------------------------------------------------------------- unrealizable, n = 3
 def brute_force_finds_none(target, masses, starts=300):
     """Independent of the homotopy: Levenberg-Marquardt on the forward solver's log-frequencies in log-lengths,
-    from ``starts`` random lengths in 0.05-20 m; True when none reaches a misfit below 1e-9."""
+    from ``starts`` random lengths in 0.05-20 m; True when none reaches a misfit below 1e-9.
+
+    The solver is ``natural_frequencies``' own, :func:`pendpaper.modal.batch_frequencies`, called without the
+    checks ``natural_frequencies`` makes of its arguments on each of the ~18,000 calls (more than half of a call on
+    three links): the same frequencies to the bit."""
     rng = np.random.default_rng(1)
 
     def misfit(y):
-        return np.log(pp.natural_frequencies(pp.Chain.fixed(masses, np.exp(y)))) - np.log(target)
+        chain = ChainArrays.from_chain(pp.Chain.fixed(masses, np.exp(y)))
+        return np.log(pp.modal.batch_frequencies(chain)[0]) - np.log(target)
 
     for _ in range(starts):
         fit = least_squares(misfit, rng.uniform(np.log(0.05), np.log(20), len(masses)), method="lm", max_nfev=400)
