@@ -77,3 +77,18 @@ def test_the_dense_term_grows_as_n_squared(monkeypatch):
     (e1, p1), (e2, p2) = (estimate_and_peak(monkeypatch, pp.Chain.uniform(n, "fixed"), None, "dense", False)
                           for n in (200, 400))
     assert 3.5 < e2 / e1 < 4.0 and 3.0 < p2 / p1 < 4.5, (e2 / e1, p2 / p1)
+
+
+def test_work_under_16_mib_is_not_checked_and_work_above_it_is(monkeypatch):
+    """The memory is read only for work of at least UNCHECKED_BYTES: a machine reporting 1 byte free still solves a
+    3-link chain, and refuses 16 MiB."""
+    import pendpaper._memory as memory
+
+    reads = []
+    monkeypatch.setattr(memory, "available", lambda: reads.append(1) or 1)
+    memory.affordable("a small solve", memory.UNCHECKED_BYTES - 1)
+    assert reads == []
+    refused = r"a large solve would need about 16\.8 MB of memory; this machine has 1 bytes"
+    with pytest.raises(MemoryError, match=refused):
+        memory.affordable("a large solve", memory.UNCHECKED_BYTES)
+    assert reads == [1]

@@ -8,7 +8,9 @@ Solvers that keep an ``n x n`` matrix (``method="dense"``, many shapes of a tilt
 chain) cost ``8 n^2`` bytes a copy.  :func:`affordable` compares the estimate with
 the memory the operating system says is available (``MemAvailable`` of
 ``/proc/meminfo``, else the free physical pages) and raises a :class:`MemoryError`
-naming both; where neither can be read, nothing is refused.
+naming both; where neither can be read, nothing is refused.  Work under
+:data:`UNCHECKED_BYTES` is not checked (the interpreter alone holds more; reading
+``/proc/meminfo`` would cost a small chain's solve about a sixth of its time).
 """
 
 from __future__ import annotations
@@ -19,6 +21,7 @@ from pathlib import Path
 CHAIN_BYTES_PER_LINK = 50
 FREQUENCY_BYTES_PER_LINK = {"fixed": 320, "cart": 320, "tilt": 1800}
 SHAPE_BYTES_PER_LINK = 40
+UNCHECKED_BYTES = 2**24  # 16 MiB
 
 
 def available() -> int | None:
@@ -43,7 +46,12 @@ def _size(count: float) -> str:
 
 
 def affordable(what: str, needed: float) -> None:
-    """Raise a MemoryError if ``what`` would need more than the available memory (``needed`` bytes)."""
+    """Raise a MemoryError if ``what`` would need more than the available memory (``needed`` bytes).
+
+    Below :data:`UNCHECKED_BYTES` nothing is read and nothing refused.
+    """
+    if needed < UNCHECKED_BYTES:
+        return
     free = available()
     if free is not None and needed > free:
         raise MemoryError(f"{what} would need about {_size(needed)} of memory; this machine has {_size(free)} "
