@@ -61,6 +61,10 @@ draft: setup
 # profile "ci" (tests/profiles.py).  The last line totals both runs.
 TEST_JOBS ?= 3
 BROWSER_JOBS ?= 3
+# The tests run with single-threaded BLAS: they keep three processes busy on the 2 cores, where OpenBLAS's threads
+# would wait for each other spinning (a long chain's dense eigenproblem took twice the CPU, and up to ten times as
+# long, with its default two threads).  The performance chapter's timings are make book's, which keeps the default.
+SERIAL_BLAS := OPENBLAS_NUM_THREADS=1
 RESULTS := _build/test-results
 # The notebook runs' plugins (tools/nbval.txt): nbval, its kernels over Unix sockets (tests/nbval_ipc.py: no TCP port
 # race between workers), and the harness that checks and keeps each execution (tests/fresh_notebooks.py).
@@ -71,8 +75,8 @@ BROWSER_TESTS := $(shell cat tools/browser_tests.txt)
 test: setup
 	bash tools/setup-system.sh
 	rm -rf $(RESULTS)
-	$(BIN)/python -m pytest -n $(TEST_JOBS) --dist loadfile --no-loadscope-reorder -m "not browser" $(NBVAL) --junitxml=$(RESULTS)/1-tests.xml
-	$(BIN)/python -m pytest -n $(BROWSER_JOBS) --dist loadgroup --no-loadscope-reorder -m browser $(BROWSER_TESTS) --junitxml=$(RESULTS)/2-browser.xml
+	$(SERIAL_BLAS) $(BIN)/python -m pytest -n $(TEST_JOBS) --dist loadfile --no-loadscope-reorder -m "not browser" $(NBVAL) --junitxml=$(RESULTS)/1-tests.xml
+	$(SERIAL_BLAS) $(BIN)/python -m pytest -n $(BROWSER_JOBS) --dist loadgroup --no-loadscope-reorder -m browser $(BROWSER_TESTS) --junitxml=$(RESULTS)/2-browser.xml
 	$(BIN)/python tools/test_summary.py $(RESULTS)
 
 # Every test as on another CPU: numpy without its AVX-512 kernels, OpenBLAS with another kernel
@@ -85,11 +89,11 @@ test-portable: setup
 # The fast tier, for the edit-test loop: lint (tests/test_lint.py), unit and property tests; no notebook, no browser,
 # nothing marked slow.
 check: setup
-	$(BIN)/python -m pytest -n 2 --dist load -m "not browser and not slow" tests -q
+	$(SERIAL_BLAS) $(BIN)/python -m pytest -n 2 --dist load -m "not browser and not slow" tests -q
 
 # Long randomized property runs: fresh examples, twenty times as many (hypothesis profile "fuzz").
 fuzz: setup
-	HYPOTHESIS_PROFILE=fuzz $(BIN)/python -m pytest tests -m "not browser" -n $(TEST_JOBS) --dist loadfile $(NBVAL)
+	HYPOTHESIS_PROFILE=fuzz $(SERIAL_BLAS) $(BIN)/python -m pytest tests -m "not browser" -n $(TEST_JOBS) --dist loadfile $(NBVAL)
 
 lint: setup
 	$(BIN)/ruff check src tests benchmarks tools book

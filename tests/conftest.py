@@ -23,9 +23,11 @@ from pendpaper._prose import TIMINGS
 os.environ.pop(TIMINGS, None)
 
 LONGEST_FIRST = ("test_lab_roundtrip.py", "test_book_browser.py",  # the browser run's
-                 "test_figures_phone.py", "performance.ipynb", "test_backbones.py", "nonlinear.ipynb",
-                 "parametric.ipynb", "test_modal_structured.py", "test_prose.py", "test_claims.py",
-                 "07-conclusions.ipynb", "test_symbolic.py", "test_design.py")
+                 "test_figures_phone.py", "test_modal_structured.py", "test_backbones.py", "test_design.py",
+                 "nonlinear.ipynb", "test_parametric.py", "test_wheel.py", "test_cli.py", "test_dqds.py",
+                 "test_examples.py", "test_symbolic.py", "parametric.ipynb", "performance.ipynb", "test_simulate.py",
+                 "test_tilt_response.py", "06-1-translating-pivot.ipynb", "test_response_accuracy.py",
+                 "test_claims.py", "test_prose.py")
 """The longest test files, longest first (``--durations`` on the 2-core machine); the others keep their order."""
 
 
