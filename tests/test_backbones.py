@@ -198,17 +198,23 @@ def test_branching_families_are_periodic_asymmetric_motions(mode1, which, stable
 
 
 def test_naive_jump_lands_on_the_brake_family(mode1):
+    """The naive point is on the brake family: on the half that :func:`branching_family` follows, or its image
+    under the broken symmetry, -q(t + T/2) (at rest at T/2), on the other half."""
     fam = branching_family(CART2, mode1.branch_points[1], step=0.003, max_points=5)
     naive = naive_backbone_point(CART2, np.radians(34.28))
+    mirror = -orbit(CART2, np.r_[naive.q0[0], np.zeros(3)], np.pi / naive.frequency[0])[:3]
     # the family is smooth in its asymmetry s (theta_2 grows like s^2 from the branch point): find the s of
-    # the naive point's theta_2, then compare theta_1 and the frequency there
+    # the point's theta_2, then compare theta_1 and the frequency there
     fit = {k: np.polynomial.Polynomial.fit(fam.asymmetry, v, 4) for k, v in
            (("theta1", fam.y0[:, 1]), ("theta2", fam.y0[:, 2]), ("frequency", fam.frequency))}
-    roots = (fit["theta2"] - naive.q0[0, 2]).roots()
-    s = [r.real for r in roots if abs(r.imag) < 1e-12 and 0 < r.real < fam.asymmetry.max()]
-    assert len(s) == 1
-    assert fit["theta1"](s[0]) == pytest.approx(naive.q0[0, 1], abs=1e-8)
-    assert fit["frequency"](s[0]) == pytest.approx(naive.frequency[0], rel=1e-9)
+    on = []
+    for q0 in (naive.q0[0], mirror):
+        roots = (fit["theta2"] - q0[2]).roots()
+        s = [r.real for r in roots if abs(r.imag) < 1e-12 and 0 < r.real < fam.asymmetry.max()]
+        on.append(len(s) == 1 and abs(fit["theta1"](s[0]) - q0[1]) < 1e-8)
+        if on[-1]:
+            assert fit["frequency"](s[0]) == pytest.approx(naive.frequency[0], rel=1e-9)
+    assert sorted(on) == [False, True]  # on one half exactly (the two differ in theta_1 at first order in s)
 
 
 # ---------------------------------------------------------------- the other backbones of the chapter

@@ -32,7 +32,7 @@ from ._floquet import (
     _place_cart,
 )
 from ._integration import _mode_index
-from ._krein import KREIN_TOL, _half_period_spectrum
+from ._krein import KREIN_TOL, _half_period_spectrum, _krein_order, krein_gap
 
 
 @set_module("pendpaper.nonlinear")
@@ -138,21 +138,24 @@ def backbone(
 
     def solve(a: float, u: NDArray[np.float64], tau: float) -> tuple | None:
         """The orbit of amplitude ``a`` near ``(u, tau)``: ``(a, u, tau, multipliers, y(T/4), Phi(T/2), signatures,
-        y(0), Krein gap)``."""
+        y(0), Krein gap, Krein order)``."""
         found = orbits.symmetric(a, int(np.argmax(np.abs(u))) if link is None else link - 1, u, tau)
         if found is not None and link is None and np.abs(found[0]).max() > 1 + 1e-9:  # another link outgrew it
             found = orbits.symmetric(a, int(np.argmax(np.abs(found[0]))), found[0], found[1])
         if found is None:
             return None
         y0 = orbits.start("brake", np.r_[a * found[0], 0])[0]
-        lam, sig, gap = _half_period_spectrum(orbits.quotient(y0), found[3], found[3] @ found[3], orbits.form(y0))
-        return a, found[0], found[1], lam, found[2], found[3], sig, y0, gap
+        lam, sig, gap, order = _half_period_spectrum(orbits.quotient(y0), found[3], found[3] @ found[3],
+                                                     orbits.form(y0))
+        return a, found[0], found[1], lam, found[2], found[3], sig, y0, gap, order
 
     lam0 = np.exp(np.r_[ratios, -ratios])  # +1 at exp(+2 pi i w_j / w): the chain's modes have positive energy
     order = np.lexsort((-lam0.imag, -np.round(np.abs(lam0), 12)))
     sig0 = np.where(np.abs(lam0.imag) > KREIN_TOL, np.repeat([1, -1], ratios.size), 0)[order].astype(np.int8)
+    mu0 = -np.exp(np.r_[ratios, -ratios] / 2)  # the half-period map's: -exp(+-pi i w_j / w), of the same signatures
+    sig_mu0 = np.where(np.abs(mu0.imag) > KREIN_TOL, np.repeat([1, -1], ratios.size), 0).astype(np.int8)
     points: list[tuple] = [(0.0, phi / np.abs(phi if link is None else phi[link - 1]).max(), 1.0, lam0[order], None,
-                            None, sig0, None, np.inf)]
+                            None, sig0, None, krein_gap(mu0, sig_mu0), _krein_order(mu0, sig_mu0))]
     crossings: list[BranchPoint] = []
 
     solved: dict[tuple[float, float, float], tuple] = {}
@@ -190,13 +193,14 @@ def backbone(
         else:
             root = scipy.optimize.brentq(lambda a: _crossing(at(p0, p1, a)[3], kind), p0[0], p1[0], xtol=1e-10,
                                          rtol=1e-12)
-        a, u, tau, _, _, half_map, _, y0, _ = at(p0, p1, root)
+        a, u, tau, _, _, half_map, _, y0, *_ = at(p0, p1, root)
         family = {-1: "period-doubling", 0: "Krein"}.get(kind) or orbits.classify(y0, half_map)
         crossings.append(BranchPoint(int(mode), a, omega / tau, _place_cart(chain, a * u), kind, family))
 
     def narrow(p0: tuple, p1: tuple, p2: tuple, kind: int) -> None:
         """A band narrower than the steps: where a watched function has a sampled minimum, minimize it; if it
-        goes negative, a band lies there, and both its edges are located."""
+        goes negative with a pair off the circle (:func:`_off_circle`), a band lies there, and both its edges
+        are located."""
         f = [watched(p, kind, p1) for p in (p0, p1, p2)]
         if not (np.isfinite(f).all() and 0 < f[1] < min(f[0], f[2], 0.5 * max(f[0], f[2]))) or any(
                 c.kind == kind and p0[0] <= c.amplitude <= p2[0] for c in crossings):
@@ -209,11 +213,25 @@ def backbone(
                                                   method="bounded", options={"xatol": 1e-10})
         except RuntimeError:  # the search itself cannot follow the family there: the steps alone decide
             return
-        if best.fun < 0:
-            inside = near(best.x)
+        inside = near(best.x)
+        if best.fun < 0 and (kind == 0 or _off_circle(inside[3], kind)):
             left, right = (p0, p1) if best.x < p1[0] else (p1, p2)
             locate(left, inside, kind)
             locate(inside, right, kind)
+
+    def reordered(p0: tuple, p1: tuple) -> None:
+        """A Krein band between ``p0`` and ``p1``, which have the same multipliers off the circle and the same
+        signatures on it, in another order (:func:`._krein._krein_order`): bisect on the order to an orbit inside
+        the band, and locate both its edges from there.  (None if the order changes within 1e-10 rad with no
+        multiplier leaving the circle: the two passed through each other.)"""
+        lo, hi = p0, p1
+        while hi[0] - lo[0] > 1e-10:
+            mid = at(lo, hi, 0.5 * (lo[0] + hi[0]))
+            if _outside(mid[3]) > _outside(p0[3]):
+                locate(lo, mid, 0)
+                locate(mid, hi, 0)
+                return
+            lo, hi = (lo, mid) if mid[9] != lo[9] else (mid, hi)
 
     step, result = MAX_STEP, {}
     for target in np.unique(amps[amps > 0]):
@@ -237,6 +255,8 @@ def backbone(
                     locate(p1, new, kind)
             if _outside(p1[3]) != _outside(new[3]):
                 locate(p1, new, 0)
+            elif p1[9] != new[9] and sorted(p1[9]) == sorted(new[9]):
+                reordered(p1, new)
             if len(points) > 1:
                 for kind in (1, -1, 0):
                     narrow(p0, p1, new, kind)
@@ -256,6 +276,16 @@ def backbone(
 def _outside(lam: NDArray[np.complex128]) -> int:
     """How many multipliers lie off the real axis outside the unit circle (two per Krein quadruple)."""
     return int(np.count_nonzero((np.abs(lam) > 1 + KREIN_TOL) & (np.abs(lam.imag) > KREIN_TOL)))
+
+
+def _off_circle(lam: NDArray[np.complex128], kind: int) -> bool:
+    """Whether a real multiplier of the sign of ``kind`` (+-1) lies off the unit circle by more than
+    :data:`STABILITY_TOL`: a pair has passed ``kind`` and left the circle.  A pair passing along the circle
+    through ``kind`` (as the monodromy's through -1, the square of the half-period map's through +-i) gives the
+    watched product a minimum of zero to rounding, whose sign is noise: the multipliers are accurate to about
+    1e-8 at the default tolerances (the whole-period integration agrees to that), a hundredth of that width."""
+    real = (np.abs(lam.imag) <= KREIN_TOL) & (lam.real * kind > 0)
+    return bool((np.abs(lam[real]) > 1 + STABILITY_TOL).any())
 
 
 def _allowed(d1: float, d2: float, last: float) -> float:

@@ -83,6 +83,8 @@ class Branch(NamedTuple):
     multipliers: NDArray[np.complex128]
     """The nontrivial Floquet multipliers, largest modulus first."""
     stable: NDArray[np.bool_]
+    """Every multiplier within :data:`STABILITY_TOL` of the unit circle; at the branch point (``[0]``) every one but
+    the critical pair, which is at +1 there."""
     asymmetry: NDArray[np.float64]
     """Largest link angle of the broken symmetry, rad, zero on the backbone: ``(q(t) + q(t + T/2)) / 2`` (brake,
     odd), ``(q(t) - q(-t)) / 2`` (non-reversible)."""
@@ -328,8 +330,14 @@ def branching_family(
     followed by pseudo-arclength continuation of the half-period shooting problem (for the
     non-reversible family ``y(T/2) = -y(0)``, with the largest link at its turning point at ``t = 0``),
     from the null direction of its Jacobian orthogonal to the backbone, until it meets a symmetric
-    motion again, passes ``max_amplitude`` or has ``max_points`` points.  (The mirror-image half of the
-    family is ``-q(t + T/2)``, or ``q(-t)`` for the non-reversible one.)
+    motion again, passes ``max_amplitude`` or has ``max_points`` points.  That null direction is fixed up
+    to its sign (the null space is two-dimensional at the branch point, so the basis that a decomposition
+    returns, and the sign with it, is rounding's choice): the half of the family followed is the one along
+    which the unknown of the shooting problem that changes fastest there (an angle or a rate / omega at
+    ``t = 0``, or ``T / T_linear``) increases.  The mirror-image half is ``-q(t + T/2)``, or ``q(-t)`` for
+    the non-reversible one.  At the branch point itself the critical pair is at +1 (a double multiplier,
+    computed only to about the square root of the integration's error): its ``stable`` is that of the
+    other multipliers.
 
     Parameters
     ----------
@@ -386,7 +394,7 @@ def branching_family(
     kernel = np.linalg.svd(half(x)[1])[2][-2:]  # null space (2-dimensional at the branch point)
     along = kernel @ (ends[1] - ends[0])
     t, rows = kernel.T @ np.array([-along[1], along[0]]), []
-    t /= np.linalg.norm(t)
+    t *= np.sign(t[np.argmax(np.abs(t))]) / np.linalg.norm(t)  # the half followed: its largest component grows
 
     def record(x: NDArray, y0: NDArray, y: NDArray, phi: NDArray, sol: object) -> None:
         q = sol(np.linspace(0.0, sol.t_max, 257))[cart:nd]  # type: ignore[attr-defined]
@@ -420,4 +428,7 @@ def branching_family(
             break  # far enough, or a symmetric motion again
         ds = min(2 * ds, largest)
     amp, freq, y0, lam, gap = (np.array(v) for v in zip(*rows, strict=True))
-    return Branch(amp, freq, y0, lam, np.abs(lam).max(axis=1, initial=0.0) <= 1 + STABILITY_TOL, gap)
+    stable = np.abs(lam).max(axis=1, initial=0.0) <= 1 + STABILITY_TOL
+    others = np.argsort(np.abs(lam[0] - 1))[2:]  # at the branch point: all but the critical pair, at +1
+    stable[0] = bool((np.abs(lam[0, others]) <= 1 + STABILITY_TOL).all())
+    return Branch(amp, freq, y0, lam, stable, gap)

@@ -110,14 +110,26 @@ def krein_gap(multipliers: ArrayLike, signatures: ArrayLike) -> float:
     return float(0.5 * np.abs(lam[i] - lam[j])[pair].min(initial=np.inf))
 
 
+def _krein_order(multipliers: NDArray[np.complex128], signatures: NDArray[np.int8]) -> tuple[int, ...]:
+    """The signatures of the multipliers on the unit circle in the upper half-plane, in the order of their angles.
+
+    Two multipliers of opposite signatures change places in it only by meeting: where they meet they leave
+    the circle (a Krein collision), unless their coupling vanishes there too, which a one-parameter family
+    meets only by exception.  So an order changed between two orbits, with the same signatures on the circle,
+    brackets a Krein band, however narrow.
+    """
+    up = (signatures != 0) & (multipliers.imag > 0)
+    return tuple(int(s) for s in signatures[up][np.argsort(np.angle(multipliers[up]))])
+
+
 def _half_period_spectrum(
     basis: NDArray[np.float64], half_map: NDArray[np.float64], monodromy: NDArray[np.float64],
     form: NDArray[np.float64],
-) -> tuple[NDArray[np.complex128], NDArray[np.int8], float]:
-    """Multipliers and signatures of a symmetric orbit on the quotient ``basis``, and the :func:`krein_gap` of its
-    half-period map ``-half_map``: multipliers ``mu`` and ``-mu`` of that map square to the same multiplier but
-    cannot collide, so the gap is the half-period map's."""
+) -> tuple[NDArray[np.complex128], NDArray[np.int8], float, tuple[int, ...]]:
+    """Multipliers and signatures of a symmetric orbit on the quotient ``basis``, and the :func:`krein_gap` and the
+    :func:`_krein_order` of its half-period map ``-half_map``: multipliers ``mu`` and ``-mu`` of that map square to
+    the same multiplier but cannot collide, so the gap and the order are the half-period map's."""
     omega = basis.T @ form @ basis
     lam, sig = _signed(*np.linalg.eig(basis.T @ monodromy @ basis), omega, KREIN_TOL)
     mu, sig_mu = _signed(*np.linalg.eig(-basis.T @ half_map @ basis), omega, KREIN_TOL)
-    return lam, sig, krein_gap(mu, sig_mu)
+    return lam, sig, krein_gap(mu, sig_mu), _krein_order(mu, sig_mu)
