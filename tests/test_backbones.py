@@ -217,6 +217,36 @@ def test_naive_jump_lands_on_the_brake_family(mode1):
     assert sorted(on) == [False, True]  # on one half exactly (the two differ in theta_1 at first order in s)
 
 
+def test_the_half_followed_and_the_branch_points_stability_are_rules_not_rounding(mode1, mode2):
+    """At a branch point the null space is two-dimensional, so the sign of the direction the family leaves in is
+    rounding's unless fixed by rule: branch points moved by -+4e-10 rad (well within their 1e-10-rad location
+    and the multipliers' accuracy) give the same half, and the same stability at the branch point, whose critical
+    pair is at +1 (here the only pair: marginal, counted stable).  Before the rule each of these three flipped."""
+    for point in (*mode1.branch_points, *mode2.branch_points):
+        fams = [branching_family(CART2, point._replace(amplitude=point.amplitude + d,
+                                                       q0=point.q0 * (1 + d / point.amplitude)),
+                                 step=0.02, max_points=3) for d in (-4e-10, 4e-10)]
+        np.testing.assert_allclose(fams[0].y0, fams[1].y0, atol=1e-6, err_msg=point.family)
+        assert fams[0].stable.tolist() == fams[1].stable.tolist() and fams[0].stable[0], point.family
+
+
+def test_a_pair_passing_minus_one_along_the_circle_is_not_a_band():
+    """Where the monodromy's pair passes -1 on the circle (the fixed double pendulum's mode 2 near 27.95 degrees)
+    the watched product prod(1 + lambda) has a minimum of zero, whose sign is rounding: there the computed pair may
+    come out real, off the circle by the multipliers' error.  A band needs a real pair off the circle by more than
+    the stability test's width; the sign of the product alone would take the rounding-size pair for one."""
+    from pendpaper.nonlinear._backbones import _off_circle
+    from pendpaper.nonlinear._floquet import STABILITY_TOL, _crossing
+
+    for pair in ([-1 - 1e-9, -1 / (1 + 1e-9)], np.exp([1j * (np.pi - 1e-11), -1j * (np.pi - 1e-11)])):
+        lam = np.array(pair, dtype=complex)
+        assert not _off_circle(lam, -1)
+    rounding = np.array([-1 - 1e-9, -1 / (1 + 1e-9)], dtype=complex)
+    assert _crossing(rounding, -1) < 0  # the old rule: a band
+    band = np.array([-1 - 10 * STABILITY_TOL, -1 / (1 + 10 * STABILITY_TOL), 0.5 + 0.5j, 0.5 - 0.5j])
+    assert _off_circle(band, -1) and not _off_circle(band, 1)
+
+
 # ---------------------------------------------------------------- the other backbones of the chapter
 def test_single_pendulum_has_no_nontrivial_multipliers():
     b = bb.backbone(pp.Chain.fixed([1.0], [1.0]), 1, np.radians([30.0, 60.0]))

@@ -15,7 +15,7 @@ import scipy.optimize
 import pendpaper as pp
 from pendpaper import nonlinear as nl
 from pendpaper.nonlinear._floquet import _Orbits
-from pendpaper.nonlinear._krein import krein_gap
+from pendpaper.nonlinear._krein import _krein_order, krein_gap
 
 J = np.block([[np.zeros((2, 2)), np.eye(2)], [-np.eye(2), np.zeros((2, 2))]])
 W2, COUPLING, PERIOD = 2.0, 0.05, 1.3
@@ -125,6 +125,9 @@ def test_a_backbone_finds_and_locates_a_krein_collision():
     assert [p.family for p in krein] == ["Krein", "Krein"]
     lo, hi = (p.amplitude for p in krein)
     assert np.degrees([lo, hi]).round(1).tolist() == [6.8, 6.8]
+    # asked for 1e-5 rad either side, the continuation steps over the whole band: the signatures' order finds it
+    over = nl.backbone(chain, 2, [lo - 1e-5, hi + 1e-5])
+    np.testing.assert_allclose([p.amplitude for p in over.branch_points if p.kind == 0], [lo, hi], atol=1e-9)
     eps = 1e-7
     points = nl.backbone(chain, 2, [lo - eps, lo + eps, 0.5 * (lo + hi), hi - eps, hi + eps])
     assert list(points.stable) == [True, False, False, False, True]
@@ -140,6 +143,15 @@ def test_a_backbone_finds_and_locates_a_krein_collision():
     up = before.imag > 0
     lam, sig = before[up], points.signatures[0][up]
     assert lam.size == 2 and abs(lam[0] - lam[1]) < 0.1 and sig[0] == -sig[1]
+
+
+def test_a_krein_band_reverses_the_order_of_the_signatures():
+    """Across the closed form's band the two multipliers in the upper half-plane come back to the circle in the
+    other order of their signatures (they passed each other off it), which brackets the band however narrow;
+    two of equal signature keep theirs."""
+    before, after = (_krein_order(*nl.krein_signatures(monodromy(w1, -1), J)) for w1 in (1.8, 2.2))
+    assert sorted(before) == sorted(after) == [-1, 1] and before == after[::-1]
+    assert len({_krein_order(*nl.krein_signatures(monodromy(w1, 1), J)) for w1 in (1.8, 2.0, 2.2)}) == 1
 
 
 # ---------------------------------------------------------------- the edges of KREIN_TOL

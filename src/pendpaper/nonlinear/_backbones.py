@@ -6,6 +6,7 @@ continuation on its family, and the families that branch off.
 
 from __future__ import annotations
 
+import bisect
 from typing import NamedTuple
 
 import numpy as np
@@ -158,18 +159,21 @@ def backbone(
                             None, sig0, None, krein_gap(mu0, sig_mu0), _krein_order(mu0, sig_mu0))]
     crossings: list[BranchPoint] = []
 
-    solved: dict[tuple[float, float, float], tuple] = {}
-
-    def at(p0: tuple, p1: tuple, a: float) -> tuple:
-        """The orbit of amplitude ``a`` between the points ``p0`` and ``p1`` (kept: a root or a minimum that a search
-        returns is one of its iterates, and is asked for again)."""
-        key = (p0[0], p1[0], a)
-        if key not in solved:
-            s = (a - p0[0]) / (p1[0] - p0[0])
-            solved[key] = solve(a, (1 - s) * p0[1] + s * p1[1], (1 - s) * p0[2] + s * p1[2])
-        if solved[key] is None:
+    def at(known: list[tuple], a: float) -> tuple:
+        """The orbit of amplitude ``a`` among the orbits ``known`` (ascending amplitudes), Newton started from the
+        interpolation between the two around it.  It joins them: a search's iterates close in on its answer, so
+        each starts nearer, and the answer, one of them, is not computed again."""
+        i = bisect.bisect_left([p[0] for p in known], a)
+        if i < len(known) and known[i][0] == a:
+            return known[i]
+        j = min(max(i, 1), len(known) - 1)
+        p0, p1 = known[j - 1], known[j]
+        s = (a - p0[0]) / (p1[0] - p0[0])
+        found = solve(a, (1 - s) * p0[1] + s * p1[1], (1 - s) * p0[2] + s * p1[2])
+        if found is None:
             raise RuntimeError(f"backbone of mode {mode}: cannot locate the multiplier crossing near {a:.6g} rad")
-        return solved[key]
+        known.insert(i, found)
+        return found
 
     def watched(p: tuple, kind: int, ref: tuple) -> float:
         """Positive as at ``ref``, negative where a pair has passed +1 (kind 1), -1 (kind -1) or left the circle off
@@ -182,18 +186,19 @@ def backbone(
         return p[8]
 
     def locate(p0: tuple, p1: tuple, kind: int) -> None:
+        known = [p0, p1]  # and the search's iterates
         if kind == 0:  # a Krein collision: the k-th largest complex multiplier leaves (or rejoins) the circle
             k = min(_outside(p0[3]), _outside(p1[3]))
 
             def gap(a: float) -> float:
-                lam = at(p0, p1, a)[3]
+                lam = at(known, a)[3]
                 return float(np.sort(np.abs(lam[np.abs(lam.imag) > KREIN_TOL]))[::-1][k] - 1 - KREIN_TOL)
 
             root = scipy.optimize.brentq(gap, p0[0], p1[0], xtol=1e-10, rtol=1e-12)
         else:
-            root = scipy.optimize.brentq(lambda a: _crossing(at(p0, p1, a)[3], kind), p0[0], p1[0], xtol=1e-10,
+            root = scipy.optimize.brentq(lambda a: _crossing(at(known, a)[3], kind), p0[0], p1[0], xtol=1e-10,
                                          rtol=1e-12)
-        a, u, tau, _, _, half_map, _, y0, *_ = at(p0, p1, root)
+        a, u, tau, _, _, half_map, _, y0, *_ = at(known, root)
         family = {-1: "period-doubling", 0: "Krein"}.get(kind) or orbits.classify(y0, half_map)
         crossings.append(BranchPoint(int(mode), a, omega / tau, _place_cart(chain, a * u), kind, family))
 
@@ -205,15 +210,14 @@ def backbone(
         if not (np.isfinite(f).all() and 0 < f[1] < min(f[0], f[2], 0.5 * max(f[0], f[2]))) or any(
                 c.kind == kind and p0[0] <= c.amplitude <= p2[0] for c in crossings):
             return
-        def near(a: float) -> tuple:  # the orbit at a, from the two samples around it
-            return at(p0, p1, a) if a < p1[0] else at(p1, p2, a)
+        known = [p0, p1, p2]  # and the search's iterates
 
         try:
-            best = scipy.optimize.minimize_scalar(lambda a: watched(near(a), kind, p1), bounds=(p0[0], p2[0]),
+            best = scipy.optimize.minimize_scalar(lambda a: watched(at(known, a), kind, p1), bounds=(p0[0], p2[0]),
                                                   method="bounded", options={"xatol": 1e-10})
         except RuntimeError:  # the search itself cannot follow the family there: the steps alone decide
             return
-        inside = near(best.x)
+        inside = at(known, best.x)
         if best.fun < 0 and (kind == 0 or _off_circle(inside[3], kind)):
             left, right = (p0, p1) if best.x < p1[0] else (p1, p2)
             locate(left, inside, kind)
@@ -221,12 +225,12 @@ def backbone(
 
     def reordered(p0: tuple, p1: tuple) -> None:
         """A Krein band between ``p0`` and ``p1``, which have the same multipliers off the circle and the same
-        signatures on it, in another order (:func:`._krein._krein_order`): bisect on the order to an orbit inside
-        the band, and locate both its edges from there.  (None if the order changes within 1e-10 rad with no
-        multiplier leaving the circle: the two passed through each other.)"""
-        lo, hi = p0, p1
+        signatures on it, in another order (the half-period map's ``_krein_order``): bisect on the order to an
+        orbit inside the band, and locate both its edges from there.  (None if the order changes within 1e-10 rad
+        with no multiplier leaving the circle: the two passed through each other.)"""
+        lo, hi, known = p0, p1, [p0, p1]
         while hi[0] - lo[0] > 1e-10:
-            mid = at(lo, hi, 0.5 * (lo[0] + hi[0]))
+            mid = at(known, 0.5 * (lo[0] + hi[0]))
             if _outside(mid[3]) > _outside(p0[3]):
                 locate(lo, mid, 0)
                 locate(mid, hi, 0)
@@ -238,8 +242,7 @@ def backbone(
         while points[-1][0] < target:
             p1, p0 = points[-1], points[max(len(points) - 2, 0)]
             a = min(target, p1[0] + step)
-            slope = 0.0 if p1[0] == p0[0] else (a - p1[0]) / (p1[0] - p0[0])
-            u_pred, tau_pred = p1[1] + slope * (p1[1] - p0[1]), p1[2] + slope * (p1[2] - p0[2])
+            u_pred, tau_pred = _predict(points[-3:], a)
             new = solve(a, u_pred, tau_pred)
             u = p1[1] if new is None else new[1]  # on the family: near the prediction, MAC with the last shape
             mac = (u @ p1[1]) ** 2 / ((u @ u) * (p1[1] @ p1[1]))
@@ -271,6 +274,15 @@ def backbone(
                     np.abs(lam).max(axis=1, initial=0.0) <= 1 + STABILITY_TOL,
                     tuple(sorted(crossings, key=lambda c: c.amplitude)),
                     np.array([r[6] for r in rows], dtype=np.int8))
+
+
+def _predict(last: list[tuple], a: float) -> tuple[NDArray[np.float64], float]:
+    """The shape and ``T / T_linear`` at amplitude ``a`` from the last (up to three) points of the family: the
+    polynomial through them in ``a**2``, as both are even in the amplitude (``-q(t)`` is the same family's motion)."""
+    x = np.array([p[0] for p in last]) ** 2
+    weights = [np.prod((a * a - np.delete(x, i)) / (x[i] - np.delete(x, i))) for i in range(x.size)]  # Lagrange's
+    return (sum(w * p[1] for w, p in zip(weights, last, strict=True)),
+            sum(w * p[2] for w, p in zip(weights, last, strict=True)))
 
 
 def _outside(lam: NDArray[np.complex128]) -> int:

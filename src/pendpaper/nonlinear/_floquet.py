@@ -13,7 +13,10 @@ under ``R_o``): "odd"; ``H`` at +1 (the branch keeps ``S``) with ``xi`` odd unde
 Steps whose shape, period or MAC jump are rejected, and steps shorten as a multiplier nears +1 or -1 or
 two multipliers of the half-period map of opposite signature near each other (down to :data:`MIN_STEP`);
 where such an approach turns back between three samples, the watched quantity is minimised in between, so a
-band narrower than the steps is found too.  (A band is missed only if no sample sees the approach.)
+band narrower than the steps is found too (a band there: a real pair off the circle by more than
+:data:`STABILITY_TOL`, not a minimum of zero to rounding).  A Krein band wholly between two samples reverses
+the order of the signatures of the half-period map's multipliers on the circle: bisection on that order
+finds it, however narrow.  (A band through +-1 is missed only if no sample sees the approach.)
 The monodromy matrix comes from the variational equations (analytic
 Jacobian).  The trivial multipliers at 1 (time shift, energy; for the cart also translation, momentum)
 are removed exactly: the matrix acts on the states of unchanged energy (and momentum) modulo the orbit's
