@@ -226,8 +226,8 @@ def backbone(
     def reordered(p0: tuple, p1: tuple) -> None:
         """A Krein band between ``p0`` and ``p1``, which have the same multipliers off the circle and the same
         signatures on it, in another order (the half-period map's ``_krein_order``): bisect on the order to an
-        orbit inside the band, and locate both its edges from there.  (None if the order changes within 1e-10 rad
-        with no multiplier leaving the circle: the two passed through each other.)"""
+        orbit inside the band, and locate both its edges from there.  (Nothing is reported if the order changes
+        within 1e-10 rad with no multiplier leaving the circle: the two passed through each other.)"""
         lo, hi, known = p0, p1, [p0, p1]
         while hi[0] - lo[0] > 1e-10:
             mid = at(known, 0.5 * (lo[0] + hi[0]))
