@@ -59,9 +59,9 @@ draft: setup
 #     no book, and run while another worker builds it.
 # Files run on TEST_JOBS workers, each file (notebook) whole on one; property tests use hypothesis's derandomized
 # profile "ci" (tests/profiles.py).  The last line totals both runs.
-TEST_JOBS ?= 3
+TEST_JOBS ?= 4
 BROWSER_JOBS ?= 3
-# The tests run with single-threaded BLAS: they keep three processes busy on the 2 cores, where OpenBLAS's threads
+# The tests run with single-threaded BLAS: they keep four processes busy on the 2 cores, where OpenBLAS's threads
 # would wait for each other spinning (a long chain's dense eigenproblem took twice the CPU, and up to ten times as
 # long, with its default two threads).  The performance chapter's timings are make book's, which keeps the default.
 SERIAL_BLAS := OPENBLAS_NUM_THREADS=1

@@ -1,10 +1,11 @@
 """Test configuration: the hypothesis profiles, no timing checks, and the order of the test files.
 
-``make test``'s first run takes the files on three workers (on two cores: while a notebook's kernel computes, its
-worker waits), each file whole on one (``--dist loadfile``), a file to whichever worker is free; the browser tests
-run test by test on three (``--dist loadgroup``), the JupyterLab ones together.  The longest files are handed out
-first (longest processing time first), so that no long file starts last and runs on alone: the order below, which
-xdist keeps (``--no-loadscope-reorder``; by default it would hand out the files with most tests first).
+``make test``'s first run takes the files on four workers (on two cores: while a notebook's kernel computes, its
+worker waits; and beside another busy process, more workers get more of the cores), each file whole on one (``--dist
+loadfile``), a file to whichever worker is free; the browser tests run test by test on three (``--dist loadgroup``),
+the JupyterLab ones together. The longest files are handed out first (longest processing time first), so that no
+long file starts last and runs on alone: the order below, which xdist keeps (``--no-loadscope-reorder``; by default
+it would hand out the files with most tests first).
 
 The timing bounds of the book (``pendpaper._prose.glue(..., timing=...)``) are checked only where
 ``PENDPAPER_CHECK_TIMINGS=1`` (``make book``, ``make benchmark``); it is removed here, before any notebook kernel
