@@ -13,6 +13,7 @@ Suspension`, each computed by its own code:
 
 import numpy as np
 import pytest
+from scipy import optimize
 from scipy.signal import find_peaks
 
 import pendpaper as pp
@@ -98,24 +99,14 @@ def test_the_whole_thermal_noise_is_pygwincs_within_2_percent_away_from_the_peak
     assert vertical[at10] > 10 * horizontal[at10]
 
 
-PEAK_STRIDE = 100
-""":func:`_peak` evaluates every ``PEAK_STRIDE``-th point of its grid, then every point within a stride of the
-highest of those: 602 evaluations instead of 40001."""
-
-
 def _peak(f0, fn):
-    """The frequency of the highest value of ``fn`` within 2 % of ``f0``, to 1e-6 of ``f0`` (a 40001-point grid).
-
-    A resonance rises to its top and falls after it, so the grid's highest point lies between the coarse points
-    (every :data:`PEAK_STRIDE`-th) on either side of the top, one of which is the highest coarse point: there the
-    resonance is still far above the rest of the window (measured: the highest coarse point at least 5 times any
-    coarse point two strides or more from it, in each of the six spectra), and the search within a stride of it
-    finds the same grid point as the whole grid (checked on the six when it was introduced)."""
-    f = f0 * (1 + np.linspace(-0.02, 0.02, 40001))
-    coarse = np.arange(0, f.size, PEAK_STRIDE)
-    top = coarse[np.argmax(fn(f[coarse]))]
-    near = np.arange(max(top - PEAK_STRIDE, 0), min(top + PEAK_STRIDE + 1, f.size))
-    return f[near[np.argmax(fn(f[near]))]]
+    """The frequency of the highest value of ``fn`` within 2 % of ``f0``, to 1e-6 of ``f0``: bounded Brent
+    (``scipy.optimize.minimize_scalar``) on ``-log fn``, a resonance having one top in its window.  (The book's
+    isolation chapter locates the same peaks on a grid: an independent search.)"""
+    found = optimize.minimize_scalar(lambda f: -np.log(fn(np.array([f]))[0]), bounds=(0.98 * f0, 1.02 * f0),
+                                     method="bounded", options={"xatol": 1e-6 * f0})
+    assert found.success, found
+    return found.x
 
 
 def test_the_peaks_are_pygwincs_within_half_a_percent(ifo, model):
