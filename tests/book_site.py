@@ -47,6 +47,10 @@ from playwright.sync_api import Browser, BrowserContext, Page, Route, sync_playw
 ROOT = Path(__file__).resolve().parent.parent
 ARTIFACTS = ROOT / "test-artifacts"
 CHROMIUM = "/usr/bin/chromium"
+"""Debian's Chromium, the browser a reader runs: the desktop screenshots are taken in it."""
+HEADLESS_SHELL = "/usr/bin/chromium-headless-shell"
+"""Debian's build of the same Chromium as a headless shell (the engine without the browser's window and services,
+what Playwright itself runs headless tests in): every other browser test, at about two thirds of the CPU."""
 CHROMIUM_ARGS = [
     "--no-sandbox",
     "--disable-gpu",
@@ -151,12 +155,28 @@ def server(book: Path) -> Iterator[str]:
     httpd.server_close()
 
 
-@pytest.fixture(scope="module")
-def chromium() -> Iterator[Browser]:
+@contextlib.contextmanager
+def _launch(executable: str) -> Iterator[Browser]:
     with sync_playwright() as playwright:
-        browser = playwright.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_ARGS)
+        browser = playwright.chromium.launch(executable_path=executable, args=CHROMIUM_ARGS)
         yield browser
         browser.close()
+
+
+@pytest.fixture(scope="module")
+def chromium() -> Iterator[Browser]:
+    """Chromium's headless shell (:data:`HEADLESS_SHELL`)."""
+    with _launch(HEADLESS_SHELL) as browser:
+        yield browser
+
+
+@pytest.fixture(scope="module")
+def desktop_chromium() -> Iterator[BrowserContext]:
+    """The full Chromium (:data:`CHROMIUM`), headless, in a 1280 x 900 window."""
+    with _launch(CHROMIUM) as browser:
+        context = _context(browser, **DESKTOP)
+        yield context
+        context.close()
 
 
 def _context(chromium: Browser, **options: object) -> BrowserContext:

@@ -17,7 +17,7 @@ from pathlib import Path
 
 import profiles  # noqa: F401  (registers and loads the profile)
 import pytest
-from book_site import book, browser, chromium, phone, server  # noqa: F401  (the browser tests' fixtures)
+from book_site import book, browser, chromium, desktop_chromium, phone, server  # noqa: F401  (the browser tests' fixtures)
 
 from pendpaper._prose import TIMINGS
 

@@ -28,9 +28,10 @@ def test_page_is_clean_offline_on_a_phone_and_a_desktop(phone: BrowserContext, s
 
 
 @pytest.mark.parametrize("doc", list(SCREENSHOTS))
-def test_a_desktop_shows_the_pages_of_the_screenshots(browser: BrowserContext, server: str, doc: str) -> None:
-    """A real desktop browser (no touch, one device pixel a CSS pixel) on the pages of test-artifacts/'s shots."""
-    with visit(browser, server, f"{doc}.html", full=False) as (report, page):
+def test_a_desktop_shows_the_pages_of_the_screenshots(desktop_chromium: BrowserContext, server: str, doc: str) -> None:
+    """The full browser (Chromium, not its headless shell; no touch, one device pixel a CSS pixel) on the pages of
+    test-artifacts/'s shots."""
+    with visit(desktop_chromium, server, f"{doc}.html", full=False) as (report, page):
         screenshot(page, doc)
     assert not report.problems(), f"{doc}:\n  " + "\n  ".join(report.problems())
 
