@@ -42,7 +42,7 @@ from urllib.parse import urlsplit
 
 import pytest
 import yaml
-from playwright.sync_api import Browser, BrowserContext, Page, Route, sync_playwright
+from playwright.sync_api import Browser, BrowserContext, Page, Playwright, Route, sync_playwright
 
 ROOT = Path(__file__).resolve().parent.parent
 ARTIFACTS = ROOT / "test-artifacts"
@@ -155,28 +155,19 @@ def server(book: Path) -> Iterator[str]:
     httpd.server_close()
 
 
-@contextlib.contextmanager
-def _launch(executable: str) -> Iterator[Browser]:
+@pytest.fixture(scope="session")
+def playwright_driver() -> Iterator[Playwright]:
+    """Playwright, once per process: the browsers below are launched from it (a process can start only one)."""
     with sync_playwright() as playwright:
-        browser = playwright.chromium.launch(executable_path=executable, args=CHROMIUM_ARGS)
-        yield browser
-        browser.close()
+        yield playwright
 
 
 @pytest.fixture(scope="module")
-def chromium() -> Iterator[Browser]:
+def chromium(playwright_driver: Playwright) -> Iterator[Browser]:
     """Chromium's headless shell (:data:`HEADLESS_SHELL`)."""
-    with _launch(HEADLESS_SHELL) as browser:
-        yield browser
-
-
-@pytest.fixture(scope="module")
-def desktop_chromium() -> Iterator[BrowserContext]:
-    """The full Chromium (:data:`CHROMIUM`), headless, in a 1280 x 900 window."""
-    with _launch(CHROMIUM) as browser:
-        context = _context(browser, **DESKTOP)
-        yield context
-        context.close()
+    browser = playwright_driver.chromium.launch(executable_path=HEADLESS_SHELL, args=CHROMIUM_ARGS)
+    yield browser
+    browser.close()
 
 
 def _context(chromium: Browser, **options: object) -> BrowserContext:
@@ -185,6 +176,16 @@ def _context(chromium: Browser, **options: object) -> BrowserContext:
     context.set_default_timeout(60_000)
     context.add_init_script("localStorage.clear(); sessionStorage.clear();")  # every visit is a first visit
     return context
+
+
+@pytest.fixture(scope="module")
+def desktop_chromium(playwright_driver: Playwright) -> Iterator[BrowserContext]:
+    """The full Chromium (:data:`CHROMIUM`), headless, in a 1280 x 900 window."""
+    browser = playwright_driver.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_ARGS)
+    context = _context(browser, **DESKTOP)
+    yield context
+    context.close()
+    browser.close()
 
 
 @pytest.fixture(scope="module")

@@ -1,4 +1,4 @@
-"""Test configuration: the hypothesis profiles, no timing checks, and the order of the test files.
+"""Test configuration: the hypothesis profiles, the browser tests' fixtures, no timing checks, the order of the files.
 
 ``make test``'s first run takes the files on four workers (on two cores: while a notebook's kernel computes, its
 worker waits; and beside another busy process, more workers get more of the cores), each file whole on one (``--dist
@@ -17,7 +17,7 @@ from pathlib import Path
 
 import profiles  # noqa: F401  (registers and loads the profile)
 import pytest
-from book_site import book, browser, chromium, desktop_chromium, phone, server  # noqa: F401  (the browser tests' fixtures)
+from book_site import book, browser, chromium, desktop_chromium, phone, playwright_driver, server  # noqa: F401
 
 from pendpaper._prose import TIMINGS
 
