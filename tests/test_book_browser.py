@@ -27,6 +27,7 @@ def test_page_is_clean_offline_on_a_phone_and_a_desktop(phone: BrowserContext, s
     assert not problems, f"{doc}:\n  " + "\n  ".join(problems)
 
 
+@pytest.mark.xdist_group("desktop")  # on one worker: the full Chromium launched once
 @pytest.mark.parametrize("doc", list(SCREENSHOTS))
 def test_a_desktop_shows_the_pages_of_the_screenshots(desktop_chromium: BrowserContext, server: str, doc: str) -> None:
     """The full browser (Chromium, not its headless shell; no touch, one device pixel a CSS pixel) on the pages of
