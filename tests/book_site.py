@@ -62,9 +62,11 @@ CHROMIUM_ARGS = [
 ]
 SCREENSHOTS = {  # page -> what to bring into view first
     "book/index": None,
-    "book/02-translation-dynamics": "div.math",
+    "book/03-translation-frequencies": "div.math",
     "book/06-1-translating-pivot": "figure",
 }
+"""The pages the full Chromium opens on a desktop: the landing page, display math, a figure.  (Not the derivation
+chapter, whose 186 formulas make it the heaviest page: the page checks open it, in the headless shell.)"""
 PHONE_SCREENSHOTS = {  # page -> what to bring into view first, at phone size
     "book/api": "dt.sig",
     "book/continuum": "figure",
